@@ -1,0 +1,63 @@
+# rotcheck — the two commands a user needs are `make report` and `make test` (README.md).
+#
+#   make deps      install exactly the missing Debian 12 packages (tools/deps.sh)
+#   make test      deps, configure, build, run every test (ctest, in parallel)
+#   make report    deps, build, run the default studies, render reports/latest/
+#   make asan      the whole test suite under AddressSanitizer + UBSan
+#   make bench     the benchmarks, release preset, results into the report's input folder
+#   make properties-thorough   every property with at least 10,000 cases
+#
+# PRESET selects the CMake preset for test/report (default: ci, warnings as errors).
+# SKIP_DEPS=1 skips the package check (for non-Debian systems with the packages installed).
+
+PRESET ?= ci
+JOBS ?= $(shell nproc 2>/dev/null || echo 2)
+BUILD_DIR = build/$(PRESET)
+ROTCHECK = $(BUILD_DIR)/src/cli/rotcheck
+STUDY_DIR ?= build/studies
+REPORT_DIR ?= reports/latest
+
+.PHONY: all deps configure build test report asan bench properties-thorough clean help
+
+all: build
+
+help:
+	@sed -n '1,14p' Makefile
+
+deps:
+ifeq ($(SKIP_DEPS),1)
+	@echo "deps: skipped (SKIP_DEPS=1)"
+else
+	@tools/deps.sh
+endif
+
+configure: deps
+	@command -v cmake >/dev/null || { echo "cmake is missing: run 'make deps' (Debian: apt-get install cmake)"; exit 1; }
+	cmake --preset $(PRESET) >/dev/null
+
+build: configure
+	cmake --build --preset $(PRESET) -j $(JOBS)
+
+test: build
+	ctest --preset $(PRESET) -j $(JOBS)
+
+report: build
+	$(ROTCHECK) study drift --preset default --out $(STUDY_DIR)
+	$(ROTCHECK) study accuracy --preset default --out $(STUDY_DIR)
+	$(ROTCHECK) report --in $(STUDY_DIR) --out $(REPORT_DIR)
+	@echo "report written to $(REPORT_DIR)/index.html and $(REPORT_DIR)/summary.md"
+
+asan:
+	$(MAKE) test PRESET=asan
+
+properties-thorough:
+	$(MAKE) build
+	RC_PARAMS="max_success=10000" ctest --preset $(PRESET) -L property -j $(JOBS)
+
+bench: deps
+	cmake --preset release >/dev/null
+	cmake --build --preset release -j $(JOBS) --target rot_bench
+	build/release/studies/bench/rot_bench --benchmark_out=$(STUDY_DIR)/bench.json --benchmark_out_format=json
+
+clean:
+	rm -rf build $(REPORT_DIR)

@@ -1,0 +1,35 @@
+# Helpers for rotcheck's own targets: warnings and sanitizers are set here, on our targets
+# only, and never leak through rot::rot's interface.
+
+add_library(rot_project_options INTERFACE)
+target_compile_options(rot_project_options INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wdouble-promotion
+  $<$<BOOL:${ROT_WARNINGS_AS_ERRORS}>:-Werror>)
+if(ROT_SANITIZE)
+  target_compile_options(rot_project_options INTERFACE
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(rot_project_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+# rot_add_test(NAME SOURCES src... LABELS label... [LIBS lib...] [TIMEOUT s])
+# One GoogleTest executable, its tests discovered into CTest with the given labels.
+function(rot_add_test name)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LABELS;LIBS" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 600)
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE rot::rot rot_project_options GTest::gtest GTest::gtest_main ${ARG_LIBS})
+  gtest_discover_tests(${name}
+    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+    DISCOVERY_TIMEOUT 120
+    DISCOVERY_MODE PRE_TEST)
+endfunction()
+
+# rot_add_property(NAME SOURCES src... [LABELS extra...] [LIBS lib...])
+# A RapidCheck property suite run through GoogleTest; always labelled `property`.
+function(rot_add_property name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LABELS;LIBS" ${ARGN})
+  rot_add_test(${name} SOURCES ${ARG_SOURCES} LABELS property ${ARG_LABELS}
+               LIBS rapidcheck rot_property_support ${ARG_LIBS})
+endfunction()

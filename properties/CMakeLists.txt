@@ -1,0 +1,1 @@
+# properties: see the README in this folder.

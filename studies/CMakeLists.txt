@@ -1,0 +1,1 @@
+# studies: see the README in this folder.

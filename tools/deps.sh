@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# Installs exactly the Debian 12 packages that rotcheck needs and that are missing.
+# As root it runs apt-get; otherwise through sudo when sudo works without a password;
+# otherwise it prints the exact apt-get line and exits non-zero.
+# Usage: tools/deps.sh [--check]   (--check: only report, never install)
+set -euo pipefail
+
+PACKAGES=(
+  cmake g++ make ninja-build pkg-config git
+  libgtest-dev libgmock-dev librapidcheck-dev
+  libboost-dev libmpfr-dev libgmp-dev
+  libbenchmark-dev libeigen3-dev libglm-dev
+  libcli11-dev nlohmann-json3-dev libfmt-dev
+  gnuplot-nox chromium
+)
+
+if ! command -v dpkg-query >/dev/null 2>&1 || ! command -v apt-get >/dev/null 2>&1; then
+  echo "deps: this is not a Debian system (no dpkg-query/apt-get)." >&2
+  echo "deps: install these (Debian 12 names; use your system's equivalents):" >&2
+  echo "  ${PACKAGES[*]}" >&2
+  echo "deps: then run 'make test SKIP_DEPS=1' or 'make report SKIP_DEPS=1'." >&2
+  exit 2
+fi
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  status=$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null || true)
+  [ "$status" = "installed" ] || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "deps: all ${#PACKAGES[@]} packages present."
+  exit 0
+fi
+
+line="apt-get install -y --no-install-recommends ${missing[*]}"
+if [ "${1:-}" = "--check" ]; then
+  echo "deps: missing: ${missing[*]}" >&2
+  echo "deps: run: $line" >&2
+  exit 1
+fi
+
+if [ "$(id -u)" -eq 0 ]; then
+  SUDO=()
+elif command -v sudo >/dev/null 2>&1 && sudo -n true 2>/dev/null; then
+  SUDO=(sudo -n)
+else
+  echo "deps: missing packages: ${missing[*]}" >&2
+  echo "deps: not root and no password-less sudo; run as root:" >&2
+  echo "  apt-get update && $line" >&2
+  exit 1
+fi
+
+echo "deps: installing: ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+"${SUDO[@]}" apt-get update -qq
+"${SUDO[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+echo "deps: installed ${#missing[@]} package(s)."
