@@ -1,9 +1,26 @@
-// rotcheck: the command-line tool.
-#include <CLI/CLI.hpp>
+// rotcheck: the command-line tool, the one place that wires the stages (library,
+// properties, studies, reports) together for a user. Each subcommand is in its own file.
+#include <cstdio>
+#include <exception>
+
+#include "commands.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"rotcheck: a reference library for 3D rotations and the machinery that proves it right"};
   app.require_subcommand(1);
-  CLI11_PARSE(app, argc, argv);
-  return 0;
+  rotcheck::cli::Context ctx;
+  // add_*_command(app, ctx) calls, one per subcommand:
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const rotcheck::cli::usage_error& e) {
+    std::fprintf(stderr, "rotcheck: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rotcheck: error: %s\n", e.what());
+    return 1;
+  }
+  return ctx.exit_code;
 }

@@ -1,0 +1,24 @@
+// The rotcheck subcommands. Each lives in its own file (convert.cpp, opcount.cpp, ...) and
+// registers itself on the app through one add_*_command function declared here; main.cpp
+// calls them all. A command's callback sets ctx.exit_code; errors are thrown as
+// rotcheck::cli::usage_error (bad arguments, exit 2) or any std::exception (exit 1) and
+// printed as one line by main.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <stdexcept>
+#include <string>
+
+namespace rotcheck::cli {
+
+struct Context {
+  int exit_code = 0;
+};
+
+class usage_error : public std::runtime_error {
+ public:
+  explicit usage_error(const std::string& what) : std::runtime_error(what) {}
+};
+
+// One line per command below; keep the list in the order of `rotcheck --help`.
+}  // namespace rotcheck::cli
