@@ -9,7 +9,11 @@ int main(int argc, char** argv) {
   CLI::App app{"rotcheck: a reference library for 3D rotations and the machinery that proves it right"};
   app.require_subcommand(1);
   rotcheck::cli::Context ctx;
-  // add_*_command(app, ctx) calls, one per subcommand:
+  // `rotcheck study NAME`: the study engines register under this parent.
+  CLI::App* study = app.add_subcommand("study", "Run a study (drift, accuracy, lecture, ...) and write tidy CSV + JSON");
+  study->require_subcommand(1);
+  (void)study;
+  // add_*_command(app, ctx) / add_study_*_command(*study, ctx) calls, one per subcommand:
 
   try {
     app.parse(argc, argv);
