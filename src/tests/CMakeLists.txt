@@ -3,3 +3,9 @@ rot_add_test(rot_known_answer_core
   SOURCES quaternion_test.cpp matrix_test.cpp
   LABELS known-answer
   LIBS rot::multiprecision)
+
+# The counting scalar Counted<double> (counted.hpp): the library instantiates with it and the
+# counts of the written-out formulas are the ones read off the code (C24, C25).
+rot_add_test(rot_known_answer_counted
+  SOURCES counted_test.cpp
+  LABELS known-answer)
