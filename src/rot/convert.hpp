@@ -4,8 +4,13 @@
 
 #include <cmath>
 
+#include <string>
+
+#include "axis_angle.hpp"
+#include "error.hpp"
 #include "matrix.hpp"
 #include "quaternion.hpp"
+#include "quaternion_exp.hpp"
 #include "scalar.hpp"
 #include "vec3.hpp"
 
@@ -66,6 +71,228 @@ Quaternion<S> to_quaternion(const Mat3<S>& r) {
   // Canonical sign: w ≥ 0 (q and −q are the same rotation).
   if (q.w < S(0)) q = -q;
   return q;
+}
+
+// ---- axis-angle and rotation vector ------------------------------------------------
+//
+// Accuracy notes shared by the functions below (why they have the branches they have):
+//  * The angle of a quaternion is 2·atan2(|V|, |w|), never 2·acos(w): atan2 of the vector
+//    norm and the scalar part is well-conditioned over the whole range [0, π] (Kahan, "How
+//    futile are mindless assessments of roundoff", 2006), while acos loses half the digits
+//    near 0 and near π. It is invariant under scaling, so q need not be unit.
+//  * No 1 − cos θ anywhere: it is computed as 2 sin²(θ/2), which has no cancellation near 0.
+//  * Quotients such as sin(θ/2)/θ and atan2(|V|, w)/|V| are formed from accurately computed
+//    numerator and denominator; they keep full relative accuracy for every θ > 0 down to
+//    subnormals (sin x and atan2(x, w) round to x and x/w once x is tiny), so the only
+//    branch needed is θ = 0 exactly, where the limit is used.
+
+namespace detail {
+
+template <Scalar S>
+void require_finite(const Vec3<S>& v, const char* where, const char* what) {
+  if (!is_finite(v.x) || !is_finite(v.y) || !is_finite(v.z))
+    throw invalid_rotation(std::string(where) + ": " + what + " has a non-finite component");
+}
+
+template <Scalar S>
+void require_finite(const Mat3<S>& r, const char* where) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (!is_finite(r.m[i][j]))
+        throw invalid_rotation(std::string(where) + ": matrix entry (" + std::to_string(i) +
+                               ", " + std::to_string(j) + ") is not finite");
+}
+
+// The unit axis of an AxisAngle (normalized here, so a slightly non-unit axis is accepted).
+// A zero axis has no direction: allowed only with the angle 0 (the identity), for which the
+// axis (1, 0, 0) is returned.
+template <Scalar S>
+Vec3<S> unit_axis(const AxisAngle<S>& a, const char* where) {
+  require_finite(a.axis, where, "axis");
+  if (!is_finite(a.angle)) throw invalid_rotation(std::string(where) + ": angle is not finite");
+  const S n = norm(a.axis);
+  if (n == S(0)) {  // no direction: only the identity is meaningful
+    if (a.angle == S(0)) return {S(1), S(0), S(0)};
+    throw invalid_rotation(std::string(where) + ": axis is zero but the angle is not");
+  }
+  return a.axis / n;
+}
+
+// ½ (sin(x/2)/(x/2))² = (1 − cos x)/x² = 2 sin²(x/2)/x², for x ≥ 0; ½ at x = 0.
+template <Scalar S>
+S one_minus_cos_over_sq(const S& x) {
+  using std::sin;
+  if (x == S(0)) return S(1) / S(2);  // the 0/0 limit
+  const S h = x / S(2);
+  const S s = S(S(sin(h)) / h);
+  return S(s * s / S(2));
+}
+
+// The Rodrigues matrix I + a K + b K² for K the cross-product matrix of u (K v = u × v),
+// written out: K² = u uᵀ − |u|² I.
+template <Scalar S>
+Mat3<S> rodrigues(const Vec3<S>& u, const S& a, const S& b) {
+  const S xx = u.x * u.x, yy = u.y * u.y, zz = u.z * u.z;
+  const S xy = u.x * u.y, xz = u.x * u.z, yz = u.y * u.z;
+  const S ax = a * u.x, ay = a * u.y, az = a * u.z;
+  return {{{S(S(1) - b * S(yy + zz)), S(b * xy - az), S(b * xz + ay)},
+           {S(b * xy + az), S(S(1) - b * S(xx + zz)), S(b * yz - ax)},
+           {S(b * xz - ay), S(b * yz + ax), S(S(1) - b * S(xx + yy))}}};
+}
+
+}  // namespace detail
+
+// Axis-angle → unit quaternion (C16): (cos(θ/2), sin(θ/2) n), n the normalized axis.
+// Throws invalid_rotation for a non-finite input or a zero axis with a non-zero angle.
+template <Scalar S>
+Quaternion<S> to_quaternion(const AxisAngle<S>& a) {
+  const Vec3<S> n = detail::unit_axis(a, "to_quaternion(AxisAngle)");
+  return from_axis_angle_unit(n, a.angle);
+}
+
+// Quaternion (any non-zero q, not only unit) → axis-angle with the angle in [0, π]:
+// q and −q are the same rotation, so take the sign with w ≥ 0; then
+// angle = 2·atan2(|V|, w) ∈ [0, π], axis = V/|V|. Exact for quarter and half turns.
+// Throws invalid_rotation for a zero or non-finite q.
+template <Scalar S>
+AxisAngle<S> to_axis_angle(const Quaternion<S>& q) {
+  using std::atan2;
+  detail::require_finite_nonzero(q, "to_axis_angle(Quaternion)");
+  const Quaternion<S> p = q.w < S(0) ? -q : q;  // the representative with w ≥ 0: angle ≤ π
+  const Vec3<S> v = p.vec();
+  const S n = norm(v);
+  if (n == S(0)) return {{S(1), S(0), S(0)}, S(0)};  // the identity: no axis, (1,0,0) by convention
+  return {v / n, S(S(2) * S(atan2(n, p.w)))};
+}
+
+// Quaternion → rotation vector: v = (2·atan2(|V|, w)/|V|) V with w ≥ 0, |v| ∈ [0, π].
+// The factor 2·atan2(|V|, w)/|V| → 2/w as |V| → 0 with full relative accuracy, so a rotation
+// vector of 1e-300 comes out with all its digits. Throws for a zero or non-finite q.
+template <Scalar S>
+RotationVector<S> to_rotation_vector(const Quaternion<S>& q) {
+  using std::atan2;
+  detail::require_finite_nonzero(q, "to_rotation_vector(Quaternion)");
+  const Quaternion<S> p = q.w < S(0) ? -q : q;  // w ≥ 0: the shorter of the two angles
+  const Vec3<S> v = p.vec();
+  const S n = norm(v);
+  if (n == S(0)) return {{S(0), S(0), S(0)}};  // the identity (the factor's limit 2/w times 0)
+  const S k = S(S(2) * S(atan2(n, p.w)) / n);
+  return {k * v};
+}
+
+// Rotation vector → unit quaternion: (cos(θ/2), (sin(θ/2)/θ) v), θ = |v|.
+// Throws invalid_rotation for a non-finite v.
+template <Scalar S>
+Quaternion<S> to_quaternion(const RotationVector<S>& r) {
+  using std::cos;
+  using std::sin;
+  detail::require_finite(r.v, "to_quaternion(RotationVector)", "rotation vector");
+  const S theta = norm(r.v);
+  if (theta == S(0)) return Quaternion<S>::identity();  // sin(θ/2)/θ → ½, times 0
+  const S h = theta / S(2);
+  const S k = S(S(sin(h)) / theta);
+  return {S(cos(h)), S(k * r.v.x), S(k * r.v.y), S(k * r.v.z)};
+}
+
+// Axis-angle → rotation matrix by Rodrigues' formula (O. Rodrigues, "Des lois géométriques
+// qui régissent les déplacements d'un système solide", 1840):
+//   R = I + sin θ K + (1 − cos θ) K²,  K v = n × v,
+// with 1 − cos θ = 2 sin²(θ/2) (no cancellation at small θ).
+template <Scalar S>
+Mat3<S> to_matrix(const AxisAngle<S>& a) {
+  using std::sin;
+  const Vec3<S> n = detail::unit_axis(a, "to_matrix(AxisAngle)");
+  const S sh = sin(S(a.angle / S(2)));
+  return detail::rodrigues(n, S(sin(a.angle)), S(S(2) * sh * sh));
+}
+
+// Rotation vector → rotation matrix, Rodrigues in terms of v = θ n (K_v v' = v × v'):
+//   R = I + (sin θ/θ) K_v + ((1 − cos θ)/θ²) K_v²,  (1 − cos θ)/θ² = ½ (sin(θ/2)/(θ/2))².
+// Both factors have finite limits (1 and ½) taken at θ = 0.
+template <Scalar S>
+Mat3<S> to_matrix(const RotationVector<S>& r) {
+  detail::require_finite(r.v, "to_matrix(RotationVector)", "rotation vector");
+  const S theta = norm(r.v);
+  return detail::rodrigues(r.v, detail::sinc(theta), detail::one_minus_cos_over_sq(theta));
+}
+
+// Matrix → axis-angle: Shepperd's quaternion (to_quaternion above, w ≥ 0), then the
+// quaternion's axis-angle. The matrix is assumed to be a rotation (check it with
+// require_rotation, orthonormalize.hpp); entries must be finite.
+template <Scalar S>
+AxisAngle<S> to_axis_angle(const Mat3<S>& r) {
+  detail::require_finite(r, "to_axis_angle(Mat3)");
+  return to_axis_angle(to_quaternion(r));
+}
+
+// Matrix → rotation vector, through Shepperd's quaternion as above.
+template <Scalar S>
+RotationVector<S> to_rotation_vector(const Mat3<S>& r) {
+  detail::require_finite(r, "to_rotation_vector(Mat3)");
+  return to_rotation_vector(to_quaternion(r));
+}
+
+// Rotation vector → axis-angle: axis v/|v|, angle |v|. A vector longer than π is the same
+// rotation as a shorter one about the opposite axis; it is reduced through the quaternion
+// so that the angle is in [0, π] as for every conversion. v = 0 gives axis (1, 0, 0).
+template <Scalar S>
+AxisAngle<S> to_axis_angle(const RotationVector<S>& r) {
+  detail::require_finite(r.v, "to_axis_angle(RotationVector)", "rotation vector");
+  const S theta = norm(r.v);
+  if (theta == S(0)) return {{S(1), S(0), S(0)}, S(0)};  // the identity, arbitrary axis
+  if (theta > pi<S>()) return to_axis_angle(to_quaternion(r));  // reduce to [0, π]
+  return {r.v / theta, theta};
+}
+
+// Axis-angle → rotation vector: angle · n (n the normalized axis). Angles outside [−π, π]
+// are reduced through the quaternion so that |v| ≤ π.
+template <Scalar S>
+RotationVector<S> to_rotation_vector(const AxisAngle<S>& a) {
+  using std::abs;
+  const Vec3<S> n = detail::unit_axis(a, "to_rotation_vector(AxisAngle)");
+  if (abs(a.angle) > pi<S>()) return to_rotation_vector(from_axis_angle_unit(n, a.angle));
+  return {a.angle * n};
+}
+
+// Rotate v by an axis-angle with Rodrigues' formula, using n × (n × v) = n (n·v) − v:
+//   v' = v cos θ + (n × v) sin θ + n (n·v)(1 − cos θ) = v + sin θ (n × v) + 2 sin²(θ/2) n × (n × v).
+template <Scalar S>
+Vec3<S> rotate(const AxisAngle<S>& a, const Vec3<S>& v) {
+  using std::sin;
+  const Vec3<S> n = detail::unit_axis(a, "rotate(AxisAngle)");
+  const S sh = sin(S(a.angle / S(2)));
+  const Vec3<S> nv = cross(n, v);
+  return v + S(sin(a.angle)) * nv + S(S(2) * sh * sh) * cross(n, nv);
+}
+
+// Rotate v by a rotation vector (through its axis-angle).
+template <Scalar S>
+Vec3<S> rotate(const RotationVector<S>& r, const Vec3<S>& v) {
+  return rotate(to_axis_angle(r), v);
+}
+
+// compose(a, b): b first, then a (C17). Axis-angles and rotation vectors do not compose in
+// closed form; the product is taken in quaternions (exact algebra, 16 mul + 12 add) and
+// converted back (angle in [0, π]).
+template <Scalar S>
+AxisAngle<S> compose(const AxisAngle<S>& a, const AxisAngle<S>& b) {
+  return to_axis_angle(Quaternion<S>(to_quaternion(a) * to_quaternion(b)));
+}
+
+template <Scalar S>
+RotationVector<S> compose(const RotationVector<S>& a, const RotationVector<S>& b) {
+  return to_rotation_vector(Quaternion<S>(to_quaternion(a) * to_quaternion(b)));
+}
+
+// The inverse rotation: the same angle about the opposite axis (keeps the angle in [0, π]).
+template <Scalar S>
+AxisAngle<S> inverse(const AxisAngle<S>& a) {
+  return {-a.axis, a.angle};
+}
+
+template <Scalar S>
+RotationVector<S> inverse(const RotationVector<S>& r) {
+  return {-r.v};
 }
 
 }  // namespace rot
