@@ -15,3 +15,4 @@
 #include "slerp.hpp"
 #include "random.hpp"
 #include "complex2d.hpp"
+#include "counted.hpp"
