@@ -9,3 +9,7 @@ rot_add_test(rot_known_answer_core
 rot_add_test(rot_known_answer_counted
   SOURCES counted_test.cpp
   LABELS known-answer)
+rot_add_test(rot_known_answer_euler
+  SOURCES euler_test.cpp
+  LABELS known-answer
+  LIBS rot::multiprecision)

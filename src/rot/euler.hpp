@@ -1,0 +1,437 @@
+// Euler angles: all 12 sequences (6 proper Euler, 6 Tait–Bryan), each intrinsic or extrinsic,
+// and the conversions to and from quaternions and rotation matrices. The sequence naming and
+// the angle ranges are stated in conventions.hpp; in short:
+//   intrinsic "ABC", angles (a, b, c):  R = R_A(a) R_B(b) R_C(c)
+//   extrinsic "abc", angles (a, b, c):  R = R_C(c) R_B(b) R_A(a)   (a is applied first)
+// so extrinsic abc(a, b, c) = intrinsic CBA(c, b, a). The lecture's precession ψ, nutation θ,
+// spin φ is intrinsic ZXZ (C1). Ranges: first and third angle in (−π, π]; middle angle in
+// [0, π] (proper) or [−π/2, π/2] (Tait–Bryan).
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <string>
+#include <string_view>
+
+#include "convert.hpp"
+#include "error.hpp"
+#include "matrix.hpp"
+#include "quaternion.hpp"
+#include "scalar.hpp"
+
+namespace rot {
+
+// A sequence of three rotation axes (0 = x, 1 = y, 2 = z); consecutive axes differ.
+struct EulerSequence {
+  std::array<int, 3> axes{2, 0, 2};
+  bool intrinsic = true;
+  friend bool operator==(const EulerSequence&, const EulerSequence&) = default;
+};
+
+// Proper Euler sequence: the first axis is also the third (ZXZ); otherwise Tait–Bryan (ZYX).
+inline bool is_proper(const EulerSequence& seq) { return seq.axes[0] == seq.axes[2]; }
+
+// "ZXZ" (upper case: intrinsic) or "zxz" (lower case: extrinsic).
+inline std::string to_string(const EulerSequence& seq) {
+  std::string s(3, ' ');
+  for (int n = 0; n < 3; ++n) {
+    const int axis = seq.axes[static_cast<std::size_t>(n)];
+    const char letter = (axis >= 0 && axis < 3) ? static_cast<char>('x' + axis) : '?';
+    s[static_cast<std::size_t>(n)] = seq.intrinsic ? static_cast<char>(letter - 'a' + 'A') : letter;
+  }
+  return s;
+}
+
+// Parses three letters from xyz, all upper case (intrinsic) or all lower case (extrinsic),
+// with no two consecutive letters equal. Throws invalid_rotation naming the text otherwise.
+inline EulerSequence parse_euler_sequence(std::string_view text) {
+  const std::string quoted = "\"" + std::string(text) + "\"";
+  if (text.size() != 3)
+    throw invalid_rotation("invalid Euler sequence " + quoted +
+                           ": expected three axis letters from xyz (upper case intrinsic, lower "
+                           "case extrinsic), e.g. \"ZXZ\" or \"zyx\"");
+  EulerSequence seq;
+  bool upper = false, lower = false;
+  for (std::size_t n = 0; n < 3; ++n) {
+    const char ch = text[n];
+    int axis = -1;
+    if (ch >= 'x' && ch <= 'z') {
+      axis = ch - 'x';
+      lower = true;
+    } else if (ch >= 'X' && ch <= 'Z') {
+      axis = ch - 'X';
+      upper = true;
+    } else {
+      throw invalid_rotation("invalid Euler sequence " + quoted + ": '" + std::string(1, ch) +
+                             "' is not an axis letter (x, y, z or X, Y, Z)");
+    }
+    seq.axes[n] = axis;
+  }
+  if (upper && lower)
+    throw invalid_rotation("invalid Euler sequence " + quoted +
+                           ": mixes upper case (intrinsic) and lower case (extrinsic) letters");
+  if (seq.axes[0] == seq.axes[1] || seq.axes[1] == seq.axes[2])
+    throw invalid_rotation("invalid Euler sequence " + quoted +
+                           ": two consecutive rotations about the same axis");
+  seq.intrinsic = upper;
+  return seq;
+}
+
+// The 24 sequences: the 6 proper Euler and 6 Tait–Bryan sequences, intrinsic then extrinsic.
+inline std::array<EulerSequence, 24> all_euler_sequences() {
+  constexpr int table[12][3] = {{0, 1, 0}, {0, 2, 0}, {1, 0, 1}, {1, 2, 1}, {2, 0, 2}, {2, 1, 2},
+                                {0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  std::array<EulerSequence, 24> all{};
+  for (std::size_t n = 0; n < 24; ++n) {
+    const auto& t = table[n % 12];
+    all[n] = EulerSequence{{t[0], t[1], t[2]}, n < 12};
+  }
+  return all;
+}
+
+namespace detail {
+inline void require_valid_sequence(const EulerSequence& seq, const char* where) {
+  for (const int axis : seq.axes)
+    if (axis < 0 || axis > 2)
+      throw invalid_rotation(std::string(where) + ": invalid Euler sequence " + to_string(seq) +
+                             ": axis index " + std::to_string(axis) + " is not 0, 1 or 2");
+  if (seq.axes[0] == seq.axes[1] || seq.axes[1] == seq.axes[2])
+    throw invalid_rotation(std::string(where) + ": invalid Euler sequence \"" + to_string(seq) +
+                           "\": two consecutive rotations about the same axis");
+}
+}  // namespace detail
+
+// The middle angles at which the sequence is in gimbal lock (first and third axes aligned,
+// C3): {0, π} for proper Euler sequences, {−π/2, π/2} for Tait–Bryan sequences.
+template <Scalar S>
+std::array<S, 2> euler_middle_singular(const EulerSequence& seq) {
+  detail::require_valid_sequence(seq, "euler_middle_singular");
+  if (is_proper(seq)) return {S(0), pi<S>()};
+  const S half_pi = pi<S>() / S(2);
+  return {S(-half_pi), half_pi};
+}
+
+// Three angles of a sequence. gimbal_lock is set by to_euler when the middle angle is at a
+// singular value to working precision; the third angle is then 0 (see to_euler).
+template <Scalar S>
+struct EulerAngles {
+  S a{}, b{}, c{};
+  EulerSequence seq{};
+  bool gimbal_lock = false;
+
+  // The lecture's names (C1), meaningful for intrinsic ZXZ: precession ψ about Oz, nutation
+  // θ about the line of nodes, spin φ about Oz'.
+  const S& precession() const { return a; }
+  const S& nutation() const { return b; }
+  const S& spin() const { return c; }
+};
+
+namespace detail {
+
+// cos and sin of angle/2. When the angle is the rounded value of a multiple k·π/2 of a quarter
+// turn (|k| ≤ 4), the exact half-angle values are returned (0, ±1, ±√½): the caller means the
+// quarter turn, and cos(fl(π)/2) = 6.1e-17 instead of 0 would leave rounding dust in every
+// component (the change is within half an ulp of the angle, i.e. ≤ 2u of rotation).
+template <Scalar S>
+void half_angle_cos_sin(const S& angle, S& c, S& s) {
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const S quarter = pi<S>() / S(2);
+  for (int k = -4; k <= 4; ++k) {
+    if (angle == S(S(k) * quarter)) {
+      // half angle k·π/4: (cos, sin) on the unit circle at multiples of 45°.
+      const S r = sqrt(S(1) / S(2));
+      static constexpr int cs[8][2] = {{2, 0}, {1, 1}, {0, 2}, {-1, 1}, {-2, 0}, {-1, -1}, {0, -2}, {1, -1}};
+      const auto& e = cs[((k % 8) + 8) % 8];
+      auto value = [&](int v) { return v == 0 ? S(0) : (v == 2 ? S(1) : (v == -2 ? S(-1) : (v > 0 ? r : S(-r)))); };
+      c = value(e[0]);
+      s = value(e[1]);
+      return;
+    }
+  }
+  const S half = angle / S(2);
+  c = cos(half);
+  s = sin(half);
+}
+
+// r · (c + s e_k): the product of a quaternion with an elemental one about axis k. With
+// j = k+1, l = k+2 (cyclic) and v the vector part of r,
+//   w' = w c − s v_k,  v'_k = v_k c + w s,  v'_j = v_j c + s v_l,  v'_l = v_l c − s v_j;
+// each component is a difference of two products, evaluated with Kahan's FMA algorithm
+// (relative error ≤ 2u, see diff_of_products) instead of the plain Hamilton product.
+template <Scalar S>
+Quaternion<S> times_elemental(const Quaternion<S>& r, int k, const S& c, const S& s) {
+  S v[3] = {r.x, r.y, r.z};
+  const int j = (k + 1) % 3, l = (k + 2) % 3;
+  const S w = diff_of_products(r.w, c, s, v[k]);
+  const S vk = diff_of_products(v[k], c, S(-r.w), s);
+  const S vj = diff_of_products(v[j], c, S(-s), v[l]);
+  const S vl = diff_of_products(v[l], c, s, v[j]);
+  v[k] = vk;
+  v[j] = vj;
+  v[l] = vl;
+  return {w, v[0], v[1], v[2]};
+}
+
+// The elemental rotation matrix R_k(angle) (active, right-handed).
+template <Scalar S>
+Mat3<S> elemental_matrix(int k, const S& angle) {
+  using std::cos;
+  using std::sin;
+  // cos and sin of the full angle, exact at quarter turns as in half_angle_cos_sin.
+  S c, s;
+  half_angle_cos_sin(S(angle * S(2)), c, s);
+  const int j = (k + 1) % 3, l = (k + 2) % 3;
+  Mat3<S> m = Mat3<S>::identity();
+  m.m[j][j] = c;
+  m.m[j][l] = -s;
+  m.m[l][j] = s;
+  m.m[l][l] = c;
+  return m;
+}
+
+// The axes in the order they are applied (extrinsic order) and the angles in that order.
+inline std::array<int, 3> applied_axes(const EulerSequence& seq) {
+  return seq.intrinsic ? std::array<int, 3>{seq.axes[2], seq.axes[1], seq.axes[0]} : seq.axes;
+}
+
+// atan2 with ±0 arguments made +0, so that the result is in (−π, π] as the ranges require
+// (atan2(−0, x < 0) would be −π) and atan2(0, 0) = 0.
+template <Scalar S>
+S angle_of(S y, S x) {
+  using std::atan2;
+  if (y == S(0)) y = S(0);
+  if (x == S(0)) x = S(0);
+  return S(atan2(y, x));
+}
+
+}  // namespace detail
+
+// Euler angles → unit quaternion: the product of the three elemental quaternions
+// (cos(θ/2), sin(θ/2) e_k), in the order of conventions.hpp: intrinsic ABC (a, b, c) is
+// q_A(a) q_B(b) q_C(c), extrinsic abc (a, b, c) is q_C(c) q_B(b) q_A(a). The first product of
+// two elementals has one rounding per component; the second uses Kahan's accurate difference
+// of products. Quarter turns give exact components (see detail::half_angle_cos_sin).
+template <Scalar S>
+Quaternion<S> to_quaternion(const EulerAngles<S>& e) {
+  detail::require_valid_sequence(e.seq, "to_quaternion(EulerAngles)");
+  if (!is_finite(e.a) || !is_finite(e.b) || !is_finite(e.c))
+    throw invalid_rotation("to_quaternion(EulerAngles): an angle is not finite");
+  // Angles in the written order multiply left to right for intrinsic; extrinsic multiplies
+  // right to left, i.e. the written order reversed from the left.
+  const S angles[3] = {e.a, e.b, e.c};
+  int order[3] = {0, 1, 2};
+  if (!e.seq.intrinsic) {
+    order[0] = 2;
+    order[2] = 0;
+  }
+  Quaternion<S> r{S(1), S(0), S(0), S(0)};
+  for (int n = 0; n < 3; ++n) {
+    const int idx = order[n];
+    S c, s;
+    detail::half_angle_cos_sin(angles[idx], c, s);
+    r = detail::times_elemental(r, e.seq.axes[static_cast<std::size_t>(idx)], c, s);
+  }
+  return r;
+}
+
+// Euler angles → rotation matrix, as the product of the three elemental matrices (same order
+// as to_quaternion). Measured in double against MPFR-256 over 24 sequences × random angles,
+// this is more accurate than to_matrix(to_quaternion(e)) (see euler_test.cpp,
+// matrixViaElementalsIsMoreAccurate... and the helper's report): the first product is
+// one rounding per entry, the second a 3-term dot product of which at most 2 terms are
+// non-zero, evaluated with Kahan's accurate difference of products.
+template <Scalar S>
+Mat3<S> to_matrix(const EulerAngles<S>& e) {
+  detail::require_valid_sequence(e.seq, "to_matrix(EulerAngles)");
+  if (!is_finite(e.a) || !is_finite(e.b) || !is_finite(e.c))
+    throw invalid_rotation("to_matrix(EulerAngles): an angle is not finite");
+  const S angles[3] = {e.a, e.b, e.c};
+  int order[3] = {0, 1, 2};
+  if (!e.seq.intrinsic) {
+    order[0] = 2;
+    order[2] = 0;
+  }
+  Mat3<S> r = detail::elemental_matrix(e.seq.axes[static_cast<std::size_t>(order[0])], angles[order[0]]);
+  for (int n = 1; n < 3; ++n) {
+    const int idx = order[n];
+    const Mat3<S> m = detail::elemental_matrix(e.seq.axes[static_cast<std::size_t>(idx)], angles[idx]);
+    const int k = e.seq.axes[static_cast<std::size_t>(idx)];
+    const int j = (k + 1) % 3, l = (k + 2) % 3;
+    // r · R_k: column k unchanged; columns j and l mix with (c, s): two products each.
+    const S c = m.m[j][j], s = m.m[l][j];
+    Mat3<S> out = r;
+    for (int row = 0; row < 3; ++row) {
+      out.m[row][j] = diff_of_products(r.m[row][j], c, S(-r.m[row][l]), s);
+      out.m[row][l] = diff_of_products(r.m[row][l], c, r.m[row][j], s);
+    }
+    r = out;
+  }
+  return r;
+}
+
+// Unit quaternion (any non-zero finite q; only its direction matters) → Euler angles, by the
+// direct method of E. Bernardes and S. Viollet, "Quaternion to Euler angles conversion: a
+// direct, general and computationally efficient method", PLoS ONE 17(11): e0276302, 2022
+// (equations as corrected in SciPy's `_get_angles`, scipy/spatial/transform/_rotation.pyx).
+//
+// Work in the applied (extrinsic) order i, j, k — an intrinsic sequence is the extrinsic one
+// reversed with the first and third angles swapped. For a proper sequence (k = i) let
+// l = 3 − i − j be the remaining axis and ε = ±1 the sign of the permutation (i, j, l). Then
+// q = q_i(γ) q_j(β) q_i(α) expands to
+//   (a, b, c, d) := (w, q_i, q_j, ε q_l)
+//                 = (cos(β/2) cos θ₊, cos(β/2) sin θ₊, sin(β/2) cos θ₋, sin(β/2) sin θ₋),
+// with θ₊ = (α + γ)/2 and θ₋ = (γ − α)/2. Hence
+//   β = 2 atan2(hypot(c, d), hypot(a, b))        (no acos: accurate near 0 and π),
+//   α = θ₊ − θ₋ = arg((a + ib)(c − id)) = atan2(bc − ad, ac + bd),
+//   γ = θ₊ + θ₋ = arg((a + ib)(c + id)) = atan2(ad + bc, ac − bd).
+// (The paper and SciPy form θ₊ ± θ₋ and wrap the result by ±2π; the single atan2 of the
+// product lands in (−π, π] directly and avoids the wrap's rounding of 2π, ≈ 2u.)
+// A Tait–Bryan sequence i, j, k (k ≠ i) is the proper sequence i, j, i seen through the
+// fixed quarter turn q_j(π/2): q_j(π/2) q = q_i(ε γ) q_j(β + π/2) q_i(α), with ε the sign of
+// (i, j, k). Multiplying out (1 + e_j) q (the factor 1/√2 cancels in every atan2) gives
+//   (a, b, c, d) = (w − q_j, q_i + ε q_k, q_j + w, ε q_k − q_i),
+// the proper formulas above, then β ← β − π/2 and γ ← ε γ.
+//
+// Gimbal lock. (a, b) and (c, d) carry the half-angle sum θ₊ and difference θ₋. The
+// components of the input are known to a relative rounding error u = ε_mach/2, so the large
+// pair (a, b) is uncertain by u·hypot(a, b). When hypot(c, d) ≤ u·hypot(a, b) — i.e. the
+// middle angle is within 2 atan(u) ≈ ε_mach of 0 (or of −π/2 for Tait–Bryan) — a rotation
+// indistinguishable from the input at working precision can have (c, d) pointing anywhere:
+// θ₋ is no longer separable from noise, only θ₊ is. Symmetrically near π (+π/2) with the
+// roles of (a, b) and (c, d) exchanged. Only then is gimbal_lock set; a real middle angle of
+// 1e-8 rad (or 1e-15 rad) is not a lock in double (SciPy's fixed 1e-7 rad is too wide, and
+// loses such rotations). At lock the convention is: the middle angle is the singular value
+// exactly, the third angle (in the written order) is 0, and the first angle carries the
+// whole determined combination. The rotation then reproduced differs from the input by the
+// neglected middle-angle distance, ≤ 2 atan(u) ≈ 2u: for β ≈ 0 that combination is α + γ,
+// for β ≈ π it is α − γ (extrinsic) — see the branches below.
+template <Scalar S>
+EulerAngles<S> to_euler(const Quaternion<S>& q_in, const EulerSequence& seq) {
+  using std::atan2;
+  using std::frexp;
+  using std::hypot;
+  using std::ldexp;
+  detail::require_valid_sequence(seq, "to_euler");
+  detail::require_finite_nonzero(q_in, "to_euler");
+
+  // Scale by a power of two (exact) so that the largest component is in [1/2, 1): the
+  // products below can then neither overflow nor lose digits to underflow.
+  int exponent = 0;
+  frexp(detail::max_abs(q_in), &exponent);
+  const Quaternion<S> q{S(ldexp(q_in.w, -exponent)), S(ldexp(q_in.x, -exponent)),
+                        S(ldexp(q_in.y, -exponent)), S(ldexp(q_in.z, -exponent))};
+  const S v[3] = {q.x, q.y, q.z};
+
+  const std::array<int, 3> ax = detail::applied_axes(seq);
+  const int i = ax[0], j = ax[1];
+  const bool proper = ax[0] == ax[2];
+  const int k = proper ? 3 - i - j : ax[2];
+  const int sign = (j == (i + 1) % 3) ? 1 : -1;  // parity of (i, j, k)
+  const S eps_sign = S(sign);
+
+  S a, b, c, d;
+  if (proper) {
+    a = q.w;
+    b = v[i];
+    c = v[j];
+    d = S(eps_sign * v[k]);
+  } else {
+    // Near lock the small pair (c, d) is a difference of nearly opposite numbers, exact by
+    // Sterbenz' lemma; the large pair (a, b) has one rounding of relative size ≤ u.
+    a = S(q.w - v[j]);
+    b = S(v[i] + eps_sign * v[k]);
+    c = S(v[j] + q.w);
+    d = S(eps_sign * v[k] - v[i]);
+  }
+
+  const S n_ab = hypot(a, b);  // ∝ cos(β/2)
+  const S n_cd = hypot(c, d);  // ∝ sin(β/2)
+  const S u = epsilon<S>() / S(2);
+  const S half_pi = pi<S>() / S(2);
+
+  EulerAngles<S> out;
+  out.seq = seq;
+  const S zero(0);
+  // Angles in the applied (extrinsic) order α, β, γ; α and γ as atan2(y, x) pairs so that the
+  // Tait–Bryan sign ε can go into y before the atan2 (keeping the range (−π, π]).
+  S middle, first_y = zero, first_x = S(1), third_y = zero, third_x = S(1);
+  if (n_cd <= u * n_ab) {
+    // Lock at β = 0 (TB: −π/2): q = q_i(α + γ), and α + γ = 2θ₊ = arg((a + ib)²).
+    // The written third angle is 0, the written first carries 2θ₊.
+    out.gimbal_lock = true;
+    middle = proper ? zero : S(-half_pi);
+    const S y = S(S(2) * a * b), x = diff_of_products(a, a, b, b);
+    if (seq.intrinsic) {
+      third_y = y;  // written first = γ (applied last); written third = α = 0
+      third_x = x;
+    } else {
+      first_y = y;  // written first = α; written third = γ = 0
+      first_x = x;
+    }
+  } else if (n_ab <= u * n_cd) {
+    // Lock at β = π (TB: +π/2): q = q_i(γ) q_j(π) q_i(α) = q_j(π) q_i(α − γ), and
+    // α − γ = −2θ₋ = arg((c − id)²).
+    out.gimbal_lock = true;
+    middle = proper ? pi<S>() : half_pi;
+    const S y = S(S(2) * c * d), x = diff_of_products(c, c, d, d);
+    if (seq.intrinsic) {
+      third_y = y;  // α = 0, γ = 2θ₋
+      third_x = x;
+    } else {
+      first_y = S(-y);  // γ = 0, α = −2θ₋
+      first_x = x;
+    }
+  } else {
+    // Regular case: both pairs carry information above the rounding level.
+    middle = S(S(2) * S(atan2(n_cd, n_ab)));
+    if (!proper) middle = S(middle - half_pi);
+    first_y = diff_of_products(b, c, a, d);  // (a + ib)(c − id)
+    first_x = diff_of_products(a, c, S(-b), d);
+    third_y = diff_of_products(a, d, S(-b), c);  // (a + ib)(c + id)
+    third_x = diff_of_products(a, c, b, d);
+  }
+  // Tait–Bryan: γ = ε γ_proper (see above).
+  if (!proper) third_y = S(eps_sign * third_y);
+  const S first = detail::angle_of(first_y, first_x);
+  const S third = detail::angle_of(third_y, third_x);
+  if (seq.intrinsic) {
+    out.a = third;
+    out.b = middle;
+    out.c = first;
+  } else {
+    out.a = first;
+    out.b = middle;
+    out.c = third;
+  }
+  return out;
+}
+
+// Rotation matrix → Euler angles through Shepperd's quaternion (convert.hpp) and the direct
+// quaternion method above.
+template <Scalar S>
+EulerAngles<S> to_euler(const Mat3<S>& r, const EulerSequence& seq) {
+  detail::require_valid_sequence(seq, "to_euler");
+  return to_euler(to_quaternion(r), seq);
+}
+
+// Linear interpolation of the three angles, (1 − t)·e0 + t·e1 component-wise: the lecture's
+// counter-example (C2) — the path is not the geodesic and its speed is not constant. Exact
+// at t = 0 and t = 1. Both ends must use the same sequence (invalid_rotation otherwise).
+template <Scalar S>
+EulerAngles<S> lerp_euler(const EulerAngles<S>& e0, const EulerAngles<S>& e1, const S& t) {
+  if (!(e0.seq == e1.seq))
+    throw invalid_rotation("lerp_euler: the two ends use different Euler sequences (\"" +
+                           to_string(e0.seq) + "\" and \"" + to_string(e1.seq) + "\")");
+  detail::require_valid_sequence(e0.seq, "lerp_euler");
+  const S s = S(1) - t;
+  EulerAngles<S> out;
+  out.seq = e0.seq;
+  out.a = S(s * e0.a + t * e1.a);
+  out.b = S(s * e0.b + t * e1.b);
+  out.c = S(s * e0.c + t * e1.c);
+  return out;
+}
+
+}  // namespace rot
