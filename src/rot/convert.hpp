@@ -122,8 +122,8 @@ Vec3<S> unit_axis(const AxisAngle<S>& a, const char* where) {
 template <Scalar S>
 S one_minus_cos_over_sq(const S& x) {
   using std::sin;
-  if (x == S(0)) return S(1) / S(2);  // the 0/0 limit
   const S h = x / S(2);
+  if (h == S(0)) return S(1) / S(2);  // the 0/0 limit (also x = denorm_min, whose half is 0)
   const S s = S(S(sin(h)) / h);
   return S(s * s / S(2));
 }
@@ -188,9 +188,8 @@ Quaternion<S> to_quaternion(const RotationVector<S>& r) {
   using std::sin;
   detail::require_finite(r.v, "to_quaternion(RotationVector)", "rotation vector");
   const S theta = norm(r.v);
-  if (theta == S(0)) return Quaternion<S>::identity();  // sin(θ/2)/θ → ½, times 0
   const S h = theta / S(2);
-  const S k = S(S(sin(h)) / theta);
+  const S k = S(detail::sinc(h) / S(2));  // sin(θ/2)/θ, ½ when θ/2 underflows to 0
   return {S(cos(h)), S(k * r.v.x), S(k * r.v.y), S(k * r.v.z)};
 }
 

@@ -13,3 +13,10 @@ rot_add_test(rot_known_answer_euler
   SOURCES euler_test.cpp
   LABELS known-answer
   LIBS rot::multiprecision)
+
+# The library helper's known-answer tests (one executable per concept so that they compile
+# in parallel), each against the MPFR-256 oracle of mp_oracle.hpp.
+rot_add_test(rot_known_answer_conversions
+  SOURCES conversions_test.cpp
+  LABELS known-answer
+  LIBS rot::multiprecision)
