@@ -21,4 +21,6 @@ class usage_error : public std::runtime_error {
 };
 
 // One line per command below; keep the list in the order of `rotcheck --help`.
+void add_convert_command(CLI::App& app, Context& ctx);
+void add_opcount_command(CLI::App& app, Context& ctx);
 }  // namespace rotcheck::cli

@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   study->require_subcommand(1);
   (void)study;
   // add_*_command(app, ctx) / add_study_*_command(*study, ctx) calls, one per subcommand:
+  rotcheck::cli::add_convert_command(app, ctx);
+  rotcheck::cli::add_opcount_command(app, ctx);
 
   try {
     app.parse(argc, argv);

@@ -15,6 +15,13 @@
 //         records how many of these trig calls were exp, expm1, log, log1p or pow, so a
 //         reader can tell the lecture's "sin/cos" from the exponential family; `trig` is
 //         the total of all transcendental calls.
+// Literals are folded, not counted: a value constructed from an integer (S(2), S(1)/S(48) as
+// the library writes its exact ratios), the constants of numeric_limits and rot::constants
+// (pi()) are literals, and an operation whose operands are all literals gives a literal and
+// is not counted — for double the compiler folds it (S(1)/S(2), S(8)·ε, √ε are no work at
+// run time). Any operation touching data is counted. Data are values constructed from a
+// floating-point number or from S: build measured inputs as Counted<double>(0.25) or from
+// double values, never from integers (Counted<double>(1) is a literal, and 1·1 is free).
 // Free (not counted): construction and copies, negation and unary +, comparisons, abs/fabs,
 // copysign, signbit, isfinite/isnan/isinf, floor/ceil/trunc/round, min/max, frexp,
 // nextafter, and the constants of numeric_limits and rot::constants (pi() is exact data,
@@ -29,6 +36,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 #include <limits>
 #include <type_traits>
 
@@ -76,34 +84,38 @@ class Counted {
  public:
   using value_type = S;
 
+  // Default construction gives the literal 0 (known at compile time, as S{} is for double).
   constexpr Counted() = default;
   // Implicit from any arithmetic value or from S (so that S(2), 0.5 and mixed expressions
-  // such as c < 0 work as they do for the built-in types); construction is free.
+  // such as c < 0 work as they do for the built-in types); construction is free. From an
+  // integer it is a literal (see above), from a floating-point value or S it is data.
   template <class T>
     requires(std::is_arithmetic_v<T> || std::is_same_v<T, S>)
-  constexpr Counted(const T& v) : v_(static_cast<S>(v)) {}  // NOLINT(google-explicit-constructor)
+  constexpr Counted(const T& v)  // NOLINT(google-explicit-constructor)
+      : v_(static_cast<S>(v)), literal_(std::is_integral_v<T>) {}
+
+  // A literal of value v (what numeric_limits and rot::constants return).
+  static constexpr Counted literal(const S& v) { return raw(v, true); }
 
   constexpr const S& value() const { return v_; }
+  constexpr bool is_literal() const { return literal_; }
   template <class T>
     requires(std::is_arithmetic_v<T> || std::is_same_v<T, S>)
   constexpr explicit operator T() const {
     return static_cast<T>(v_);
   }
 
-  // ---- arithmetic (counted) ---------------------------------------------------------
-  friend Counted operator+(const Counted& a, const Counted& b) { return bump_add(S(a.v_ + b.v_)); }
-  friend Counted operator-(const Counted& a, const Counted& b) { return bump_add(S(a.v_ - b.v_)); }
-  friend Counted operator*(const Counted& a, const Counted& b) { return bump_mul(S(a.v_ * b.v_)); }
-  friend Counted operator/(const Counted& a, const Counted& b) {
-    ++counting::totals.div;
-    return raw(S(a.v_ / b.v_));
-  }
+  // ---- arithmetic (counted unless every operand is a literal) -------------------------
+  friend Counted operator+(const Counted& a, const Counted& b) { return op(S(a.v_ + b.v_), {1, &OpCounts::add}, a, b); }
+  friend Counted operator-(const Counted& a, const Counted& b) { return op(S(a.v_ - b.v_), {1, &OpCounts::add}, a, b); }
+  friend Counted operator*(const Counted& a, const Counted& b) { return op(S(a.v_ * b.v_), {1, &OpCounts::mul}, a, b); }
+  friend Counted operator/(const Counted& a, const Counted& b) { return op(S(a.v_ / b.v_), {1, &OpCounts::div}, a, b); }
   Counted& operator+=(const Counted& b) { return *this = *this + b; }
   Counted& operator-=(const Counted& b) { return *this = *this - b; }
   Counted& operator*=(const Counted& b) { return *this = *this * b; }
   Counted& operator/=(const Counted& b) { return *this = *this / b; }
   // Negation is free: it flips a sign bit.
-  friend constexpr Counted operator-(const Counted& a) { return raw(S(-a.v_)); }
+  friend constexpr Counted operator-(const Counted& a) { return raw(S(-a.v_), a.literal_); }
   friend constexpr Counted operator+(const Counted& a) { return a; }
 
   // ---- comparisons (free) -----------------------------------------------------------
@@ -117,55 +129,41 @@ class Counted {
   // ---- math functions, found by ADL ---------------------------------------------------
   friend Counted sqrt(const Counted& a) {
     using std::sqrt;
-    ++counting::totals.sqrt;
-    return raw(S(sqrt(a.v_)));
+    return op(S(sqrt(a.v_)), {1, &OpCounts::sqrt}, a);
   }
   friend Counted cbrt(const Counted& a) {
     using std::cbrt;
-    ++counting::totals.sqrt;
-    return raw(S(cbrt(a.v_)));
+    return op(S(cbrt(a.v_)), {1, &OpCounts::sqrt}, a);
   }
   friend Counted hypot(const Counted& a, const Counted& b) {
     using std::hypot;
-    counting::totals.mul += 2;
-    counting::totals.add += 1;
-    counting::totals.sqrt += 1;
-    return raw(S(hypot(a.v_, b.v_)));
+    return op(S(hypot(a.v_, b.v_)), {2, &OpCounts::mul}, {1, &OpCounts::add}, {1, &OpCounts::sqrt}, a, b);
   }
   friend Counted hypot(const Counted& a, const Counted& b, const Counted& c) {
     using std::hypot;
-    counting::totals.mul += 3;
-    counting::totals.add += 2;
-    counting::totals.sqrt += 1;
-    return raw(S(hypot(a.v_, b.v_, c.v_)));
+    return op(S(hypot(a.v_, b.v_, c.v_)), {3, &OpCounts::mul}, {2, &OpCounts::add}, {1, &OpCounts::sqrt}, a, b, c);
   }
   friend Counted fma(const Counted& a, const Counted& b, const Counted& c) {
     using std::fma;
-    ++counting::totals.mul;
-    ++counting::totals.add;
-    return raw(S(fma(a.v_, b.v_, c.v_)));
+    return op(S(fma(a.v_, b.v_, c.v_)), {1, &OpCounts::mul}, {1, &OpCounts::add}, a, b, c);
   }
   friend Counted ldexp(const Counted& a, int e) {
     using std::ldexp;
-    ++counting::totals.mul;
-    return raw(S(ldexp(a.v_, e)));
+    return op(S(ldexp(a.v_, e)), {1, &OpCounts::mul}, a);
   }
   friend Counted fmod(const Counted& a, const Counted& b) {
     using std::fmod;
-    ++counting::totals.div;
-    return raw(S(fmod(a.v_, b.v_)));
+    return op(S(fmod(a.v_, b.v_)), {1, &OpCounts::div}, a, b);
   }
   friend Counted remainder(const Counted& a, const Counted& b) {
     using std::remainder;
-    ++counting::totals.div;
-    return raw(S(remainder(a.v_, b.v_)));
+    return op(S(remainder(a.v_, b.v_)), {1, &OpCounts::div}, a, b);
   }
 
-#define ROT_COUNTED_TRIG(fn)              \
-  friend Counted fn(const Counted& a) {   \
-    using std::fn;                        \
-    ++counting::totals.trig;              \
-    return raw(S(fn(a.v_)));              \
+#define ROT_COUNTED_TRIG(fn)                             \
+  friend Counted fn(const Counted& a) {                  \
+    using std::fn;                                       \
+    return op(S(fn(a.v_)), {1, &OpCounts::trig}, a);     \
   }
   ROT_COUNTED_TRIG(sin)
   ROT_COUNTED_TRIG(cos)
@@ -177,12 +175,10 @@ class Counted {
   ROT_COUNTED_TRIG(cosh)
   ROT_COUNTED_TRIG(tanh)
 #undef ROT_COUNTED_TRIG
-#define ROT_COUNTED_EXP_LOG(fn)           \
-  friend Counted fn(const Counted& a) {   \
-    using std::fn;                        \
-    ++counting::totals.trig;              \
-    ++counting::totals.exp_log;           \
-    return raw(S(fn(a.v_)));              \
+#define ROT_COUNTED_EXP_LOG(fn)                                                      \
+  friend Counted fn(const Counted& a) {                                              \
+    using std::fn;                                                                   \
+    return op(S(fn(a.v_)), {1, &OpCounts::trig}, {1, &OpCounts::exp_log}, a);        \
   }
   ROT_COUNTED_EXP_LOG(exp)
   ROT_COUNTED_EXP_LOG(expm1)
@@ -191,28 +187,22 @@ class Counted {
 #undef ROT_COUNTED_EXP_LOG
   friend Counted atan2(const Counted& y, const Counted& x) {
     using std::atan2;
-    ++counting::totals.trig;
-    return raw(S(atan2(y.v_, x.v_)));
+    return op(S(atan2(y.v_, x.v_)), {1, &OpCounts::trig}, y, x);
   }
   friend Counted pow(const Counted& a, const Counted& b) {
     using std::pow;
-    ++counting::totals.trig;
-    ++counting::totals.exp_log;
-    return raw(S(pow(a.v_, b.v_)));
+    return op(S(pow(a.v_, b.v_)), {1, &OpCounts::trig}, {1, &OpCounts::exp_log}, a, b);
   }
 
   // Free: sign and classification, rounding to integers, exact decompositions.
   friend Counted abs(const Counted& a) {
     using std::abs;
-    return raw(S(abs(a.v_)));
+    return raw(S(abs(a.v_)), a.literal_);
   }
-  friend Counted fabs(const Counted& a) {
-    using std::abs;
-    return raw(S(abs(a.v_)));
-  }
+  friend Counted fabs(const Counted& a) { return abs(a); }
   friend Counted copysign(const Counted& a, const Counted& b) {
     using std::copysign;
-    return raw(S(copysign(a.v_, b.v_)));
+    return raw(S(copysign(a.v_, b.v_)), a.literal_ && b.literal_);
   }
   friend bool signbit(const Counted& a) {
     using std::signbit;
@@ -230,10 +220,10 @@ class Counted {
     using std::isinf;
     return static_cast<bool>(isinf(a.v_));
   }
-#define ROT_COUNTED_FREE(fn)              \
-  friend Counted fn(const Counted& a) {   \
-    using std::fn;                        \
-    return raw(S(fn(a.v_)));              \
+#define ROT_COUNTED_FREE(fn)                  \
+  friend Counted fn(const Counted& a) {       \
+    using std::fn;                            \
+    return raw(S(fn(a.v_)), a.literal_);      \
   }
   ROT_COUNTED_FREE(floor)
   ROT_COUNTED_FREE(ceil)
@@ -242,37 +232,57 @@ class Counted {
 #undef ROT_COUNTED_FREE
   friend Counted frexp(const Counted& a, int* e) {
     using std::frexp;
-    return raw(S(frexp(a.v_, e)));
+    return raw(S(frexp(a.v_, e)), a.literal_);
   }
   friend Counted nextafter(const Counted& a, const Counted& b) {
     using std::nextafter;
-    return raw(S(nextafter(a.v_, b.v_)));
+    return raw(S(nextafter(a.v_, b.v_)), a.literal_ && b.literal_);
   }
   friend Counted fmin(const Counted& a, const Counted& b) { return b < a ? b : a; }
   friend Counted fmax(const Counted& a, const Counted& b) { return a < b ? b : a; }
 
  private:
-  static constexpr Counted raw(const S& v) {
+  struct Cost {
+    std::int64_t n;
+    std::int64_t OpCounts::*field;
+  };
+
+  static constexpr Counted raw(const S& v, bool literal) {
     Counted c;
     c.v_ = v;
+    c.literal_ = literal;
     return c;
   }
-  static Counted bump_add(const S& v) {
-    ++counting::totals.add;
-    return raw(v);
+  // The result v of an operation on `operands` costing `costs`: a literal, and free, when
+  // every operand is a literal; otherwise data, and counted.
+  template <class... Operands>
+  static Counted op(const S& v, Cost c0, const Operands&... operands) {
+    return op_n(v, {c0}, operands...);
   }
-  static Counted bump_mul(const S& v) {
-    ++counting::totals.mul;
-    return raw(v);
+  template <class... Operands>
+  static Counted op(const S& v, Cost c0, Cost c1, const Operands&... operands) {
+    return op_n(v, {c0, c1}, operands...);
+  }
+  template <class... Operands>
+  static Counted op(const S& v, Cost c0, Cost c1, Cost c2, const Operands&... operands) {
+    return op_n(v, {c0, c1, c2}, operands...);
+  }
+  template <class... Operands>
+  static Counted op_n(const S& v, std::initializer_list<Cost> costs, const Operands&... operands) {
+    const bool literal = (operands.literal_ && ...);
+    if (!literal)
+      for (const Cost& c : costs) counting::totals.*(c.field) += c.n;
+    return raw(v, literal);
   }
 
   S v_{};
+  bool literal_ = true;
 };
 
 // π and the other constants are data, not computation: not counted.
 template <class S>
 struct constants<Counted<S>> {
-  static Counted<S> pi() { return Counted<S>(constants<S>::pi()); }
+  static Counted<S> pi() { return Counted<S>::literal(constants<S>::pi()); }
 };
 
 }  // namespace rot
@@ -284,13 +294,13 @@ class std::numeric_limits<rot::Counted<S>> : public std::numeric_limits<S> {
   using C = rot::Counted<S>;
 
  public:
-  static constexpr C min() noexcept { return C(base::min()); }
-  static constexpr C max() noexcept { return C(base::max()); }
-  static constexpr C lowest() noexcept { return C(base::lowest()); }
-  static constexpr C epsilon() noexcept { return C(base::epsilon()); }
-  static constexpr C round_error() noexcept { return C(base::round_error()); }
-  static constexpr C infinity() noexcept { return C(base::infinity()); }
-  static constexpr C quiet_NaN() noexcept { return C(base::quiet_NaN()); }
-  static constexpr C signaling_NaN() noexcept { return C(base::signaling_NaN()); }
-  static constexpr C denorm_min() noexcept { return C(base::denorm_min()); }
+  static constexpr C min() noexcept { return C::literal(base::min()); }
+  static constexpr C max() noexcept { return C::literal(base::max()); }
+  static constexpr C lowest() noexcept { return C::literal(base::lowest()); }
+  static constexpr C epsilon() noexcept { return C::literal(base::epsilon()); }
+  static constexpr C round_error() noexcept { return C::literal(base::round_error()); }
+  static constexpr C infinity() noexcept { return C::literal(base::infinity()); }
+  static constexpr C quiet_NaN() noexcept { return C::literal(base::quiet_NaN()); }
+  static constexpr C signaling_NaN() noexcept { return C::literal(base::signaling_NaN()); }
+  static constexpr C denorm_min() noexcept { return C::literal(base::denorm_min()); }
 };

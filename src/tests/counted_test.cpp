@@ -94,6 +94,31 @@ TEST(CountedScalar, constantsAndLimitsAreFreeAndEqualDoubles) {
   EXPECT_EQ(scope.counts(), rot::OpCounts{});
 }
 
+TEST(CountedScalar, literalsAreFoldedAndDataAreCounted) {
+  // S(1)/S(2) and S(8)·ε are what the library writes for constants: a compiler folds them
+  // for double, so they are free; the same operation with one data operand is counted.
+  const C x = 0.75;  // data: constructed from a floating-point value
+  rot::CountScope scope;
+  const C half = C(1) / C(2);
+  const C tiny = C(8) * rot::epsilon<C>();
+  const C root_eps = sqrt(rot::epsilon<C>());
+  EXPECT_EQ(scope.counts(), rot::OpCounts{});
+  EXPECT_TRUE(half.is_literal());
+  EXPECT_TRUE(root_eps.is_literal());
+  const C y = half * x;
+  const C z = C(2) - x;
+  EXPECT_FALSE(y.is_literal());
+  EXPECT_FALSE(z.is_literal());
+  rot::OpCounts want;
+  want.mul = 1;
+  want.add = 1;
+  EXPECT_EQ(scope.counts(), want);
+  EXPECT_EQ(half.value(), 0.5);
+  EXPECT_EQ(tiny.value(), 8 * std::numeric_limits<double>::epsilon());
+  EXPECT_EQ(y.value(), 0.375);
+  EXPECT_EQ(z.value(), 1.25);
+}
+
 TEST(CountedScalar, scopesNest) {
   const C a = 1.0;
   rot::CountScope outer;

@@ -1,0 +1,348 @@
+// rotcheck opcount [--json]: the cost of every operation of rot, measured by running the
+// library's own code on the counting scalar Counted<double> (rot/counted.hpp), side by side
+// with the lecture's table (C24, C25). Nothing here is a count written by hand: the only
+// numbers in this file are the lecture's own figures and the inputs.
+//
+// Inputs are generic (no zero component, no special angle, far from every singular branch):
+// the branch measured is the one almost every input takes. Branches for special inputs
+// (angle exactly 0, a zero vector part) are cheaper and are not what the lecture counts.
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <rot/convert.hpp>
+#include <rot/counted.hpp>
+#include <rot/matrix.hpp>
+#include <rot/quaternion.hpp>
+#include <rot/vec3.hpp>
+#if __has_include(<rot/axis_angle.hpp>)
+#include <rot/axis_angle.hpp>
+#endif
+#if __has_include(<rot/slerp.hpp>)
+#include <rot/slerp.hpp>
+#define ROTCHECK_HAVE_SLERP 1
+#endif
+#if __has_include(<rot/distance.hpp>)
+#include <rot/distance.hpp>
+#define ROTCHECK_HAVE_DISTANCE 1
+#endif
+#if __has_include(<rot/euler.hpp>)
+#include <rot/euler.hpp>
+#define ROTCHECK_HAVE_EULER 1
+#endif
+#if __has_include(<rot/orthonormalize.hpp>)
+#include <rot/orthonormalize.hpp>
+#define ROTCHECK_HAVE_ORTHONORMALIZE 1
+#endif
+
+#include "commands.hpp"
+
+namespace rotcheck::cli {
+namespace {
+
+using C = rot::Counted<double>;
+using Q = rot::Quaternion<C>;
+using M = rot::Mat3<C>;
+using V = rot::Vec3<C>;
+
+// The lecture's own figures (C24, C25); trig only where it gives one.
+struct LectureFigure {
+  int mul = 0, add = 0;
+  std::optional<int> trig;
+};
+
+struct Row {
+  std::string operation, representation;
+  rot::OpCounts counts;
+  std::optional<LectureFigure> lecture;
+  std::string why;  // what the code does, and why it differs from the lecture where it does
+};
+
+template <class F>
+rot::OpCounts measure(F&& f) {
+  rot::CountScope scope;
+  [[maybe_unused]] const auto result = f();
+  return scope.counts();
+}
+
+// Generic inputs, built in double and lifted to Counted (the lifting is not counted).
+Q lift(const rot::Quaternion<double>& q) { return {q.w, q.x, q.y, q.z}; }
+M lift(const rot::Mat3<double>& m) {
+  M r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r.m[i][j] = m.m[i][j];
+  return r;
+}
+V lift(const rot::Vec3<double>& v) { return {v.x, v.y, v.z}; }
+
+const rot::Quaternion<double> kQ0 = rot::normalize(rot::Quaternion<double>{1, 2, 3, 4});
+const rot::Quaternion<double> kQ1 = rot::normalize(rot::Quaternion<double>{-5, 1, 7, 2});
+const rot::Vec3<double> kV{0.25, -1.5, 2.0};
+
+// Each row group is guarded by what the library provides (its headers are written in
+// parallel with this command); a missing function leaves its rows out, never faked.
+template <class T> concept HasAxisAngle = requires(T q) { rot::to_axis_angle(q); rot::to_rotation_vector(q); };
+template <class T> concept HasRotateAxisAngle = requires(T q, V v) { rot::rotate(rot::to_axis_angle(q), v); };
+
+void add_compose_and_rotate(std::vector<Row>& rows) {
+  const Q q0 = lift(kQ0), q1 = lift(kQ1);
+  const M m0 = lift(rot::to_matrix(kQ0)), m1 = lift(rot::to_matrix(kQ1));
+  const V v = lift(kV);
+
+  rows.push_back({"compose", "matrix", measure([&] { return rot::compose(m0, m1); }), LectureFigure{27, 18, {}},
+                  "9 entries, each a 3-term dot product (3 mul + 2 add)"});
+  rows.push_back({"compose", "quaternion", measure([&] { return rot::compose(q0, q1); }), LectureFigure{16, 12, {}},
+                  "the Hamilton product written out: 4 components of 4 products and 3 sums"});
+  if constexpr (HasAxisAngle<Q>) {
+    const auto a0 = rot::to_axis_angle(q0), a1 = rot::to_axis_angle(q1);
+    const auto r0 = rot::to_rotation_vector(q0), r1 = rot::to_rotation_vector(q1);
+    rows.push_back({"compose", "axis-angle", measure([&] { return rot::compose(a0, a1); }), std::nullopt,
+                    "no closed form: to quaternions, one Hamilton product, back to axis-angle"});
+    rows.push_back({"compose", "rotvec", measure([&] { return rot::compose(r0, r1); }), std::nullopt,
+                    "no closed form: to quaternions, one Hamilton product, back to a rotation vector"});
+  }
+
+  rows.push_back({"rotate", "matrix", measure([&] { return rot::rotate(m0, v); }), LectureFigure{9, 6, {}},
+                  "3 dot products of 3 terms"});
+  rows.push_back({"rotate", "quaternion-sandwich", measure([&] { return rot::rotate_sandwich(q0, v); }),
+                  LectureFigure{21, 18, {}},
+                  "q (0, v) q* exactly as the lecture writes it (C16) costs two full Hamilton products "
+                  "(2 x (16 mul + 12 add)); the conjugate is free. Skipping the known zero of (0, v) "
+                  "and the unused scalar part of the result would give 24 mul + 17 add; the lecture's "
+                  "21 + 18 is neither form"});
+  rows.push_back({"rotate", "quaternion-fast", measure([&] { return rot::rotate_fast(q0, v); }),
+                  LectureFigure{21, 18, {}},
+                  "t = 2 (u x v), v' = v + w t + u x t (Giesen 2019): two cross products (6 mul + 3 add "
+                  "each), the doubling (3 mul), w t (3 mul), two vector sums (6 add). Doubling by t + t "
+                  "instead would trade 3 mul for 3 add (15 mul + 15 add)"});
+  if constexpr (HasRotateAxisAngle<Q>) {
+    const auto a0 = rot::to_axis_angle(q0);
+    rows.push_back({"rotate", "axis-angle", measure([&] { return rot::rotate(a0, v); }),
+                    LectureFigure{23, 16, 2},
+                    "Rodrigues v + sin t (n x v) + 2 sin^2(t/2) n x (n x v): the library renormalizes "
+                    "the axis on every call (an overflow-safe norm: divisions and a sqrt) and uses "
+                    "sin(t/2) instead of cos t, because 1 - cos t cancels for small t"});
+  }
+}
+
+template <class T> concept HasRotvecToQuat = requires(T r) { rot::to_quaternion(r); rot::to_matrix(r); rot::to_axis_angle(r); };
+
+void add_conversions(std::vector<Row>& rows) {
+  const Q q = lift(kQ0);
+  const M m = lift(rot::to_matrix(kQ0));
+  rows.push_back({"convert", "quaternion-to-matrix", measure([&] { return rot::to_matrix(q); }), std::nullopt,
+                  "full-diagonal form divided by |q|^2 (valid for non-unit q)"});
+  rows.push_back({"convert", "matrix-to-quaternion", measure([&] { return rot::to_quaternion(m); }), std::nullopt,
+                  "Shepperd's largest pivot: one sqrt, one division"});
+  if constexpr (HasAxisAngle<Q>) {
+    const auto a = rot::to_axis_angle(q);
+    const auto r = rot::to_rotation_vector(q);
+    rows.push_back({"convert", "quaternion-to-axis-angle", measure([&] { return rot::to_axis_angle(q); }),
+                    std::nullopt, "angle 2 atan2(|V|, w), axis V/|V|"});
+    rows.push_back({"convert", "quaternion-to-rotvec", measure([&] { return rot::to_rotation_vector(q); }),
+                    std::nullopt, "(2 atan2(|V|, w)/|V|) V"});
+    rows.push_back({"convert", "matrix-to-axis-angle", measure([&] { return rot::to_axis_angle(m); }),
+                    std::nullopt, "through Shepperd's quaternion"});
+    rows.push_back({"convert", "matrix-to-rotvec", measure([&] { return rot::to_rotation_vector(m); }),
+                    std::nullopt, "through Shepperd's quaternion"});
+    if constexpr (HasRotvecToQuat<decltype(a)> && HasRotvecToQuat<decltype(r)>) {
+      rows.push_back({"convert", "axis-angle-to-quaternion", measure([&] { return rot::to_quaternion(a); }),
+                      std::nullopt, "(cos(t/2), sin(t/2) n) after renormalizing the axis"});
+      rows.push_back({"convert", "axis-angle-to-matrix", measure([&] { return rot::to_matrix(a); }),
+                      std::nullopt, "Rodrigues I + sin t K + 2 sin^2(t/2) K^2 after renormalizing the axis"});
+      rows.push_back({"convert", "axis-angle-to-rotvec", measure([&] { return rot::to_rotation_vector(a); }),
+                      std::nullopt, "angle times the renormalized axis"});
+      rows.push_back({"convert", "rotvec-to-quaternion", measure([&] { return rot::to_quaternion(r); }),
+                      std::nullopt, "(cos(t/2), (sin(t/2)/t) v), t = |v|"});
+      rows.push_back({"convert", "rotvec-to-matrix", measure([&] { return rot::to_matrix(r); }), std::nullopt,
+                      "Rodrigues in terms of v: sinc and (1 - cos t)/t^2 by half-angle sines"});
+      rows.push_back({"convert", "rotvec-to-axis-angle", measure([&] { return rot::to_axis_angle(r); }),
+                      std::nullopt, "axis v/|v|, angle |v|"});
+    }
+  }
+#ifdef ROTCHECK_HAVE_EULER
+  for (const char* name : {"ZXZ", "ZYX"}) {
+    const rot::EulerSequence seq = rot::parse_euler_sequence(name);
+    const std::string s = name;
+    const auto e = rot::to_euler(q, seq);
+    rows.push_back({"convert", "quaternion-to-euler:" + s, measure([&] { return rot::to_euler(q, seq); }),
+                    std::nullopt, "Bernardes & Viollet 2022, direct"});
+    rows.push_back({"convert", "matrix-to-euler:" + s, measure([&] { return rot::to_euler(m, seq); }),
+                    std::nullopt, "from the matrix entries"});
+    rows.push_back({"convert", "euler:" + s + "-to-quaternion", measure([&] { return rot::to_quaternion(e); }),
+                    std::nullopt, "three elementary quaternions multiplied"});
+    rows.push_back({"convert", "euler:" + s + "-to-matrix", measure([&] { return rot::to_matrix(e); }),
+                    std::nullopt, "three elementary rotations"});
+  }
+#endif
+}
+
+void add_inverse_and_normalize(std::vector<Row>& rows) {
+  const Q q = lift(kQ0);
+  const M m = lift(rot::to_matrix(kQ0));
+  rows.push_back({"inverse", "matrix", measure([&] { return rot::inverse(m); }), std::nullopt,
+                  "the transpose: no arithmetic"});
+  rows.push_back({"inverse", "quaternion", measure([&] { return rot::inverse(q); }), std::nullopt,
+                  "q*/|q|^2 for any q, scaled by the largest component (the conjugate alone is free)"});
+  // A quaternion off unit norm by 1e-3, as after many compositions.
+  const Q qd = lift(rot::Quaternion<double>{kQ0.w * 1.001, kQ0.x * 1.001, kQ0.y * 1.001, kQ0.z * 1.001});
+  rows.push_back({"normalize", "quaternion", measure([&] { return rot::normalize(qd); }), std::nullopt,
+                  "q/|q| scaled by the largest component: one sqrt"});
+  rows.push_back({"normalize", "quaternion-first-order", measure([&] { return rot::rescale_first_order(qd); }),
+                  std::nullopt, "q 2/(1 + |q|^2): no sqrt"});
+#ifdef ROTCHECK_HAVE_ORTHONORMALIZE
+  M md = m;
+  md.m[0][1] += 1e-3;
+  md.m[2][0] -= 1e-3;
+  rows.push_back({"orthonormalize", "matrix-gram-schmidt", measure([&] { return rot::gram_schmidt(md); }),
+                  std::nullopt, "Gram-Schmidt on the rows or columns"});
+  rows.push_back({"orthonormalize", "matrix-nearest-rotation", measure([&] { return rot::nearest_rotation(md); }),
+                  std::nullopt, "polar decomposition by Newton iteration: the count depends on how far from a "
+                                "rotation the input is (measured 1e-3 off)"});
+#endif
+}
+
+void add_interpolation_and_distance(std::vector<Row>& rows) {
+  [[maybe_unused]] const Q q0 = lift(kQ0), q1 = lift(kQ1);
+  [[maybe_unused]] const C t = 0.3;
+#ifdef ROTCHECK_HAVE_SLERP
+  rows.push_back({"slerp", "quaternion", measure([&] { return rot::slerp(q0, q1, t); }), std::nullopt,
+                  "the library's default (shortest path, accurate near 0 and near pi)"});
+  rows.push_back({"slerp", "quaternion-power", measure([&] { return rot::slerp_power(q0, q1, t); }),
+                  std::nullopt, "the lecture's (r q^-1)^t q (C18): an inverse, two products, log and exp"});
+  rows.push_back({"slerp", "quaternion-sine", measure([&] { return rot::slerp_sine(q0, q1, t); }),
+                  std::nullopt, "the lecture's sine form (C19)"});
+  rows.push_back({"nlerp", "quaternion", measure([&] { return rot::nlerp(q0, q1, t); }), std::nullopt,
+                  "linear blend then normalize"});
+#endif
+#ifdef ROTCHECK_HAVE_DISTANCE
+  const M m0 = lift(rot::to_matrix(kQ0)), m1 = lift(rot::to_matrix(kQ1));
+  rows.push_back({"distance", "quaternion", measure([&] { return rot::angular_distance(q0, q1); }),
+                  std::nullopt, "geodesic angle with compensated arithmetic (no acos of a dot product)"});
+  rows.push_back({"distance", "matrix", measure([&] { return rot::angular_distance(m0, m1); }), std::nullopt,
+                  "geodesic angle between two matrices"});
+#endif
+}
+
+std::vector<Row> measure_all() {
+  std::vector<Row> rows;
+  add_compose_and_rotate(rows);
+  add_conversions(rows);
+  add_inverse_and_normalize(rows);
+  add_interpolation_and_distance(rows);
+  return rows;
+}
+
+bool matches(const Row& r) {
+  return r.lecture && r.counts.mul == r.lecture->mul && r.counts.add == r.lecture->add &&
+         (!r.lecture->trig || r.counts.trig == *r.lecture->trig);
+}
+
+std::string lecture_text(const LectureFigure& f) {
+  std::string s = fmt::format("{} mul + {} add", f.mul, f.add);
+  if (f.trig) s += fmt::format(" + {} sin/cos", *f.trig);
+  return s;
+}
+
+// "+5 mul, -2 add" relative to the lecture.
+std::string difference_text(const Row& r) {
+  std::vector<std::string> parts;
+  auto part = [&](std::int64_t d, const char* what) {
+    if (d != 0) parts.push_back(fmt::format("{:+d} {}", d, what));
+  };
+  part(r.counts.mul - r.lecture->mul, "mul");
+  part(r.counts.add - r.lecture->add, "add");
+  part(r.counts.div, "div");
+  part(r.counts.sqrt, "sqrt");
+  part(r.counts.trig - r.lecture->trig.value_or(0), "trig");
+  std::string s;
+  for (const auto& p : parts) s += (s.empty() ? "" : ", ") + p;
+  return s;
+}
+
+void print_text(const std::vector<Row>& rows) {
+  std::string out;
+  out += "Operation counts measured by running rot's code on Counted<double> (rot/counted.hpp),\n"
+         "on generic inputs; additions and subtractions both count as add, an fma as 1 mul + 1 add,\n"
+         "trig counts every transcendental call (sin, cos, atan2, exp, log, ...). Lecture: C24, C25.\n\n";
+  out += fmt::format("{:<15} {:<28} {:>4} {:>4} {:>4} {:>4} {:>4}  {:<28} {}\n", "operation", "representation",
+                     "mul", "add", "div", "sqrt", "trig", "lecture", "");
+  std::vector<std::string> notes;
+  for (const Row& r : rows) {
+    std::string verdict;
+    if (r.lecture) {
+      if (matches(r)) {
+        verdict = "same";
+      } else {
+        notes.push_back(fmt::format("{} by {} differs from the lecture ({}): {}.", r.operation, r.representation,
+                                    difference_text(r), r.why));
+        verdict = fmt::format("differs, note {}", notes.size());
+      }
+    }
+    out += fmt::format("{:<15} {:<28} {:>4} {:>4} {:>4} {:>4} {:>4}  {:<28} {}\n", r.operation, r.representation,
+                       r.counts.mul, r.counts.add, r.counts.div, r.counts.sqrt, r.counts.trig,
+                       r.lecture ? lecture_text(*r.lecture) : "-", verdict);
+  }
+  if (!notes.empty()) {
+    out += "\nWhere the measured counts differ from the lecture, and why:\n";
+    for (std::size_t i = 0; i < notes.size(); ++i) out += fmt::format("  {}. {}\n", i + 1, notes[i]);
+  }
+  out += "\nWhat each row's code does:\n";
+  for (const Row& r : rows)
+    if (r.lecture == std::nullopt || matches(r))
+      out += fmt::format("  {} {}: {}.\n", r.operation, r.representation, r.why);
+  std::fwrite(out.data(), 1, out.size(), stdout);
+}
+
+void print_json(const std::vector<Row>& rows) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const Row& r : rows) {
+    nlohmann::ordered_json o;
+    o["operation"] = r.operation;
+    o["representation"] = r.representation;
+    o["mul"] = r.counts.mul;
+    o["add"] = r.counts.add;
+    o["div"] = r.counts.div;
+    o["sqrt"] = r.counts.sqrt;
+    o["trig"] = r.counts.trig;
+    if (r.lecture) {
+      nlohmann::ordered_json l;
+      l["mul"] = r.lecture->mul;
+      l["add"] = r.lecture->add;
+      if (r.lecture->trig) l["trig"] = *r.lecture->trig;
+      o["lecture"] = l;
+    } else {
+      o["lecture"] = nullptr;
+    }
+    list.push_back(o);
+  }
+  const std::string s = list.dump(2) + "\n";
+  std::fwrite(s.data(), 1, s.size(), stdout);
+}
+
+}  // namespace
+
+void add_opcount_command(CLI::App& app, Context& ctx) {
+  CLI::App* cmd = app.add_subcommand(
+      "opcount", "Count the arithmetic of every operation by running rot on a counting scalar, beside the lecture's table");
+  auto json = std::make_shared<bool>(false);
+  cmd->add_flag("--json", *json,
+                "Print a JSON list of {operation, representation, mul, add, div, sqrt, trig, lecture} objects");
+  cmd->callback([json, &ctx] {
+    const std::vector<Row> rows = measure_all();
+    if (*json) {
+      print_json(rows);
+    } else {
+      print_text(rows);
+    }
+    ctx.exit_code = 0;
+  });
+}
+
+}  // namespace rotcheck::cli
