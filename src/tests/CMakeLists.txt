@@ -20,3 +20,11 @@ rot_add_test(rot_known_answer_conversions
   SOURCES conversions_test.cpp
   LABELS known-answer
   LIBS rot::multiprecision)
+
+# BVH reader/writer, forward kinematics and clip blending (issue 9) on the real CMU clips in
+# ../shared/data/mocap (the tests skip with a message if the folder is absent).
+rot_add_test(rot_known_answer_bvh
+  SOURCES bvh_test.cpp
+  LABELS known-answer
+  LIBS rot::multiprecision)
+target_compile_definitions(rot_known_answer_bvh PRIVATE ROT_MOCAP_DIR="${CMAKE_SOURCE_DIR}/../shared/data/mocap")
