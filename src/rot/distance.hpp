@@ -18,6 +18,8 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
+#include <type_traits>
 
 #include "convert.hpp"
 #include "matrix.hpp"
@@ -29,10 +31,14 @@ namespace rot {
 
 namespace detail {
 
-// Error-free transformations (Knuth's TwoSum; TwoProduct by FMA, Ogita–Rump–Oishi 2005):
-// s + e = a + b and p + e = a·b exactly. For a type without an FMA the error term of the
-// product is 0 (fused_mul_add falls back to a·b + c), i.e. the plain computation.
-// (a and b by value: callers may pass s as a, as Dot2 does.)
+// Error-free transformations: s + e = a + b exactly (Knuth's TwoSum) and p + e = a·b
+// exactly (TwoProduct; Ogita, Rump & Oishi 2005). TwoProduct uses the FMA for the built-in
+// types, whose std::fma is correctly rounded. For every other type it uses Dekker's
+// splitting (T. J. Dekker, "A floating-point technique for extending the available
+// precision", Numer. Math. 1971), which needs only round-to-nearest in base 2: Boost's
+// cpp_bin_float has an fma that rounds twice (measured: 1000 of 1000 products inexact),
+// which would silently turn Dot2 into a plain dot product. (a and b by value: callers pass
+// s as a.)
 template <Scalar S>
 void two_sum(const S a, const S b, S& s, S& e) {
   s = S(a + b);
@@ -40,10 +46,29 @@ void two_sum(const S a, const S b, S& s, S& e) {
   e = S(S(a - S(s - bb)) + S(b - bb));
 }
 
+// Veltkamp's splitting constant 2^⌈p/2⌉ + 1 for p significand bits.
+template <Scalar S>
+const S& dekker_split_factor() {
+  static const S factor = [] {
+    S f(1);
+    for (int i = 0; i < (std::numeric_limits<S>::digits + 1) / 2; ++i) f = S(f * S(2));
+    return S(f + S(1));
+  }();
+  return factor;
+}
+
 template <Scalar S>
 void two_prod(const S a, const S b, S& p, S& e) {
   p = S(a * b);
-  e = fused_mul_add(a, b, S(-p));
+  if constexpr (std::is_floating_point_v<S>) {
+    e = fused_mul_add(a, b, S(-p));
+  } else {
+    const S& f = dekker_split_factor<S>();
+    const S ca = S(f * a), cb = S(f * b);
+    const S ah = S(ca - S(ca - a)), al = S(a - ah);
+    const S bh = S(cb - S(cb - b)), bl = S(b - bh);
+    e = S(S(S(S(ah * bh) - p) + S(ah * bl)) + S(S(al * bh)) + S(al * bl));
+  }
 }
 
 // Σ a[i]·b[i] by Dot2 (Ogita, Rump & Oishi 2005, Algorithm 5.3): the result is as accurate
@@ -117,8 +142,11 @@ S angular_distance(const Mat3<S>& r0, const Mat3<S>& r1) {
   detail::require_finite(r1, "angular_distance");
   // M_ij = Σ_k r0[k][i] r1[k][j]; a_x = M21 − M12, a_y = M02 − M20, a_z = M10 − M01.
   auto skew = [&](int i, int j) {
-    const S a[6] = {r0.m[0][i], r0.m[1][i], r0.m[2][i], S(-r0.m[0][j]), S(-r0.m[1][j]), S(-r0.m[2][j])};
-    const S b[6] = {r1.m[0][j], r1.m[1][j], r1.m[2][j], r1.m[0][i], r1.m[1][i], r1.m[2][i]};
+    // Terms in cancelling pairs (r0_ki r1_kj, −r0_kj r1_ki): for r0 = r1 each pair cancels
+    // exactly in Dot2, so the distance of a matrix to itself is exactly 0 (Dot2 is accurate
+    // to u² of Σ|terms|, not exact, for other orders).
+    const S a[6] = {r0.m[0][i], S(-r0.m[0][j]), r0.m[1][i], S(-r0.m[1][j]), r0.m[2][i], S(-r0.m[2][j])};
+    const S b[6] = {r1.m[0][j], r1.m[0][i], r1.m[1][j], r1.m[1][i], r1.m[2][j], r1.m[2][i]};
     return detail::dot2(a, b);
   };
   const Vec3<S> axial{skew(2, 1), skew(0, 2), skew(1, 0)};

@@ -28,3 +28,7 @@ rot_add_test(rot_known_answer_bvh
   LABELS known-answer
   LIBS rot::multiprecision)
 target_compile_definitions(rot_known_answer_bvh PRIVATE ROT_MOCAP_DIR="${CMAKE_SOURCE_DIR}/../shared/data/mocap")
+rot_add_test(rot_known_answer_distance
+  SOURCES distance_test.cpp
+  LABELS known-answer
+  LIBS rot::multiprecision)
