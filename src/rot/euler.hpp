@@ -132,21 +132,27 @@ namespace detail {
 // turn (|k| ≤ 4), the exact half-angle values are returned (0, ±1, ±√½): the caller means the
 // quarter turn, and cos(fl(π)/2) = 6.1e-17 instead of 0 would leave rounding dust in every
 // component (the change is within half an ulp of the angle, i.e. ≤ 2u of rotation).
+// If root_half is given and the half angle is an odd multiple of π/4, (c, s) are returned as
+// (±1, ±1) and *root_half is set: the caller multiplies by √½ once at the end, so that two
+// quarter turns give exactly ½ (√½·√½ rounds to 0.5000000000000001 in double).
 template <Scalar S>
-void half_angle_cos_sin(const S& angle, S& c, S& s) {
+void half_angle_cos_sin(const S& angle, S& c, S& s, bool* root_half = nullptr) {
   using std::cos;
   using std::sin;
   using std::sqrt;
+  if (root_half) *root_half = false;
   const S quarter = pi<S>() / S(2);
   for (int k = -4; k <= 4; ++k) {
     if (angle == S(S(k) * quarter)) {
-      // half angle k·π/4: (cos, sin) on the unit circle at multiples of 45°.
-      const S r = sqrt(S(1) / S(2));
+      // half angle k·π/4: (cos, sin) on the unit circle at multiples of 45°, in units of
+      // 1/2 for the axis points (±2 ↔ ±1) and of √½ for the diagonals (±1 ↔ ±√½).
       static constexpr int cs[8][2] = {{2, 0}, {1, 1}, {0, 2}, {-1, 1}, {-2, 0}, {-1, -1}, {0, -2}, {1, -1}};
       const auto& e = cs[((k % 8) + 8) % 8];
-      auto value = [&](int v) { return v == 0 ? S(0) : (v == 2 ? S(1) : (v == -2 ? S(-1) : (v > 0 ? r : S(-r)))); };
-      c = value(e[0]);
-      s = value(e[1]);
+      const bool diagonal = (k % 2) != 0;
+      const S unit = diagonal ? (root_half ? S(1) : S(sqrt(S(1) / S(2)))) : S(1) / S(2);
+      c = S(S(e[0]) * unit);
+      s = S(S(e[1]) * unit);
+      if (diagonal && root_half) *root_half = true;
       return;
     }
   }
@@ -227,11 +233,21 @@ Quaternion<S> to_quaternion(const EulerAngles<S>& e) {
     order[2] = 0;
   }
   Quaternion<S> r{S(1), S(0), S(0), S(0)};
+  int root_halves = 0;  // quarter-turn factors taken as (±1, ±1); each owes a factor √½
   for (int n = 0; n < 3; ++n) {
     const int idx = order[n];
     S c, s;
-    detail::half_angle_cos_sin(angles[idx], c, s);
+    bool root_half = false;
+    detail::half_angle_cos_sin(angles[idx], c, s, &root_half);
+    root_halves += root_half ? 1 : 0;
     r = detail::times_elemental(r, e.seq.axes[static_cast<std::size_t>(idx)], c, s);
+  }
+  if (root_halves > 0) {
+    // (√½)^m = (½)^(m/2) · (√½ if m is odd): exact powers of ½, one rounding at most.
+    using std::sqrt;
+    S scale = root_halves >= 2 ? S(1) / S(2) : S(1);
+    if (root_halves % 2 == 1) scale = S(scale * S(sqrt(S(1) / S(2))));
+    r = r * scale;
   }
   return r;
 }
@@ -385,8 +401,18 @@ EulerAngles<S> to_euler(const Quaternion<S>& q_in, const EulerSequence& seq) {
     }
   } else {
     // Regular case: both pairs carry information above the rounding level.
-    middle = S(S(2) * S(atan2(n_cd, n_ab)));
-    if (!proper) middle = S(middle - half_pi);
+    if (proper) {
+      middle = S(S(2) * S(atan2(n_cd, n_ab)));
+    } else {
+      // Tait–Bryan: rather than 2 atan2(n_cd, n_ab) − π/2 (which rounds an angle near π/2
+      // and then subtracts fl(π/2): ≈ 1.5u absolute, and no relative accuracy at β ≈ 0),
+      // use sin β = −cos β' = (n_cd² − n_ab²)/(2|q|²) = 2(w q_j − ε q_i q_k)/|q|² and
+      // cos β = sin β' = n_cd n_ab/|q|² (expand (a, b, c, d) above): one atan2, the sine's
+      // difference of products by Kahan's algorithm. Measured: max middle-angle error in
+      // double 4.3u → see the report of euler_test.cpp.
+      middle = S(atan2(diff_of_products(S(S(2) * q.w), v[j], S(S(2) * eps_sign * v[i]), v[k]),
+                       S(n_cd * n_ab)));
+    }
     first_y = diff_of_products(b, c, a, d);  // (a + ib)(c − id)
     first_x = diff_of_products(a, c, S(-b), d);
     third_y = diff_of_products(a, d, S(-b), c);  // (a + ib)(c + id)

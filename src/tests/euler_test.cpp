@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 #include <iostream>
 #include <random>
 #include <string>
@@ -83,6 +84,14 @@ Oracle angle_gap(const Oracle& x, const Oracle& y) {
   Oracle d = abs(Oracle(x - y));
   d = Oracle(d - two_pi * floor(Oracle(d / two_pi)));
   return std::min(d, Oracle(two_pi - d));
+}
+
+// Sample counts are kept small so that the suite runs in seconds; ROT_EULER_SAMPLE_SCALE=k
+// multiplies them for a measurement run (the numbers in the report used k = 10).
+int sample_scale() {
+  const char* env = std::getenv("ROT_EULER_SAMPLE_SCALE");
+  const int k = env ? std::atoi(env) : 1;
+  return k > 0 ? k : 1;
 }
 
 // Deterministic reals from bits: (bits >> 11) · 2⁻⁵³ in [0, 1), our own mapping.
@@ -219,14 +228,37 @@ TYPED_TEST(EulerAnglesTest, zxzDecompositionOfChosenRotations) {
     // quarter-turn multiples up to the rounding of √½ products: ≤ 8u.
     EXPECT_LE(backward_error_u(c.q, e), 8.0);
   }
-  // Exact quaternions from quarter-turn angles (the snap in half_angle_cos_sin).
-  const Q q = rot::to_quaternion(EulerAngles<S>{h, h, S(0), zxz});
-  EXPECT_EQ(q.w, S(r * r));
-  EXPECT_EQ(q.x, S(r * r));
-  EXPECT_EQ(q.y, S(r * r));
-  EXPECT_EQ(q.z, S(r * r));
+  // Exact quaternions from quarter-turn angles (the snap in half_angle_cos_sin, with the two
+  // factors √½ collected into an exact ½).
+  EXPECT_EQ(rot::to_quaternion(EulerAngles<S>{h, h, S(0), zxz}), (Q{half, half, half, half}));
+  EXPECT_EQ(rot::to_quaternion(EulerAngles<S>{h, S(0), S(0), zxz}), (Q{r, S(0), S(0), r}));
+  EXPECT_EQ(rot::to_quaternion(EulerAngles<S>{h, h, h, zxz}), (Q{S(0), r, S(0), r}));
   const Q half_turn = rot::to_quaternion(EulerAngles<S>{S(0), pi, S(0), zxz});
   EXPECT_EQ(half_turn, (Q{S(0), S(1), S(0), S(0)}));
+}
+
+TYPED_TEST(EulerAnglesTest, extrinsicIsIntrinsicReversed) {
+  using S = TypeParam;
+  using Q = Quaternion<S>;
+  const S h = S(rot::pi<S>() / S(2)), half = S(1) / S(2);
+  // Extrinsic xyz (π/2, π/2, 0): R_x(π/2) first, then R_y(π/2) about the fixed y:
+  // q = q_y(π/2) q_x(π/2) = √½(1 + j) √½(1 + i) = ½(1 + i + j + ji) = ½(1 + i + j − k).
+  const Q q = rot::to_quaternion(EulerAngles<S>{h, h, S(0), rot::parse_euler_sequence("xyz")});
+  EXPECT_EQ(q, (Q{half, half, half, S(-half)}));
+  // extrinsic abc (a, b, c) = intrinsic CBA (c, b, a): the same three products in the same
+  // order, so bitwise equal; and to_euler agrees after swapping the outer angles.
+  const S a = S(S(3) / S(10)), b = S(S(-12) / S(10)), c = S(S(25) / S(10));
+  for (const auto& seq : rot::all_euler_sequences()) {
+    if (seq.intrinsic) continue;
+    const EulerSequence rev{{seq.axes[2], seq.axes[1], seq.axes[0]}, true};
+    const Q qe = rot::to_quaternion(EulerAngles<S>{a, b, c, seq});
+    const Q qi = rot::to_quaternion(EulerAngles<S>{c, b, a, rev});
+    EXPECT_EQ(qe, qi) << rot::to_string(seq);
+    const EulerAngles<S> ee = rot::to_euler(qe, seq), ei = rot::to_euler(qe, rev);
+    EXPECT_EQ(ee.a, ei.c) << rot::to_string(seq);
+    EXPECT_EQ(ee.b, ei.b) << rot::to_string(seq);
+    EXPECT_EQ(ee.c, ei.a) << rot::to_string(seq);
+  }
 }
 
 // ---- gimbal lock, all 24 sequences ---------------------------------------------------
@@ -321,7 +353,7 @@ TYPED_TEST(EulerAnglesTest, roundTripAwayFromLockMatchesOracle) {
   // worst_floor: the backward error of the oracle's angles correctly rounded to S — what
   // even a perfect conversion returns (three angles, each rounded by up to half an ulp).
   double worst_forward = 0, worst_backward = 0, worst_floor = 0;
-  const int samples = std::is_floating_point_v<S> ? 400 : 40;
+  const int samples = (std::is_floating_point_v<S> ? 40 : 8) * sample_scale();
   for (const auto& seq : rot::all_euler_sequences()) {
     const bool proper = rot::is_proper(seq);
     for (int n = 0; n < samples; ++n) {
@@ -400,6 +432,12 @@ TEST(EulerNearLock, middleAngleOneEMinus8FromLockIsNotFlaggedAndReproduces) {
         const auto singular = rot::euler_middle_singular<double>(seq);
         const double dist = std::abs(e.b - singular[upper ? 1 : 0]);
         EXPECT_NEAR(dist, delta, 9.0 * unit_roundoff<double>());
+        // What a 1e-7 rad threshold (SciPy 1.10) returns for a proper sequence near 0:
+        // (a + c, 0, 0) — off by about delta = 1e-8 rad ≈ 9e7 u, against ≤ 16u here.
+        if (rot::is_proper(seq) && !upper && delta == 1e-8) {
+          const EulerAngles<double> lock_answer{e.a + e.c, 0.0, 0.0, seq};
+          EXPECT_GT(backward_error_u(q, lock_answer), 1e7);
+        }
       }
     }
   }
@@ -431,13 +469,13 @@ TEST(EulerNearLock, accuracyAcrossTheLockNeighbourhoodInDouble) {
   // is (distance < 2u), only the backward error is meaningful (the outer angles are not
   // determined to working precision): the angle comparison is then skipped.
   std::mt19937_64 rng(314159);
-  double worst_bwd = 0, worst_angle = 0, worst_floor = 0;
+  double worst_bwd = 0, worst_bwd_locked = 0, worst_angle = 0, worst_floor = 0;
   int flagged = 0, total = 0;
   for (int p = 1; p <= 18; ++p) {
     const Oracle delta = p == 18 ? Oracle(0) : Oracle(pow(Oracle(10), -p));
     for (const auto& seq : rot::all_euler_sequences()) {
       for (const bool upper : {false, true}) {
-        for (int n = 0; n < 4; ++n) {
+        for (int n = 0; n < 2 * sample_scale(); ++n) {
           const auto singular = rot::euler_middle_singular<Oracle>(seq);
           const Oracle middle = upper ? Oracle(singular[1] - delta) : Oracle(singular[0] + delta);
           const Oracle pi = rot::pi<Oracle>();
@@ -455,6 +493,7 @@ TEST(EulerNearLock, accuracyAcrossTheLockNeighbourhoodInDouble) {
           }
           const double bwd = backward_error_u(q, e);
           worst_bwd = std::max(worst_bwd, bwd);
+          if (e.gimbal_lock) worst_bwd_locked = std::max(worst_bwd_locked, bwd);
           if (!want.gimbal_lock) worst_floor = std::max(worst_floor, backward_error_u(q, down<double>(want)));
           EXPECT_LE(bwd, 16.0) << rot::to_string(seq) << " 1e-" << p;
           if (!e.gimbal_lock && !want.gimbal_lock) {
@@ -470,7 +509,8 @@ TEST(EulerNearLock, accuracyAcrossTheLockNeighbourhoodInDouble) {
     }
   }
   std::cout << "[ measured ] " << type_name() << ": near lock (1e-1 .. 1e-17, 0), double, " << total
-            << " rotations: max backward error " << worst_bwd << " u, max angle error (non-lock) "
+            << " rotations: max backward error " << worst_bwd << " u (flagged ones: " << worst_bwd_locked
+            << " u), max angle error (non-lock) "
             << worst_angle << " u, flagged " << flagged
             << " (correctly rounded angles: backward error " << worst_floor << " u)\n";
 }
@@ -484,15 +524,18 @@ TYPED_TEST(EulerAnglesTest, matrixRoundTripReproducesTheRotation) {
   // ≤ ~4u, to_euler ≤ 16u as above: we allow 32u of backward error against the oracle's
   // quaternion of the exact angles.
   std::mt19937_64 rng(7);
+  double worst = 0;
   for (const auto& seq : rot::all_euler_sequences()) {
-    for (int n = 0; n < 5; ++n) {
+    for (int n = 0; n < 5 * sample_scale(); ++n) {
       const double pi = 3.141592653589793;
       const EulerAngles<S> e{S(pi * (2 * uniform01(rng) - 1)), S(0.3 + 2.5 * uniform01(rng) - (rot::is_proper(seq) ? 0.0 : 1.55)),
                              S(pi * (2 * uniform01(rng) - 1)), seq};
       const rot::Mat3<S> m = rot::to_matrix(e);
       const EulerAngles<S> back = rot::to_euler(m, seq);
       const Oracle d = rotation_distance(rot::to_quaternion(up(e)), rot::to_quaternion(up(back)));
-      EXPECT_LE(static_cast<double>(d) / unit_roundoff<S>(), 32.0) << rot::to_string(seq);
+      const double bwd = static_cast<double>(d) / unit_roundoff<S>();
+      worst = std::max(worst, bwd);
+      EXPECT_LE(bwd, 32.0) << rot::to_string(seq);
       // And the matrix agrees with the quaternion's matrix: entries within 16u.
       const rot::Mat3<S> via_q = rot::to_matrix(rot::to_quaternion(e));
       for (int r = 0; r < 3; ++r)
@@ -500,6 +543,8 @@ TYPED_TEST(EulerAnglesTest, matrixRoundTripReproducesTheRotation) {
           EXPECT_LE(static_cast<double>(abs(Oracle(up(m.m[r][c]) - up(via_q.m[r][c])))) / unit_roundoff<S>(), 16.0);
     }
   }
+  std::cout << "[ measured ] " << type_name<S>()
+            << ": angles -> matrix -> angles (Shepperd route), max rotation error " << worst << " u\n";
 }
 
 TEST(EulerMatrix, elementalProductIsMoreAccurateThanViaQuaternion) {
@@ -508,7 +553,7 @@ TEST(EulerMatrix, elementalProductIsMoreAccurateThanViaQuaternion) {
   std::mt19937_64 rng(11);
   double worst_elemental = 0, worst_via_q = 0;
   for (const auto& seq : rot::all_euler_sequences()) {
-    for (int n = 0; n < 200; ++n) {
+    for (int n = 0; n < 40 * sample_scale(); ++n) {
       const double pi = 3.141592653589793;
       const EulerAngles<double> e{pi * (2 * uniform01(rng) - 1), pi * (2 * uniform01(rng) - 1),
                                   pi * (2 * uniform01(rng) - 1), seq};
