@@ -183,8 +183,6 @@ Quaternion<S> times_elemental(const Quaternion<S>& r, int k, const S& c, const S
 // The elemental rotation matrix R_k(angle) (active, right-handed).
 template <Scalar S>
 Mat3<S> elemental_matrix(int k, const S& angle) {
-  using std::cos;
-  using std::sin;
   // cos and sin of the full angle, exact at quarter turns as in half_angle_cos_sin.
   S c, s;
   half_angle_cos_sin(S(angle * S(2)), c, s);
@@ -253,11 +251,11 @@ Quaternion<S> to_quaternion(const EulerAngles<S>& e) {
 }
 
 // Euler angles → rotation matrix, as the product of the three elemental matrices (same order
-// as to_quaternion). Measured in double against MPFR-256 over 24 sequences × random angles,
-// this is more accurate than to_matrix(to_quaternion(e)) (see euler_test.cpp,
-// matrixViaElementalsIsMoreAccurate... and the helper's report): the first product is
-// one rounding per entry, the second a 3-term dot product of which at most 2 terms are
-// non-zero, evaluated with Kahan's accurate difference of products.
+// as to_quaternion). Measured in double against MPFR over 24 sequences × 400 random angle
+// triples, the max entry error is 2.2u, against 3.7u for to_matrix(to_quaternion(e)) (test
+// EulerMatrix.elementalProductIsMoreAccurateThanViaQuaternion): the first product is one
+// rounding per entry, the second a 3-term dot product of which at most 2 terms are non-zero,
+// evaluated with Kahan's accurate difference of products.
 template <Scalar S>
 Mat3<S> to_matrix(const EulerAngles<S>& e) {
   detail::require_valid_sequence(e.seq, "to_matrix(EulerAngles)");
@@ -308,7 +306,11 @@ Mat3<S> to_matrix(const EulerAngles<S>& e) {
 // fixed quarter turn q_j(π/2): q_j(π/2) q = q_i(ε γ) q_j(β + π/2) q_i(α), with ε the sign of
 // (i, j, k). Multiplying out (1 + e_j) q (the factor 1/√2 cancels in every atan2) gives
 //   (a, b, c, d) = (w − q_j, q_i + ε q_k, q_j + w, ε q_k − q_i),
-// the proper formulas above, then β ← β − π/2 and γ ← ε γ.
+// the proper formulas above, then β ← β − π/2 (evaluated as one atan2, see the branch) and
+// γ ← ε γ.
+// Range note: an outer angle may come out as −fl(π); that is > −π (fl(π) < π) and is the
+// correctly rounded value of the angles in (−π, −π + ulp/2). Mapping it to +fl(π) would
+// move the rotation by 2π − 2 fl(π) (2.4e-16 rad in double), so it is left alone.
 //
 // Gimbal lock. (a, b) and (c, d) carry the half-angle sum θ₊ and difference θ₋. The
 // components of the input are known to a relative rounding error u = ε_mach/2, so the large
@@ -408,8 +410,8 @@ EulerAngles<S> to_euler(const Quaternion<S>& q_in, const EulerSequence& seq) {
       // and then subtracts fl(π/2): ≈ 1.5u absolute, and no relative accuracy at β ≈ 0),
       // use sin β = −cos β' = (n_cd² − n_ab²)/(2|q|²) = 2(w q_j − ε q_i q_k)/|q|² and
       // cos β = sin β' = n_cd n_ab/|q|² (expand (a, b, c, d) above): one atan2, the sine's
-      // difference of products by Kahan's algorithm. Measured: max middle-angle error in
-      // double 4.3u → see the report of euler_test.cpp.
+      // difference of products by Kahan's algorithm. Measured in double against MPFR: max
+      // middle-angle error 4.3u with the subtraction, 2.1u with this form.
       middle = S(atan2(diff_of_products(S(S(2) * q.w), v[j], S(S(2) * eps_sign * v[i]), v[k]),
                        S(n_cd * n_ab)));
     }
