@@ -32,3 +32,7 @@ rot_add_test(rot_known_answer_distance
   SOURCES distance_test.cpp
   LABELS known-answer
   LIBS rot::multiprecision)
+rot_add_test(rot_known_answer_random
+  SOURCES random_test.cpp
+  LABELS known-answer
+  LIBS rot::multiprecision)
