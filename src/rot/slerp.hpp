@@ -62,15 +62,17 @@ Quaternion<S> slerp(const Quaternion<S>& q0, const Quaternion<S>& q1, const S& t
 
 // SLERP in the lecture's power form (C18), written literally: s(t) = (r q⁻¹)^t q, with
 // q = q0, r = ±q1 (the shortest path), and q^t = [cos tθ, u sin tθ] (pow in
-// quaternion_exp.hpp, angle by atan2). θ = 0 needs no branch: pow of a real positive
-// quaternion is its real power. Not exact at the endpoints (s(1) is r q⁻¹ q, rounded):
-// kept to measure the lecture's formula against the library's slerp.
+// quaternion_exp.hpp, angle by atan2). C21 (q1 = ±q0, θ = 0) returns q0 exactly; a θ that
+// is merely tiny needs no branch, pow of a near-real quaternion is accurate. Not exact at the
+// endpoints (s(1) is r q⁻¹ q, rounded): kept to measure the lecture's formula against the
+// library's slerp.
 template <Scalar S>
 Quaternion<S> slerp_power(const Quaternion<S>& q0, const Quaternion<S>& q1, const S& t) {
   detail::require_finite_nonzero(q0, "slerp_power");
   detail::require_finite_nonzero(q1, "slerp_power");
   detail::require_finite_t(t, "slerp_power");
   const Quaternion<S> r = detail::shortest_path_end(q0, q1);
+  if (r == q0) return q0;  // C21: q1 = ±q0 means θ = 0 and s(t) = q0 (r q⁻¹ would round to ≈ 1)
   return Quaternion<S>(pow(Quaternion<S>(r * inverse(q0)), t) * q0);
 }
 
@@ -78,8 +80,9 @@ Quaternion<S> slerp_power(const Quaternion<S>& q0, const Quaternion<S>& q1, cons
 //   s(t) = (sin((1−t)θ) q + sin(tθ) r) / sin θ,  cos θ = q·r,
 // with r = ±q1 (shortest path). θ = acos(q·r) as the lecture says — with its √(2u) floor,
 // which is the point of keeping this form. The 4D dot of two rounded unit quaternions can
-// exceed 1 by a few u, where acos is NaN; it is clamped to 1. When sin θ is 0 (θ = 0: q1 =
-// ±q0, or q·r rounds to 1) the formula is 0/0 and the limit s(t) = q0 is returned (C21).
+// exceed 1 by a few u, where acos is NaN; it is clamped to 1. C21: for q1 = ±q0 (θ = 0)
+// s(t) = q0 is returned exactly; when sin θ is 0 otherwise (q·r rounds to 1) the formula is
+// 0/0 and its limit q0 is returned too.
 template <Scalar S>
 Quaternion<S> slerp_sine(const Quaternion<S>& q0, const Quaternion<S>& q1, const S& t) {
   using std::acos;
@@ -88,6 +91,7 @@ Quaternion<S> slerp_sine(const Quaternion<S>& q0, const Quaternion<S>& q1, const
   detail::require_finite_nonzero(q1, "slerp_sine");
   detail::require_finite_t(t, "slerp_sine");
   const Quaternion<S> r = detail::shortest_path_end(q0, q1);
+  if (r == q0) return q0;  // C21: q1 = ±q0 means θ = 0 (q·q rounds to 1 − few u, not 1)
   S c = dot(q0, r);
   if (c > S(1)) c = S(1);  // rounding pushed q·r above 1: acos would be NaN
   const S theta = acos(c);

@@ -36,3 +36,7 @@ rot_add_test(rot_known_answer_random
   SOURCES random_test.cpp
   LABELS known-answer
   LIBS rot::multiprecision)
+rot_add_test(rot_known_answer_slerp
+  SOURCES slerp_test.cpp
+  LABELS known-answer
+  LIBS rot::multiprecision)

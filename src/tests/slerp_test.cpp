@@ -1,0 +1,210 @@
+// Known answers for interpolation (slerp.hpp): exact endpoints, q0 = q1 (C21), antipodal
+// endpoints, the shortest path, accuracy of the library slerp and of the lecture's two forms
+// (C18, C19) against a 600-bit evaluation, NLERP, and the matrix counter-example (C5).
+//
+// Tolerance of slerp, per component (components ≤ 1), in u of the type under test
+// (kSlerp = 10): Ω = 2·atan2(|q0 − r|, |q0 + r|) has a relative error ≤ 5u (two norms ≤ 2u
+// each, the atan2 1u); each coefficient t·sinc(tΩ)/sinc(Ω) carries ≤ 3u of its own (two
+// sinc quotients of 2u … the products and the division, partly cancelling) plus the Ω error
+// with weight |x cot x − 1| ≤ 1 on [0, π/2]; the blend a q0 + b r adds 2 roundings:
+// 3 + 5 + 2 = 10. For cpp_bin_float_50 add Boost's sin/atan2 error (function_error_u).
+#include <rot/rot.hpp>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+
+#include "mp_oracle.hpp"
+#include "scalar_types.hpp"
+
+namespace {
+
+using rot_test::mp;
+using rot_test::to_mp;
+
+constexpr double kSlerp = 10;
+
+template <class S>
+double slerp_tolerance() {
+  return kSlerp + 2 * (rot_test::function_error_u<S>() - 1.0);
+}
+
+// The oracle: the library's slerp evaluated in 600 bits on the exact S inputs (more precise
+// than every type under test, MPFR-256 included).
+using mp_hi = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<181>,
+                                            boost::multiprecision::et_off>;
+template <class S>
+rot::Quaternion<mp_hi> to_hi(const rot::Quaternion<S>& q) {
+  return {mp_hi(to_mp(q.w)), mp_hi(to_mp(q.x)), mp_hi(to_mp(q.y)), mp_hi(to_mp(q.z))};
+}
+rot::Quaternion<mp> down(const rot::Quaternion<mp_hi>& q) { return {mp(q.w), mp(q.x), mp(q.y), mp(q.z)}; }
+
+template <class S>
+class Slerp : public ::testing::Test {};
+TYPED_TEST_SUITE(Slerp, rot_test::ScalarTypes, rot_test::ScalarNames);
+
+template <class S>
+std::vector<S> test_ts() {
+  return {S(S(1) / S(3)), S(S(1) / S(2)), S(S(9) / S(10)), S(S(1) / S(1000))};
+}
+
+TYPED_TEST(Slerp, endpointsAreExactAndTheShortestPathIsTaken) {
+  using S = TypeParam;
+  using Q = rot::Quaternion<S>;
+  std::mt19937_64 rng(11);
+  for (int i = 0; i < 20; ++i) {
+    const Q q0 = rot::random_rotation<S>(rng), q1 = rot::random_rotation<S>(rng);
+    const Q r = rot::dot(q0, q1) < S(0) ? Q(-q1) : q1;
+    EXPECT_EQ(rot::slerp(q0, q1, S(0)), q0);
+    EXPECT_EQ(rot::slerp(q0, q1, S(1)), r);
+    EXPECT_EQ(rot::nlerp(q0, q1, S(0)), q0);
+    EXPECT_EQ(rot::nlerp(q0, q1, S(1)), r);
+    // q1 and −q1 are the same rotation and give the same path, bit for bit.
+    for (const S& t : test_ts<S>()) {
+      EXPECT_EQ(rot::slerp(q0, q1, t), rot::slerp(q0, Q(-q1), t));
+      EXPECT_EQ(rot::slerp_sine(q0, q1, t), rot::slerp_sine(q0, Q(-q1), t));
+      EXPECT_EQ(rot::slerp_power(q0, q1, t), rot::slerp_power(q0, Q(-q1), t));
+      EXPECT_EQ(rot::nlerp(q0, q1, t), rot::nlerp(q0, Q(-q1), t));
+      // The path is the shorter one: every point is within the endpoints' distance.
+      EXPECT_LE(rot::angular_distance(q0, rot::slerp(q0, q1, t)),
+                S(rot::angular_distance(q0, q1) * S(S(1) + S(16) * rot::epsilon<S>())));
+    }
+  }
+}
+
+// C21: q0 = q1 gives s(t) = q0 for every t, exactly, in all three forms; q1 = −q0 is the
+// same rotation: the same. NLERP normalizes the blend (≤ 4u: a norm and a division).
+TYPED_TEST(Slerp, equalEndpointsGiveTheEndpointForEveryT) {
+  using S = TypeParam;
+  using Q = rot::Quaternion<S>;
+  std::mt19937_64 rng(21);
+  for (int i = 0; i < 20; ++i) {
+    const Q q = rot::random_rotation<S>(rng);
+    for (const S& t : {S(S(1) / S(3)), S(S(1) / S(2)), S(2), S(-1)}) {
+      EXPECT_EQ(rot::slerp(q, q, t), q);
+      EXPECT_EQ(rot::slerp(q, Q(-q), t), q);
+      EXPECT_EQ(rot::slerp_sine(q, q, t), q);
+      EXPECT_EQ(rot::slerp_sine(q, Q(-q), t), q);
+      EXPECT_EQ(rot::slerp_power(q, q, t), q);
+      EXPECT_EQ(rot::slerp_power(q, Q(-q), t), q);
+      EXPECT_LE(rot_test::abs_err_u(rot::nlerp(q, q, t), to_mp(q)), 4.0);  // one normalization
+    }
+  }
+}
+
+// Antipodal on S³ is the same rotation (handled above); rotations a half turn apart are
+// orthogonal on S³ (q0·q1 = 0): the path is a quarter circle with no special case.
+TYPED_TEST(Slerp, halfTurnApartInterpolatesAQuarterCircle) {
+  using S = TypeParam;
+  using Q = rot::Quaternion<S>;
+  const Q id = Q::identity(), half_x{S(0), S(1), S(0), S(0)};
+  const mp h = mp(rot::pi<mp>() / mp(4));
+  const rot::Quaternion<mp> mid{mp(cos(h)), mp(sin(h)), mp(0), mp(0)};
+  EXPECT_LE(rot_test::abs_err_u(rot::slerp(id, half_x, S(S(1) / S(2))), mid), slerp_tolerance<S>());
+  EXPECT_LE(rot_test::abs_err_u(rot::slerp_sine(id, half_x, S(S(1) / S(2))), mid), slerp_tolerance<S>());
+  EXPECT_LE(rot_test::abs_err_u(rot::slerp_power(id, half_x, S(S(1) / S(2))), mid), slerp_tolerance<S>());
+  EXPECT_LE(rot_test::abs_err_u(rot::nlerp(id, half_x, S(S(1) / S(2))), mid), 4.0);
+}
+
+// Accuracy against the 600-bit oracle, for endpoints 1 … 1e-12 apart on S³ (and 1e-30 for
+// the wider types), t in {1/3, 1/2, 9/10, 1/1000}.
+TYPED_TEST(Slerp, accurateAgainstMpfrAtEverySeparation) {
+  using S = TypeParam;
+  using Q = rot::Quaternion<S>;
+  std::mt19937_64 rng(31);
+  std::vector<double> separations = {1.5, 1.0, 1e-2, 1e-4, 1e-8, 1e-12};
+  if (std::numeric_limits<S>::digits > 53) separations.push_back(1e-30);
+  double worst = 0, worst_unit = 0, worst_sine = 0, worst_power = 0, worst_sine_small = 0;
+  for (double sep : separations) {
+    for (int i = 0; i < 20; ++i) {
+      const Q q0 = rot::random_rotation<S>(rng);
+      const rot::Vec3<S> n = rot::random_unit_vector<S>(rng);
+      // q1 = q0 · exp(sep/2 · n): sep is the rotation angle, sep/2 the angle on S³.
+      const Q q1 = rot_test::from_mp<S>(rot::Quaternion<mp>(to_mp(q0) * rot::from_axis_angle_unit(to_mp(n), mp(sep))));
+      for (const S& t : test_ts<S>()) {
+        const rot::Quaternion<mp> exact = down(rot::slerp(to_hi(q0), to_hi(q1), mp_hi(to_mp(t))));
+        const Q s = rot::slerp(q0, q1, t);
+        const double e = rot_test::abs_err_u(s, exact);
+        EXPECT_LE(e, slerp_tolerance<S>()) << "sep " << sep;
+        worst = std::max(worst, e);
+        const double unit = static_cast<double>(mp(abs(mp(rot::norm(to_mp(s)) - mp(1))) / to_mp(rot_test::unit_roundoff<S>())));
+        EXPECT_LE(unit, slerp_tolerance<S>());
+        worst_unit = std::max(worst_unit, unit);
+        // The lecture's forms, measured (asserted where their analysis bounds them).
+        const double es = rot_test::abs_err_u(rot::slerp_sine(q0, q1, t), exact);
+        const double ep = rot_test::abs_err_u(rot::slerp_power(q0, q1, t), exact);
+        if (sep >= 1e-2) {
+          worst_sine = std::max(worst_sine, es);
+          worst_power = std::max(worst_power, ep);
+        } else {
+          worst_sine_small = std::max(worst_sine_small, es);
+        }
+        // NLERP agrees with SLERP at the midpoint (both are on the same great circle and
+        // symmetric): to slerp's tolerance plus the normalization's 4u.
+        if (t == S(S(1) / S(2))) {
+          EXPECT_LE(rot_test::abs_err_u(rot::nlerp(q0, q1, t), exact), slerp_tolerance<S>() + 4);
+        }
+      }
+    }
+  }
+  const std::string name = rot_test::scalar_name<S>();
+  rot_test::report_measured("slerp, max component err", name, worst);
+  rot_test::report_measured("slerp, max |norm - 1|", name, worst_unit);
+  rot_test::report_measured("slerp_sine (C19) at separations >= 1e-2, max component err", name, worst_sine);
+  rot_test::report_measured("slerp_power (C18) at separations >= 1e-2, max component err", name, worst_power);
+  rot_test::report_measured("slerp_sine (C19) at separations < 1e-2, max component err", name, worst_sine_small);
+}
+
+// The lecture's sine form with θ = acos(q·r) cannot resolve angles below √(2u): in double at
+// 1e-10 apart q·r rounds to 1 and the form returns q0, an error of ~t·1e-10/2 ≈ 2e5 u, where
+// the library slerp stays within kSlerp. Asserted so that the comparison is real.
+TEST(SlerpForms, sineFormHasTheAcosFloorAndSlerpDoesNot) {
+  using S = double;
+  using Q = rot::Quaternion<S>;
+  std::mt19937_64 rng(41);
+  const Q q0 = rot::random_rotation<S>(rng);
+  const Q q1 = rot_test::from_mp<S>(rot::Quaternion<mp>(to_mp(q0) * rot::from_axis_angle_unit(to_mp(rot::Vec3<S>{S(0), S(0), S(1)}), mp(1e-10))));
+  const rot::Quaternion<mp> exact = down(rot::slerp(to_hi(q0), to_hi(q1), mp_hi(0.5)));
+  const double sine = rot_test::abs_err_u(rot::slerp_sine(q0, q1, 0.5), exact);
+  const double ours = rot_test::abs_err_u(rot::slerp(q0, q1, 0.5), exact);
+  rot_test::report_measured("slerp_sine at 1e-10 apart", "double", sine);
+  rot_test::report_measured("slerp at 1e-10 apart", "double", ours);
+  EXPECT_GT(sine, 1000.0);
+  EXPECT_LE(ours, kSlerp);
+}
+
+// C5: element-wise interpolation of matrices is not a rotation — half-way between the
+// identity and the half turn about x it is diag(1, 0, 0), singular, exactly.
+TYPED_TEST(Slerp, elementWiseMatrixBlendIsNotARotation) {
+  using S = TypeParam;
+  const rot::Mat3<S> half_x{{{S(1), S(0), S(0)}, {S(0), S(-1), S(0)}, {S(0), S(0), S(-1)}}};
+  const rot::Mat3<S> mid = rot::lerp_matrix(rot::Mat3<S>::identity(), half_x, S(S(1) / S(2)));
+  EXPECT_EQ(mid, (rot::Mat3<S>{{{S(1), S(0), S(0)}, {S(0), S(0), S(0)}, {S(0), S(0), S(0)}}}));
+  EXPECT_EQ(rot::determinant(mid), S(0));
+}
+
+template <class F>
+std::string message_of(F&& f) {
+  try {
+    f();
+  } catch (const rot::invalid_rotation& e) {
+    return e.what();
+  }
+  return "(no exception)";
+}
+
+TYPED_TEST(Slerp, invalidInputsThrowNamingTheProblem) {
+  using S = TypeParam;
+  using Q = rot::Quaternion<S>;
+  const Q zero{S(0), S(0), S(0), S(0)}, id = Q::identity();
+  const S nan = std::numeric_limits<S>::quiet_NaN();
+  EXPECT_EQ(message_of([&] { rot::slerp(zero, id, S(0)); }), "slerp: quaternion is zero");
+  EXPECT_EQ(message_of([&] { rot::slerp(id, Q{nan, S(0), S(0), S(0)}, S(0)); }), "slerp: quaternion has a non-finite component");
+  EXPECT_EQ(message_of([&] { rot::slerp(id, id, nan); }), "slerp: parameter t is not finite");
+  EXPECT_EQ(message_of([&] { rot::slerp_power(id, zero, S(1)); }), "slerp_power: quaternion is zero");
+  EXPECT_EQ(message_of([&] { rot::slerp_sine(id, id, std::numeric_limits<S>::infinity()); }), "slerp_sine: parameter t is not finite");
+  EXPECT_EQ(message_of([&] { rot::nlerp(zero, id, S(1)); }), "nlerp: quaternion is zero");
+}
+
+}  // namespace
