@@ -15,4 +15,5 @@
 #include "slerp.hpp"
 #include "random.hpp"
 #include "complex2d.hpp"
+#include "euler.hpp"
 #include "counted.hpp"
