@@ -1,1 +1,36 @@
-# reports: see the README in this folder.
+# reports/: renders what the studies wrote (README.md in this folder). A report is always
+# read -> render; it never recomputes a number.
+execute_process(COMMAND git describe --always --dirty
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE ROT_REPORT_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+if(NOT ROT_REPORT_GIT_REVISION)
+  set(ROT_REPORT_GIT_REVISION "unknown")
+endif()
+
+add_library(rot_reports STATIC
+  src/dataset.cpp
+  src/figure.cpp
+  src/render.cpp
+  src/baseline.cpp)
+target_include_directories(rot_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(rot_reports
+  PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE fmt::fmt rot_project_options)
+target_compile_definitions(rot_reports PRIVATE
+  ROT_REPORT_TOOL_VERSION="${PROJECT_VERSION}"
+  ROT_REPORT_GIT_REVISION="${ROT_REPORT_GIT_REVISION}")
+target_compile_features(rot_reports PUBLIC cxx_std_20)
+
+# Tests (label report): the renderer on the committed fixtures, opened in headless Chromium;
+# bad input; the regression gate.
+find_program(ROT_GNUPLOT gnuplot)
+find_program(ROT_CHROMIUM NAMES chromium chromium-browser)
+rot_add_test(rot_report_test
+  SOURCES tests/report_test.cpp
+  LABELS report
+  LIBS rot_reports nlohmann_json::nlohmann_json)
+target_compile_definitions(rot_report_test PRIVATE
+  ROT_REPORT_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/tests/fixtures"
+  ROT_REPORT_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/test-out"
+  ROT_CHROMIUM="${ROT_CHROMIUM}")

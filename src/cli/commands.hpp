@@ -23,4 +23,5 @@ class usage_error : public std::runtime_error {
 // One line per command below; keep the list in the order of `rotcheck --help`.
 void add_convert_command(CLI::App& app, Context& ctx);
 void add_opcount_command(CLI::App& app, Context& ctx);
+void add_report_command(CLI::App& app, Context& ctx);
 }  // namespace rotcheck::cli

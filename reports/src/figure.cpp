@@ -1,0 +1,194 @@
+// Drawing a figure with gnuplot: a tidy CSV (panel,series,x,y,y_low,y_high) that the reader
+// can open, a script file, `gnuplot script` with its exit status and stderr checked, and the
+// SVG read back for inlining.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include "figure.hpp"
+#include "rot_reports/report.hpp"
+
+namespace rot::reports {
+namespace {
+
+// Okabe & Ito's colour-blind-safe palette (yellow replaced by a dark wine for contrast on
+// white paper).
+constexpr const char* kPalette[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
+                                    "#E69F00", "#56B4E9", "#000000", "#882255"};
+
+std::string gp_string(const std::string& s) {
+  // A gnuplot double-quoted string: escape backslash and quote.
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string number(double v) { return std::isfinite(v) ? fmt::format("{:.17g}", v) : "NaN"; }
+
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'') out += "'\\''";
+    else out += c;
+  }
+  return out + "'";
+}
+
+std::string read_all(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void replace_all(std::string& s, const std::string& from, const std::string& to) {
+  for (std::size_t pos = 0; (pos = s.find(from, pos)) != std::string::npos; pos += to.size())
+    s.replace(pos, from.size(), to);
+}
+
+}  // namespace
+
+bool draw(Figure& fig, const std::filesystem::path& out_dir, const std::string& gnuplot) {
+  namespace fs = std::filesystem;
+  // gnuplot splits on every comma (it does not read CSV quoting), so a series name, which
+  // the script matches as a field, must not contain one.
+  for (Panel& panel : fig.panels)
+    for (Series& s : panel.series)
+      for (char& c : s.name)
+        if (c == ',' || c == '"') c = ';';
+  fig.data_file = "data/" + fig.id + ".csv";
+  fig.svg_file = "figures/" + fig.id + ".svg";
+  fs::create_directories(out_dir / "data");
+  fs::create_directories(out_dir / "figures");
+
+  // The series names are used as keys by the script; a name must be unique per panel.
+  std::string csv = "panel,series,x,y,y_low,y_high\n";
+  bool any_point = false;
+  for (std::size_t p = 0; p < fig.panels.size(); ++p)
+    for (const Series& s : fig.panels[p].series)
+      for (std::size_t i = 0; i < s.x.size(); ++i) {
+        const bool band = s.lo.size() == s.x.size() && s.hi.size() == s.x.size();
+        csv += fmt::format("{},{},{},{},{},{}\n", p + 1, csv_field(s.name), number(s.x[i]),
+                           number(s.y[i]), band ? number(s.lo[i]) : "", band ? number(s.hi[i]) : "");
+        any_point = any_point || (std::isfinite(s.x[i]) && std::isfinite(s.y[i]));
+      }
+  write_file_atomically(out_dir / fig.data_file, csv);
+  if (!any_point) {
+    fig.error = "no data points to draw (see the problems listed at the top)";
+    return false;
+  }
+
+  const int rows = static_cast<int>((fig.panels.size() + static_cast<std::size_t>(fig.columns) - 1) /
+                                    static_cast<std::size_t>(fig.columns));
+  const fs::path svg_tmp = out_dir / ("figures/" + fig.id + ".svg.tmp");
+  const fs::path script_path = out_dir / ("figures/" + fig.id + ".gp");
+  const fs::path log_path = out_dir / ("figures/" + fig.id + ".log");
+  std::string gp;
+  gp += "# Drawn by `rotcheck report` from " + fig.data_file + "; rerun: gnuplot figures/" +
+        fig.id + ".gp\n";
+  gp += "set encoding utf8\n";
+  gp += fmt::format("set terminal svg size {},{} font \"DejaVu Sans,13\" enhanced background rgb \"white\"\n",
+                    fig.width, fig.row_height * rows);
+  gp += "set output " + gp_string(svg_tmp.string()) + "\n";
+  const std::string data = gp_string((out_dir / fig.data_file).string());
+  if (fig.panels.size() > 1)
+    gp += fmt::format("set multiplot layout {},{}\n", rows, fig.columns);
+  for (std::size_t p = 0; p < fig.panels.size(); ++p) {
+    const Panel& panel = fig.panels[p];
+    gp += "reset\nset datafile separator comma\nset samples 400\nset grid lc rgb \"#dddddd\"\n";
+    gp += "set key outside right top vertical Left reverse noenhanced box lc rgb \"#bbbbbb\" spacing 1.2 width 1\n";
+    gp += "set border lc rgb \"#333333\"\n";
+    if (!panel.title.empty()) gp += "set title " + gp_string(panel.title) + " noenhanced\n";
+    gp += "set xlabel " + gp_string(panel.xlabel) + " noenhanced\n";
+    gp += "set ylabel " + gp_string(panel.ylabel) + " noenhanced\n";
+    if (panel.logx) gp += "set logscale x\nset format x \"10^{%T}\"\n";
+    if (panel.logy) gp += "set logscale y\nset format y \"10^{%T}\"\n";
+    gp += panel.settings;
+    std::vector<std::string> items;
+    for (std::size_t s = 0; s < panel.series.size(); ++s) {
+      const Series& series = panel.series[s];
+      const int c = series.color >= 0 ? series.color : static_cast<int>(s);
+      const std::string colour = kPalette[static_cast<std::size_t>(c) % std::size(kPalette)];
+      const std::string filter =
+          fmt::format("(strcol(1) eq \"{}\" && strcol(2) eq {})", p + 1, gp_string(series.name));
+      const bool band = !series.lo.empty() && series.lo.size() == series.x.size();
+      if (band)
+        items.push_back(fmt::format(
+            "{} skip 1 using 3:({} ? $5 : NaN):6 with filledcurves fs transparent solid 0.15 "
+            "noborder lc rgb \"{}\" notitle",
+            data, filter, colour));
+      std::string style = series.with;
+      if (style == "linespoints")
+        style = fmt::format("linespoints pt {} ps 0.7 pointinterval -1", 5 + 2 * (s % 4));
+      items.push_back(fmt::format("{} skip 1 using 3:({} ? $4 : NaN) with {} lw 1.8 dt {} lc rgb \"{}\" title {} noenhanced",
+                                  data, filter, style, series.dash, colour, gp_string(series.name)));
+    }
+    for (const auto& [expr, title] : panel.guides)
+      items.push_back(fmt::format("{} with lines lw 1.2 dt 2 lc rgb \"#555555\" title {} noenhanced",
+                                  expr, gp_string(title)));
+    gp += "plot ";
+    for (std::size_t i = 0; i < items.size(); ++i) gp += (i ? ", \\\n     " : "") + items[i];
+    gp += "\n";
+  }
+  if (fig.panels.size() > 1) gp += "unset multiplot\n";
+  gp += "set output\n";
+  write_file_atomically(script_path, gp);
+
+  std::error_code ec;
+  fs::remove(svg_tmp, ec);
+  const std::string command = shell_quote(gnuplot) + " " + shell_quote(script_path.string()) +
+                              " >/dev/null 2>" + shell_quote(log_path.string());
+  const int status = std::system(command.c_str());
+  const std::string log = read_all(log_path);
+  fs::remove(log_path, ec);
+  const bool exited_ok = status != -1 && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  std::string svg = fs::exists(svg_tmp) ? read_all(svg_tmp) : std::string();
+  if (!exited_ok || svg.find("<svg") == std::string::npos || svg.find("</svg>") == std::string::npos) {
+    const std::string first = log.substr(0, 600);
+    fig.error = !exited_ok
+                    ? fmt::format("gnuplot failed (exit status {}) on {}: {}",
+                                  status == -1 ? -1 : WEXITSTATUS(status), "figures/" + fig.id + ".gp", first)
+                    : fmt::format("gnuplot wrote an empty or incomplete SVG for {}: {}",
+                                  "figures/" + fig.id + ".gp", first);
+    fs::remove(svg_tmp, ec);
+    return false;
+  }
+  fs::rename(svg_tmp, out_dir / fig.svg_file);
+  for (std::istringstream lines(log); std::getline(lines, fig.warnings);) {
+    // Keep only the gnuplot warnings (a series with no positive values on a log axis, say).
+    if (fig.warnings.find("arning") != std::string::npos) break;
+    fig.warnings.clear();
+  }
+
+  // Inline: drop the XML prologue, make ids unique per figure, give it a title.
+  svg = svg.substr(svg.find("<svg"));
+  replace_all(svg, "id=\"", "id=\"" + fig.id + "-");
+  replace_all(svg, "url(#", "url(#" + fig.id + "-");
+  replace_all(svg, "href=\"#", "href=\"#" + fig.id + "-");
+  std::string title;
+  for (char c : fig.title) title += c == '&' ? "&amp;" : c == '<' ? "&lt;" : c == '>' ? "&gt;" : std::string(1, c);
+  replace_all(svg, "<title>Gnuplot</title>", "<title>" + title + "</title>");
+  fig.svg = std::move(svg);
+  return true;
+}
+
+}  // namespace rot::reports

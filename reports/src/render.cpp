@@ -1,0 +1,1013 @@
+// The report: sections of tables and figures built from the Dataset, rendered twice — as a
+// self-contained HTML page (inline SVG and CSS, a print stylesheet, no script, no network)
+// and as Markdown with the same tables. Numbers are selected, sorted and formatted, never
+// recomputed: the only reductions are the median/min/max of the seeds at one checkpoint,
+// which pick values the study wrote.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <fstream>
+#include <map>
+#include <set>
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include "figure.hpp"
+#include "rot_reports/report.hpp"
+
+#ifndef ROT_REPORT_TOOL_VERSION
+#define ROT_REPORT_TOOL_VERSION "unknown"
+#endif
+#ifndef ROT_REPORT_GIT_REVISION
+#define ROT_REPORT_GIT_REVISION "unknown"
+#endif
+
+namespace rot::reports {
+
+void write_file_atomically(const std::filesystem::path& path, const std::string& content) {
+  const std::filesystem::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    out << content;
+    out.flush();
+    if (!out) throw std::runtime_error("error while writing " + tmp.string());
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+namespace {
+
+using Json = nlohmann::json;
+
+// ---- the report's document model -----------------------------------------------------
+struct Cell {
+  Cell(std::string text_ = {}, std::string cls_ = {}) : text(std::move(text_)), cls(std::move(cls_)) {}
+  std::string text;
+  std::string cls;   // CSS class: "bad", "good", "over", "verdict holds", ...
+  std::string href;  // optional link (HTML only)
+  std::string title; // optional tooltip (HTML only)
+};
+struct Table {
+  std::string id, title, note;
+  std::vector<std::string> head;
+  std::vector<std::vector<Cell>> rows;
+};
+struct Block {
+  enum class Kind { paragraph, table, figure } kind;
+  std::size_t index = 0;  // into tables / figures
+  std::string text;       // paragraph (plain text)
+};
+struct Section {
+  std::string id, title;
+  std::vector<Block> blocks;
+};
+struct Document {
+  std::vector<Section> sections;
+  std::vector<Table> tables;
+  std::vector<Figure> figures;
+  void paragraph(Section& s, std::string text) { s.blocks.push_back({Block::Kind::paragraph, 0, std::move(text)}); }
+  void table(Section& s, Table t) {
+    tables.push_back(std::move(t));
+    s.blocks.push_back({Block::Kind::table, tables.size() - 1, {}});
+  }
+  void figure(Section& s, Figure f) {
+    figures.push_back(std::move(f));
+    s.blocks.push_back({Block::Kind::figure, figures.size() - 1, {}});
+  }
+};
+
+std::string html(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+std::string md(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '|') out += "\\|";
+    else if (c == '\n') out += ' ';
+    else out += c;
+  }
+  return out;
+}
+
+std::string g3(double v) {
+  if (std::isnan(v)) return "NaN";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return fmt::format("{:.3g}", v);
+}
+std::string f2(double v) { return std::isfinite(v) ? fmt::format("{:.2f}", v) : g3(v); }
+std::string count(double v) { return std::isfinite(v) ? fmt::format("{:.0f}", v) : g3(v); }
+
+// The unit roundoff u of a scalar named as the studies name them, for the guide lines
+// of the figures in absolute units (a constant of the format, not a measured number).
+double unit_roundoff(const std::string& scalar) {
+  if (scalar == "float") return std::ldexp(1.0, -24);
+  if (scalar == "double") return std::ldexp(1.0, -53);
+  if (scalar == "long-double" || scalar == "long double" || scalar == "long_double")
+    return std::ldexp(1.0, -64);
+  return std::nan("");
+}
+
+// Order of scalars and regimes as a reader expects them, others after, alphabetically.
+int rank(const std::string& v, std::initializer_list<const char*> order) {
+  int i = 0;
+  for (const char* o : order) {
+    if (v == o) return i;
+    ++i;
+  }
+  return i;
+}
+template <class C>
+std::vector<std::string> sorted_unique(const C& values, std::initializer_list<const char*> order = {}) {
+  std::vector<std::string> out(values.begin(), values.end());
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  std::stable_sort(out.begin(), out.end(), [&](const auto& a, const auto& b) {
+    return rank(a, order) < rank(b, order);
+  });
+  return out;
+}
+constexpr std::initializer_list<const char*> kScalarOrder = {"float", "double", "long-double"};
+
+// ---- sidecar fields for the header ---------------------------------------------------
+const Json* find_key(const Json& j, std::initializer_list<const char*> keys) {
+  if (!j.is_object()) return nullptr;
+  for (const char* k : keys)
+    if (j.contains(k)) return &j[k];
+  for (const auto& [name, v] : j.items())
+    if (v.is_object())
+      for (const char* k : keys)
+        if (v.contains(k)) return &v[k];
+  return nullptr;
+}
+std::string show(const Json* v) {
+  if (!v) return "—";
+  if (v->is_string()) return v->get<std::string>();
+  if (v->is_array()) {
+    std::string out;
+    for (const auto& e : *v) out += (out.empty() ? "" : ", ") + (e.is_string() ? e.get<std::string>() : e.dump());
+    return out.size() > 240 ? out.substr(0, 240) + "…" : out;
+  }
+  std::string out = v->dump();
+  return out.size() > 240 ? out.substr(0, 240) + "…" : out;
+}
+
+// ---- claims --------------------------------------------------------------------------
+struct ClaimInfo {
+  const char* id;
+  const char* text;
+  const char* section;  // where the report shows the evidence of a study
+};
+// Short statements of C1–C29 (/work/shared/lecture-claims.md); the report shows the text
+// from claims.json when present, this one otherwise.
+constexpr ClaimInfo kClaims[] = {
+    {"C1", "A rotation is three successive rotations: precession about Oz, nutation about the line of nodes, spin about Oz' (intrinsic z-x-z).", "gimbal"},
+    {"C2", "Interpolating the three Euler angles linearly is not quite the geodesic.", "interpolation"},
+    {"C3", "Gimbal lock: when the nutation aligns two axes, one degree of freedom is lost.", "gimbal"},
+    {"C4", "A 3×3 rotation matrix has no gimbal lock.", "gimbal"},
+    {"C5", "Interpolating the 9 entries of two rotation matrices does not give orthonormal matrices, and can lose a degree of freedom.", "interpolation"},
+    {"C6", "z = x + iy with i² = −1; real part, imaginary part, conjugate x − iy.", ""},
+    {"C7", "Equality, sum, difference, scalar product and product zw = (xu − yv) + i(xv + yu).", ""},
+    {"C8", "Every z has a polar form r(cos θ + i sin θ) = r·e^{iθ}, r ≥ 0.", ""},
+    {"C9", "Multiplying z by e^{iθ} rotates P(z) by θ about the origin.", ""},
+    {"C10", "A quaternion is a + bi + cj + dk with i² = j² = k² = ijk = −1.", ""},
+    {"C11", "ij = k, jk = i, ki = j, ji = −k, kj = −i, ik = −j; the product is not commutative.", ""},
+    {"C12", "QQ' = aa' − V·V' + aV' + a'V + V×V'.", ""},
+    {"C13", "Q* = a − V; ‖Q‖² = QQ* = a² + V²; norm-1 quaternions are unit.", ""},
+    {"C14", "Q⁻¹ = Q*/‖Q‖², Q** = Q, (Q+Q')* = Q*+Q'*, (QQ')* = Q'*Q*, (QQ')⁻¹ = Q'⁻¹Q⁻¹.", ""},
+    {"C15", "A quaternion of norm q can be written q(cos Φ + sin Φ N), N unit.", ""},
+    {"C16", "(cos Φ + sin Φ N)(0 + U)(cos Φ + sin Φ N)* rotates U by 2Φ about N.", ""},
+    {"C17", "Applying R1 (Q1) then R2 (Q2) gives the rotation Q2·Q1.", ""},
+    {"C18", "s(t) = (r q⁻¹)^t q interpolates from q to r.", ""},
+    {"C19", "Equivalently s(t) = (sin((1−t)θ) q + sin(tθ) r) / sin θ, cos θ = q·r.", ""},
+    {"C20", "As t goes from 0 to 1, s(t) turns about a fixed axis at constant speed.", "interpolation"},
+    {"C21", "If q0 = q1 then s(t) = q0 for every t (the formula divides by sin θ = 0).", ""},
+    {"C22", "In pose blending, Euler-angle interpolation shows artefacts that quaternion interpolation avoids.", "interpolation"},
+    {"C23", "Memory: matrix 9 numbers, quaternion 4, axis-angle 4 (or 3 as axis×angle).", "cost"},
+    {"C24", "Composition: matrices 27 mul + 18 add; quaternions 16 mul + 12 add.", "cost"},
+    {"C25", "Rotating a vector: matrix 9+6; quaternion 21+18; axis-angle 23+16 + 2 sin/cos.", "cost"},
+    {"C26", "Operations on quaternions are numerically more stable than on matrices.", "drift"},
+    {"C27", "Quaternions are faster than matrices.", "cost"},
+    {"C28", "Quaternions avoid gimbal lock.", "gimbal"},
+    {"C29", "Quaternions are useful for interpolating between two rotations.", "interpolation"},
+};
+
+std::string verdict_label(const std::string& v) {
+  if (v == "holds") return "holds";
+  if (v == "holds-with-qualification") return "holds with a qualification";
+  if (v == "does-not-hold") return "does not hold";
+  if (v == "see-study") return "see the study";
+  return v;
+}
+std::string verdict_class(const std::string& v) {
+  if (v == "holds") return "verdict holds";
+  if (v == "holds-with-qualification") return "verdict qualified";
+  if (v == "does-not-hold") return "verdict fails";
+  if (v == "see-study") return "verdict study";
+  return "verdict none";
+}
+
+// ---- section builders ----------------------------------------------------------------
+void header_section(Document& doc, const Dataset& d, const ReportOptions& opt) {
+  Section s{"run", "What was run", {}};
+  Table t{"run-table", "Provenance of the data, from the studies' sidecars", "", {"", }, {}};
+  std::vector<std::string> studies;
+  for (const char* st : {"drift", "accuracy", "lecture"})
+    if (d.sidecars.count(st)) studies.push_back(st);
+  for (const auto& st : studies) t.head.push_back(st);
+  struct Field {
+    const char* label;
+    std::initializer_list<const char*> keys;
+  };
+  const Field fields[] = {
+      {"tool version", {"tool_version", "version"}},
+      {"git revision", {"git_revision", "git", "revision", "git_describe"}},
+      {"compiler", {"compiler"}},
+      {"flags", {"flags", "compiler_flags", "cxx_flags", "build_flags"}},
+      {"seeds", {"seeds", "seed"}},
+      {"reference precision", {"reference_precision", "reference_bits", "reference_precision_bits", "reference"}},
+      {"reference self-check", {"reference_self_check", "self_check", "reference_check"}},
+      {"preset / configuration", {"preset", "configuration", "config"}},
+      {"machine", {"machine", "hostname", "host"}},
+      {"started", {"start_time", "started", "date", "start"}},
+      {"run time (s)", {"run_time_s", "run_time_seconds", "run_time", "elapsed_s", "seconds"}},
+  };
+  for (const Field& f : fields) {
+    std::vector<Cell> row{{f.label, "rowhead"}};
+    for (const auto& st : studies) row.push_back({show(find_key(d.sidecars.at(st), f.keys))});
+    t.rows.push_back(std::move(row));
+  }
+  char host[256] = "unknown";
+  ::gethostname(host, sizeof host - 1);
+  const std::time_t now = std::time(nullptr);
+  char when[64];
+  std::strftime(when, sizeof when, "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&now));
+  doc.paragraph(s, fmt::format("Report rendered {} on {} by rotcheck {} ({}) from the study folder {}.",
+                               when, host, ROT_REPORT_TOOL_VERSION, ROT_REPORT_GIT_REVISION,
+                               opt.in.string()));
+  std::string inputs;
+  for (const auto& [file, present] : d.present) inputs += fmt::format("{}{} {}", inputs.empty() ? "" : ", ", file, present ? "✓" : "missing");
+  doc.paragraph(s, "Inputs: " + inputs + ".");
+  if (studies.empty())
+    doc.paragraph(s, "No study sidecar could be read: nothing is known about how the data were produced.");
+  else
+    doc.table(s, std::move(t));
+  doc.sections.push_back(std::move(s));
+}
+
+void ledger_section(Document& doc, const Dataset& d) {
+  Section s{"ledger", "The claim ledger (C1–C29)", {}};
+  std::map<std::string, const Json*> by_id;
+  if (d.claims)
+    for (const auto& c : *d.claims)
+      if (c.is_object() && c.contains("claim") && c["claim"].is_string()) by_id[c["claim"]] = &c;
+  Table t{"ledger-table", "Verdicts from `rotcheck prove --all --json` (claims.json)", "",
+          {"claim", "statement", "verdict", "qualification", "evidence", "reproduce"}, {}};
+  std::map<std::string, int> tally;
+  for (const ClaimInfo& info : kClaims) {
+    const auto it = by_id.find(info.id);
+    std::vector<Cell> row{{info.id, "rowhead"}};
+    if (it == by_id.end()) {
+      row.push_back({info.text});
+      row.push_back({"no evidence yet", "verdict none"});
+      row.push_back({"—"});
+      row.push_back({d.claims ? "claims.json has no entry for this claim" : "claims.json is missing"});
+      row.push_back({"—"});
+      ++tally["no evidence yet"];
+    } else {
+      const Json& c = *it->second;
+      const std::string verdict = c.value("verdict", std::string("no evidence yet"));
+      row.push_back({c.contains("text") && c["text"].is_string() ? c["text"].get<std::string>() : info.text});
+      Cell v{verdict_label(verdict), verdict_class(verdict)};
+      if (verdict == "see-study" && info.section[0] != '\0') v.href = std::string("#") + info.section;
+      row.push_back(v);
+      row.push_back({c.contains("qualification") && c["qualification"].is_string() && !c["qualification"].get<std::string>().empty()
+                         ? c["qualification"].get<std::string>() : "—"});
+      std::string evidence;
+      if (c.contains("evidence") && c["evidence"].is_array())
+        for (const auto& e : c["evidence"]) {
+          if (!e.is_object()) continue;
+          std::string item = fmt::format("{} {}", e.value("kind", std::string("?")), e.value("name", std::string("?")));
+          if (e.contains("cases") && e["cases"].is_number()) item += fmt::format(" ({} cases)", e["cases"].dump());
+          if (e.contains("detail") && e["detail"].is_string() && !e["detail"].get<std::string>().empty())
+            item += ": " + e["detail"].get<std::string>();
+          evidence += (evidence.empty() ? "" : "; ") + item;
+        }
+      row.push_back({evidence.empty() ? "—" : evidence});
+      row.push_back({c.value("command", std::string("—")), "code"});
+      ++tally[verdict_label(verdict)];
+    }
+    t.rows.push_back(std::move(row));
+  }
+  std::string summary;
+  for (const auto& [label, n] : tally) summary += fmt::format("{}{} {}", summary.empty() ? "" : ", ", n, label);
+  doc.paragraph(s, "Tally: " + summary + ". A claim without an entry in claims.json is shown as “no evidence yet”: "
+                   "the report never supplies a verdict of its own. “see the study” links to the section with the numbers.");
+  doc.table(s, std::move(t));
+  doc.sections.push_back(std::move(s));
+}
+
+// median / min / max of the values at each step (values the study wrote, picked, not computed)
+struct Reduced {
+  std::vector<double> x, med, lo, hi;
+};
+Reduced reduce_by_step(const std::map<double, std::vector<double>>& by_step) {
+  Reduced r;
+  for (auto [step, values] : by_step) {
+    std::sort(values.begin(), values.end(), [](double a, double b) {
+      return std::isnan(b) ? !std::isnan(a) : a < b;  // NaN last
+    });
+    r.x.push_back(step);
+    r.med.push_back(values[(values.size() - 1) / 2]);  // the lower median: a value that was written
+    r.lo.push_back(values.front());
+    r.hi.push_back(values.back());
+  }
+  return r;
+}
+
+void drift_section(Document& doc, const Dataset& d) {
+  Section s{"drift", "Drift: error growth along chains of compositions (C26)", {}};
+  if (d.drift.empty() && d.drift_fits.empty()) {
+    doc.paragraph(s, "No drift data (see the problems at the top).");
+    doc.sections.push_back(std::move(s));
+    return;
+  }
+  std::set<std::string> gens, scalars;
+  for (const auto& r : d.drift) {
+    gens.insert(r.generator);
+    scalars.insert(r.scalar);
+  }
+  auto fit_of = [&](const std::string& sc, const std::string& rep, const std::string& pol,
+                    const std::string& gen, const std::string& metric) -> const DriftFitRow* {
+    for (const auto& f : d.drift_fits)
+      if (f.scalar == sc && f.representation == rep && f.policy == pol && f.generator == gen && f.metric == metric)
+        return &f;
+    return nullptr;
+  };
+  doc.paragraph(s, "Each chain composes N steps; the error is measured against the same chain in high precision "
+                   "(see the header for its precision and self-check). On log–log axes a straight line of slope 1 is the "
+                   "deterministic bound N·u, slope ½ the random-walk estimate √N·u (u = unit roundoff of the scalar).");
+  for (const auto& gen : sorted_unique(gens)) {
+    for (const auto& sc : sorted_unique(scalars, kScalarOrder)) {
+      // angle error in u, one series per representation × policy
+      std::map<std::pair<std::string, std::string>, std::map<double, std::vector<double>>> angle;
+      std::map<std::tuple<std::string, std::string, std::string>, std::map<double, std::vector<double>>> defects;
+      for (const auto& r : d.drift) {
+        if (r.generator != gen || r.scalar != sc) continue;
+        if (r.metric == "angle_u") angle[{r.representation, r.policy}][r.step].push_back(r.value);
+        if (r.metric == "ortho_defect" || r.metric == "det_defect" || r.metric == "norm_defect")
+          defects[{r.representation, r.policy, r.metric}][r.step].push_back(r.value);
+      }
+      if (!angle.empty()) {
+        Figure f{"drift-angle-" + gen + "-" + sc, "", "", {}, 1, 960, 480, "", "", "", "", ""};
+        for (char& c : f.id) if (c == ':' || c == '/' || c == ' ') c = '_';
+        f.title = fmt::format("Angle error vs N — {} steps, {}", gen, sc);
+        Panel p{f.title, "N (number of compositions)", "angle error / u", true, true, {}, {}, ""};
+        int k = 0;
+        for (const auto& [key, by_step] : angle) {
+          const Reduced r = reduce_by_step(by_step);
+          const DriftFitRow* fit = fit_of(sc, key.first, key.second, gen, "angle_u");
+          if (!fit) fit = fit_of(sc, key.first, key.second, gen, "angle_rad");
+          Series ser{fmt::format("{} / {}{}", key.first, key.second,
+                                 fit ? fmt::format(" (slope {})", f2(fit->exponent)) : ""),
+                     r.x, r.med, r.lo, r.hi, "linespoints", k++, 1};
+          p.series.push_back(std::move(ser));
+        }
+        p.guides = {{"x", "N·u"}, {"sqrt(x)", "√N·u"}};
+        f.panels.push_back(std::move(p));
+        f.caption = "What to look at: the slope of each line against the two dashed guides — parallel to √N·u means "
+                    "rounding errors add up like a random walk, parallel to N·u means they accumulate coherently; "
+                    "the vertical gap between matrix and quaternion lines is the C26 comparison. Line: median over seeds; "
+                    "shaded band: min–max over seeds; slope in the legend: the study's fitted exponent. Exact zeros "
+                    "are not drawn on the log axis.";
+        doc.figure(s, std::move(f));
+      }
+      if (!defects.empty()) {
+        Figure f{"drift-defects-" + gen + "-" + sc, "", "", {}, 1, 960, 480, "", "", "", "", ""};
+        for (char& c : f.id) if (c == ':' || c == '/' || c == ' ') c = '_';
+        f.title = fmt::format("Orthogonality, determinant and norm defects vs N — {} steps, {}", gen, sc);
+        Panel p{f.title, "N (number of compositions)", "defect", true, true, {}, {}, ""};
+        int k = 0;
+        for (const auto& [key, by_step] : defects) {
+          const Reduced r = reduce_by_step(by_step);
+          const auto& [rep, pol, metric] = key;
+          p.series.push_back({fmt::format("{} {} / {}", rep, metric, pol), r.x, r.med, r.lo, r.hi,
+                              "linespoints", k++, 1});
+        }
+        const double u = unit_roundoff(sc);
+        if (std::isfinite(u))
+          p.guides = {{fmt::format("{:.17g}*x", u), "N·u"}, {fmt::format("{:.17g}*sqrt(x)", u), "√N·u"}};
+        f.panels.push_back(std::move(p));
+        f.caption = "What to look at: without renormalization the matrix loses orthogonality (‖RᵀR − I‖_F, |det R − 1|) "
+                    "and the quaternion its unit norm (| |q| − 1 |), growing roughly like the guides; a renormalization "
+                    "policy should hold its defect flat near u. Median over seeds, band min–max.";
+        doc.figure(s, std::move(f));
+      }
+    }
+  }
+  if (!d.drift_fits.empty()) {
+    Table t{"drift-fits", "Fitted growth of each error against N (drift_fits.csv)",
+            "exponent: log–log least-squares slope over the checkpoints (½: √N, 1: N); c: the constant in c·√N·u; "
+            "ranges are over the seeds.",
+            {"generator", "scalar", "representation", "policy", "metric", "seeds", "exponent", "exponent min–max", "c (√N·u)", "c min–max"}, {}};
+    std::vector<DriftFitRow> fits = d.drift_fits;
+    std::stable_sort(fits.begin(), fits.end(), [](const auto& a, const auto& b) {
+      return std::tuple(a.generator, rank(a.scalar, kScalarOrder), a.scalar, a.metric, a.representation, a.policy) <
+             std::tuple(b.generator, rank(b.scalar, kScalarOrder), b.scalar, b.metric, b.representation, b.policy);
+    });
+    for (const auto& f : fits)
+      t.rows.push_back({{f.generator}, {f.scalar}, {f.representation}, {f.policy}, {f.metric}, {count(f.seeds)},
+                        {f2(f.exponent), "num"}, {f2(f.exponent_min) + " – " + f2(f.exponent_max), "num"},
+                        {g3(f.c_sqrtN), "num"}, {g3(f.c_sqrtN_min) + " – " + g3(f.c_sqrtN_max), "num"}});
+    doc.table(s, std::move(t));
+  }
+  // Seed spread at the last checkpoint of each configuration.
+  std::map<std::tuple<std::string, std::string, std::string, std::string, std::string>, std::map<double, std::vector<double>>> last;
+  for (const auto& r : d.drift)
+    if (r.metric == "angle_u" || r.metric == "angle_rad")
+      last[{r.generator, r.scalar, r.representation, r.policy, r.metric}][r.step].push_back(r.value);
+  if (!last.empty()) {
+    Table t{"drift-spread", "Spread across seeds at the largest N of each chain", "min, median and max over the seeds of the value at the last checkpoint.",
+            {"generator", "scalar", "representation", "policy", "metric", "N", "seeds", "min", "median", "max"}, {}};
+    for (const auto& [key, by_step] : last) {
+      auto values = by_step.rbegin()->second;
+      std::sort(values.begin(), values.end());
+      const auto& [gen, sc, rep, pol, metric] = key;
+      t.rows.push_back({{gen}, {sc}, {rep}, {pol}, {metric}, {g3(by_step.rbegin()->first), "num"},
+                        {std::to_string(values.size()), "num"}, {g3(values.front()), "num"},
+                        {g3(values[(values.size() - 1) / 2]), "num"}, {g3(values.back()), "num"}});
+    }
+    doc.table(s, std::move(t));
+  }
+  doc.sections.push_back(std::move(s));
+}
+
+void accuracy_section(Document& doc, const Dataset& d) {
+  Section s{"accuracy", "Accuracy of each operation, per regime, in units of u", {}};
+  if (d.accuracy.empty() && d.accuracy_sweep.empty()) {
+    doc.paragraph(s, "No accuracy data (see the problems at the top).");
+    doc.sections.push_back(std::move(s));
+    return;
+  }
+  std::set<std::string> scalars, regimes;
+  for (const auto& r : d.accuracy) {
+    scalars.insert(r.scalar);
+    regimes.insert(r.regime);
+  }
+  const auto regime_list = sorted_unique(regimes, {"uniform", "all"});
+  // value lookup (scalar, op, alg, regime, metric) -> value
+  std::map<std::tuple<std::string, std::string, std::string, std::string, std::string>, double> v;
+  std::set<std::pair<std::string, std::string>> ops;
+  for (const auto& r : d.accuracy) {
+    v[{r.scalar, r.operation, r.algorithm, r.regime, r.metric}] = r.value;
+    ops.insert({r.operation, r.algorithm});
+  }
+  doc.paragraph(s, "Each cell: maximum / 99.9th percentile of the error in units of u of the scalar, over the inputs "
+                   "of that regime; for Euler outputs both the angle error (ill-conditioned at gimbal lock) and the "
+                   "backward error (the rotation rebuilt from the angles) are shown. Cells in double above the "
+                   "library's 4 u goal are marked; NaN counts are shown when non-zero.");
+  for (const auto& sc : sorted_unique(scalars, kScalarOrder)) {
+    Table t{"accuracy-" + sc, "Error in u — " + sc, "", {"operation", "algorithm", "measure"}, {}};
+    for (const auto& rg : regime_list) t.head.push_back(rg);
+    struct Measure {
+      const char* label;
+      const char* max;
+      const char* p999;
+    };
+    const Measure measures[] = {{"error", "max_u", "p999_u"},
+                                {"angle", "angle_max_u", "angle_p999_u"},
+                                {"backward", "backward_max_u", "backward_p999_u"}};
+    for (const auto& [op, alg] : ops) {
+      for (const Measure& m : measures) {
+        bool any = false;
+        for (const auto& rg : regime_list) any = any || v.count({sc, op, alg, rg, m.max});
+        if (!any) continue;
+        std::vector<Cell> row{{op, "rowhead"}, {alg}, {m.label}};
+        for (const auto& rg : regime_list) {
+          const auto mx = v.find({sc, op, alg, rg, m.max});
+          if (mx == v.end()) {
+            row.push_back({"—", "num"});
+            continue;
+          }
+          const auto p = v.find({sc, op, alg, rg, m.p999});
+          const auto n = v.find({sc, op, alg, rg, "count"});
+          const auto nan = v.find({sc, op, alg, rg, "nan_count"});
+          Cell c{g3(mx->second) + (p != v.end() ? " / " + g3(p->second) : ""), "num"};
+          if (sc == "double" && (m.label != std::string("angle")) && !(mx->second <= 4.0)) c.cls += " over";
+          if (nan != v.end() && nan->second != 0) {
+            c.text += " · " + count(nan->second) + " NaN";
+            c.cls += " bad";
+          }
+          if (n != v.end()) c.title = count(n->second) + " inputs";
+          row.push_back(std::move(c));
+        }
+        t.rows.push_back(std::move(row));
+      }
+    }
+    doc.table(s, std::move(t));
+  }
+
+  // singularity sweeps
+  std::set<std::pair<std::string, std::string>> sweeps;  // (singularity, scalar)
+  std::set<std::string> sweep_metrics;
+  for (const auto& r : d.accuracy_sweep) {
+    sweeps.insert({r.singularity, r.scalar});
+    sweep_metrics.insert(r.metric);
+  }
+  // One metric per figure: the maximum error when the study wrote it, else each metric.
+  std::vector<std::string> metrics;
+  if (sweep_metrics.count("max_u")) metrics = {"max_u"};
+  else metrics.assign(sweep_metrics.begin(), sweep_metrics.end());
+  for (const auto& [sing, sc] : sweeps) {
+    for (const auto& metric : metrics) {
+      std::map<std::string, std::map<double, double>> series;
+      for (const auto& r : d.accuracy_sweep)
+        if (r.singularity == sing && r.scalar == sc && r.metric == metric)
+          series[r.operation + " — " + r.algorithm][r.distance] = r.value;
+      if (series.empty()) continue;
+      Figure f{"sweep-" + sing + "-" + sc + (metrics.size() > 1 ? "-" + metric : ""), "", "", {}, 1, 960, 480, "", "", "", "", ""};
+      f.title = fmt::format("Error ({}) vs distance to the singularity “{}” — {}", metric, sing, sc);
+      Panel p{f.title, "distance to the singularity (rad)", "error / u (" + metric + ")", true, true, {}, {}, ""};
+      int k = 0;
+      for (const auto& [name, pts] : series) {
+        Series ser{name, {}, {}, {}, {}, "linespoints", k++, name.find("naive") != std::string::npos ? 2 : 1};
+        for (const auto& [x, y] : pts) {
+          ser.x.push_back(x);
+          ser.y.push_back(y);
+        }
+        p.series.push_back(std::move(ser));
+      }
+      p.guides = {{"4", "4 u (goal)"}};
+      f.panels.push_back(std::move(p));
+      f.caption = "What to look at: toward the singularity (to the left) the naive algorithms (dashed) lose accuracy "
+                  "— typically growing like 1/distance or 1/√distance — while the library's algorithm (solid) should stay "
+                  "flat near the 4 u line; that gap is why each accurate algorithm was chosen.";
+      doc.figure(s, std::move(f));
+    }
+  }
+  doc.sections.push_back(std::move(s));
+}
+
+constexpr const char* kPiTics =
+    "set xtics (\"−π\" -pi, \"−π/2\" -pi/2, \"0\" 0, \"π/4\" pi/4, \"π/2\" pi/2, \"3π/4\" 3*pi/4, \"π\" pi)\n";
+
+void interpolation_section(Document& doc, const Dataset& d) {
+  Section s{"interpolation", "Interpolation: Euler angles, SLERP, matrix lerp (C2, C20, C5, C29)", {}};
+  if (d.lecture.empty()) {
+    doc.paragraph(s, "No lecture data (see the problems at the top).");
+    doc.sections.push_back(std::move(s));
+    return;
+  }
+  // figure -> method -> metric -> t -> value
+  std::map<std::string, std::map<std::string, std::map<std::string, std::map<double, double>>>> L;
+  for (const auto& r : d.lecture) L[r.figure][r.method][r.metric][r.t] = r.value;
+
+  if (L.count("c2-path")) {
+    Figure f{"c2-path", "C2: the path of a rotated axis on the unit sphere, Euler-angle lerp vs SLERP", "", {}, 2, 1000, 520, "", "", "", "", ""};
+    const std::pair<const char*, const char*> views[] = {{"x", "y"}, {"x", "z"}};
+    for (const auto& [a, b] : views) {
+      Panel p{fmt::format("seen along {} ({}–{} plane)", a == std::string("x") && b == std::string("y") ? "+z" : "−y", a, b), a, b, false, false, {}, {},
+              "set size ratio -1\nset xrange [-1.15:1.15]\nset yrange [-1.15:1.15]\n"
+              "set object 1 circle at 0,0 size 1 fs empty border lc rgb \"#999999\" dt 3\n"
+              "set key below horizontal\n"};
+      int k = 0;
+      for (const auto& [method, metrics] : L["c2-path"]) {
+        Series ser{method, {}, {}, {}, {}, "lines", k++, 1};
+        if (!metrics.count(a) || !metrics.count(b)) continue;
+        for (const auto& [t, va] : metrics.at(a)) {
+          const auto vb = metrics.at(b).find(t);
+          if (vb == metrics.at(b).end()) continue;
+          ser.x.push_back(va);
+          ser.y.push_back(vb->second);
+        }
+        p.series.push_back(std::move(ser));
+      }
+      f.panels.push_back(std::move(p));
+    }
+    f.caption = "What to look at: orthographic projections of the tip of the rotated axis for t from 0 to 1. SLERP "
+                "follows a great-circle arc (the geodesic, a straight chord-like arc in projection), Euler-angle "
+                "interpolation between the same two orientations bends away from it — C2's “not quite the geodesic”. "
+                "Dotted circle: the unit sphere's outline.";
+    doc.figure(s, std::move(f));
+  }
+  if (L.count("c20-speed")) {
+    Figure f{"c20-speed", "C20: angular speed along the interpolation", "", {}, 1, 960, 440, "", "", "", "", ""};
+    Panel p{f.title, "t", "angular speed (rad per unit t)", false, false, {}, {}, ""};
+    int k = 0;
+    for (const auto& [method, metrics] : L["c20-speed"]) {
+      Series ser{method, {}, {}, {}, {}, "lines", k++, 1};
+      for (const auto& [metric, pts] : metrics)
+        for (const auto& [t, v] : pts) {
+          ser.x.push_back(t);
+          ser.y.push_back(v);
+        }
+      p.series.push_back(std::move(ser));
+    }
+    f.panels.push_back(std::move(p));
+    f.caption = "What to look at: SLERP's angular speed is flat (constant speed about a fixed axis, C20); Euler-angle "
+                "interpolation speeds up and slows down along the way.";
+    doc.figure(s, std::move(f));
+  }
+  if (L.count("c5-matrix-lerp")) {
+    Figure f{"c5-matrix-lerp", "C5: element-wise interpolation of two rotation matrices", "", {}, 2, 1000, 460, "", "", "", "", ""};
+    for (const char* metric : {"ortho_defect", "det"}) {
+      Panel p{metric == std::string("det") ? "det M(t)" : "orthogonality defect ‖MᵀM − I‖_F", "t",
+              metric == std::string("det") ? "det" : "‖MᵀM − I‖_F", false, false, {}, {}, "set key below horizontal\n"};
+      int k = 0;
+      for (const auto& [method, metrics] : L["c5-matrix-lerp"]) {
+        if (!metrics.count(metric)) continue;
+        Series ser{method, {}, {}, {}, {}, "lines", k++, 1};
+        for (const auto& [t, v] : metrics.at(metric)) {
+          ser.x.push_back(t);
+          ser.y.push_back(v);
+        }
+        p.series.push_back(std::move(ser));
+      }
+      if (metric == std::string("det")) p.guides = {{"1", "det = 1"}};
+      f.panels.push_back(std::move(p));
+    }
+    f.caption = "What to look at: at the ends the matrices are rotations (defect 0, det 1); in between the "
+                "element-wise blend is not orthonormal and its determinant drops below 1 — to 0 for two rotations "
+                "half a turn apart, where a degree of freedom is lost (C5).";
+    doc.figure(s, std::move(f));
+  }
+  // Any other lecture figure the study wrote: one panel per metric, one series per method.
+  for (const auto& [fig, methods] : L) {
+    if (fig == "c2-path" || fig == "c20-speed" || fig == "c5-matrix-lerp") continue;
+    std::set<std::string> metric_names;
+    for (const auto& [m, metrics] : methods)
+      for (const auto& [metric, pts] : metrics) metric_names.insert(metric);
+    Figure f{"lecture-" + fig, "Lecture figure " + fig, "", {}, metric_names.size() > 1 ? 2 : 1, 1000, 440, "", "", "", "", ""};
+    for (const auto& metric : metric_names) {
+      Panel p{metric, "t", metric, false, false, {}, {}, "set key below horizontal\n"};
+      int k = 0;
+      for (const auto& [method, metrics] : methods) {
+        if (!metrics.count(metric)) continue;
+        Series ser{method, {}, {}, {}, {}, "lines", k++, 1};
+        for (const auto& [t, v] : metrics.at(metric)) {
+          ser.x.push_back(t);
+          ser.y.push_back(v);
+        }
+        p.series.push_back(std::move(ser));
+      }
+      f.panels.push_back(std::move(p));
+    }
+    f.caption = "Data of the lecture study's figure “" + fig + "”, as written in lecture.csv.";
+    doc.figure(s, std::move(f));
+  }
+  doc.sections.push_back(std::move(s));
+}
+
+void gimbal_section(Document& doc, const Dataset& d) {
+  Section s{"gimbal", "Gimbal lock: conditioning of the Euler-angle parametrization (C3, C4, C28)", {}};
+  if (d.gimbal.empty()) {
+    doc.paragraph(s, "No gimbal data (see the problems at the top).");
+    doc.sections.push_back(std::move(s));
+    return;
+  }
+  std::map<std::string, std::map<std::string, std::map<double, double>>> G;  // metric -> seq -> angle -> v
+  for (const auto& r : d.gimbal) G[r.metric][r.sequence][r.middle_angle] = r.value;
+  Figure f{"gimbal-sigma", "C3: singular values of the Euler-angle Jacobian vs the middle angle", "", {}, G.size() > 1 ? 2 : 1, 1000, 460, "", "", "", "", ""};
+  for (const auto& [metric, seqs] : G) {
+    const std::string label = metric == "sigma_min" ? "σ_min" : metric == "sigma_max" ? "σ_max" : metric;
+    Panel p{label + " of ∂(rotation)/∂(angles)", "middle angle (rad)", label, false, false, {}, {},
+            std::string(kPiTics) + "set key below horizontal\n"};
+    int k = 0;
+    for (const auto& [seq, pts] : seqs) {
+      Series ser{seq, {}, {}, {}, {}, "lines", k++, 1};
+      for (const auto& [a, v] : pts) {
+        ser.x.push_back(a);
+        ser.y.push_back(v);
+      }
+      p.series.push_back(std::move(ser));
+    }
+    f.panels.push_back(std::move(p));
+  }
+  f.caption = "What to look at: σ_min falls to 0 where the middle angle aligns the first and third axes — at 0 and π for "
+              "the proper sequence ZXZ, at ±π/2 for the Tait–Bryan ZYX: there the three angles move the rotation in only "
+              "two directions (gimbal lock, C3). A rotation matrix or a quaternion has no such point (C4, C28).";
+  doc.figure(s, std::move(f));
+  doc.sections.push_back(std::move(s));
+}
+
+void cost_section(Document& doc, const Dataset& d) {
+  Section s{"cost", "Cost: operation counts, memory, speed (C23, C24, C25, C27)", {}};
+  // opcount: a list of objects, or {"operations": [...], "memory": [...]}
+  const Json* ops = nullptr;
+  const Json* memory = nullptr;
+  if (d.opcount) {
+    if (d.opcount->is_array()) ops = &*d.opcount;
+    else {
+      if (d.opcount->contains("operations")) ops = &(*d.opcount)["operations"];
+      if (d.opcount->contains("memory")) memory = &(*d.opcount)["memory"];
+    }
+  }
+  auto num = [](const Json& o, const char* k) -> std::string {
+    if (!o.is_object() || !o.contains(k) || o[k].is_null()) return "—";
+    return o[k].is_number() ? o[k].dump() : show(&o[k]);
+  };
+  if (ops && ops->is_array()) {
+    Table t{"opcount", "Operation counts measured with the counting scalar Counted<double> (opcount.json), beside the lecture's",
+            "add counts additions and subtractions; a fused multiply-add counts as one mul and one add.",
+            {"operation", "representation", "mul", "add", "div", "sqrt", "trig", "lecture mul", "lecture add", "as the lecture?"}, {}};
+    for (const auto& o : *ops) {
+      if (!o.is_object() || !o.contains("operation")) continue;
+      if (o.contains("bytes") || o.contains("sizeof")) continue;  // memory entries, below
+      const Json lecture = o.contains("lecture") ? o["lecture"] : Json();
+      std::string same = "—";
+      std::string cls;
+      if (lecture.is_object()) {
+        const bool eq = lecture.value("mul", -1.0) == o.value("mul", -2.0) && lecture.value("add", -1.0) == o.value("add", -2.0);
+        same = eq ? "same" : "differs";
+        cls = eq ? "good" : "over";
+      }
+      t.rows.push_back({{show(&o["operation"]), "rowhead"}, {o.contains("representation") ? show(&o["representation"]) : "—"},
+                        {num(o, "mul"), "num"}, {num(o, "add"), "num"}, {num(o, "div"), "num"}, {num(o, "sqrt"), "num"},
+                        {num(o, "trig"), "num"}, {num(lecture, "mul"), "num"}, {num(lecture, "add"), "num"}, {same, cls}});
+      if (!memory && (o.contains("bytes") || o.contains("sizeof"))) memory = nullptr;
+    }
+    doc.table(s, std::move(t));
+  } else {
+    Table t{"opcount-lecture", "The lecture's operation counts (C24, C25) — not measured: opcount.json is missing",
+            "", {"operation", "representation", "lecture mul", "lecture add", "lecture sin/cos", "measured"}, {}};
+    const char* rows[][5] = {{"compose", "matrix", "27", "18", "—"},     {"compose", "quaternion", "16", "12", "—"},
+                             {"rotate", "matrix", "9", "6", "—"},         {"rotate", "quaternion", "21", "18", "—"},
+                             {"rotate", "axis-angle", "23", "16", "2"}};
+    for (const auto& r : rows)
+      t.rows.push_back({{r[0], "rowhead"}, {r[1]}, {r[2], "num"}, {r[3], "num"}, {r[4], "num"}, {"not measured", "bad"}});
+    doc.table(s, std::move(t));
+  }
+  // memory: entries with bytes/sizeof either in "memory" or in the list itself
+  std::vector<const Json*> mem;
+  if (memory && memory->is_array())
+    for (const auto& m : *memory) mem.push_back(&m);
+  if (ops && ops->is_array())
+    for (const auto& o : *ops)
+      if (o.is_object() && (o.contains("bytes") || o.contains("sizeof"))) mem.push_back(&o);
+  if (!mem.empty()) {
+    Table t{"memory", "Memory per representation (measured: sizeof of the rot types)", "",
+            {"representation", "scalar", "numbers", "bytes"}, {}};
+    for (const Json* m : mem)
+      t.rows.push_back({{m->contains("representation") ? show(&(*m)["representation"]) : show(find_key(*m, {"operation", "type"})), "rowhead"},
+                        {m->contains("scalar") ? show(&(*m)["scalar"]) : "—"},
+                        {show(find_key(*m, {"numbers", "scalars", "count"})), "num"},
+                        {show(find_key(*m, {"bytes", "sizeof"})), "num"}});
+    doc.table(s, std::move(t));
+  } else {
+    Table t{"memory-lecture", "Memory per representation — the lecture's numbers (C23), not measured",
+            "no memory figures in opcount.json", {"representation", "numbers (lecture)", "measured"}, {}};
+    const char* rows[][2] = {{"rotation matrix", "9"}, {"quaternion", "4"}, {"axis-angle", "4"}, {"rotation vector (axis × angle)", "3"}};
+    for (const auto& r : rows) t.rows.push_back({{r[0], "rowhead"}, {r[1], "num"}, {"not measured", "bad"}});
+    doc.table(s, std::move(t));
+  }
+  // benchmarks
+  if (d.bench) {
+    const Json& b = *d.bench;
+    struct Entry { std::string name, group, peer; double ns; };
+    std::vector<Entry> entries;
+    bool have_median = false;
+    for (const auto& e : b["benchmarks"])
+      if (e.is_object() && e.value("aggregate_name", std::string()) == "median") have_median = true;
+    for (const auto& e : b["benchmarks"]) {
+      if (!e.is_object() || !e.contains("name") || !e.contains("real_time")) continue;
+      const bool aggregate = e.value("run_type", std::string("iteration")) == "aggregate";
+      if (have_median ? !(aggregate && e.value("aggregate_name", std::string()) == "median") : aggregate) continue;
+      std::string name = e.value("run_name", e.value("name", std::string()));
+      const std::string unit = e.value("time_unit", std::string("ns"));
+      const double scale = unit == "s" ? 1e9 : unit == "ms" ? 1e6 : unit == "us" ? 1e3 : 1.0;  // unit conversion
+      // The peer is a '/'- or '_'-separated token rot, eigen or glm; the group is the rest.
+      std::string group, peer;
+      for (char sep : {'/', '_'}) {
+        std::vector<std::string> tok;
+        std::size_t a = 0;
+        for (std::size_t i = 0; i <= name.size(); ++i)
+          if (i == name.size() || name[i] == sep) {
+            tok.push_back(name.substr(a, i - a));
+            a = i + 1;
+          }
+        for (std::size_t i = 0; i < tok.size() && peer.empty(); ++i) {
+          std::string low = tok[i];
+          std::transform(low.begin(), low.end(), low.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+          if (low == "rot" || low == "eigen" || low == "glm") {
+            peer = low;
+            for (std::size_t k = 0; k < tok.size(); ++k)
+              if (k != i) group += (group.empty() ? "" : std::string(1, sep)) + tok[k];
+          }
+        }
+        if (!peer.empty()) break;
+      }
+      entries.push_back({e.value("name", name), group.empty() ? name : group, peer.empty() ? "—" : peer,
+                         e["real_time"].get<double>() * scale});
+    }
+    std::map<std::string, double> fastest;
+    for (const auto& e : entries)
+      if (!fastest.count(e.group) || e.ns < fastest[e.group]) fastest[e.group] = e.ns;
+    Table t{"bench", "Measured speed (bench.json, Google Benchmark)",
+            fmt::format("{} time per operation; ratio: to the fastest entry of the same operation in this run. Machine: {} CPUs at {} MHz, "
+                        "library built as {}, run {}.",
+                        have_median ? "median" : "real", b.contains("context") ? num(b["context"], "num_cpus") : "?",
+                        b.contains("context") ? num(b["context"], "mhz_per_cpu") : "?",
+                        b.contains("context") ? num(b["context"], "library_build_type") : "?",
+                        b.contains("context") ? num(b["context"], "date") : "?"),
+            {"benchmark", "operation", "peer", "ns/op", "ratio to fastest"}, {}};
+    std::stable_sort(entries.begin(), entries.end(), [](const auto& a, const auto& b2) { return a.group < b2.group; });
+    for (const auto& e : entries) {
+      const double ratio = e.ns / fastest[e.group];
+      t.rows.push_back({{e.name, "code"}, {e.group}, {e.peer}, {g3(e.ns), "num"},
+                        {f2(ratio), ratio > 1.10 && e.peer == "rot" ? "num over" : "num"}});
+    }
+    doc.table(s, std::move(t));
+  } else {
+    doc.paragraph(s, "No benchmark results (bench.json): run `make bench` to measure speed (C27).");
+  }
+  doc.sections.push_back(std::move(s));
+}
+
+void gate_section(Document& doc, const BaselineCheck& check) {
+  Section s{"gate", "Regression gate (reports/baseline.json)", {}};
+  int same = 0;
+  for (const auto& l : check.lines) same += l.status == "same";
+  doc.paragraph(s, fmt::format("{} — {} key figures within their margin; the others are listed below.",
+                               check.failed() ? "FAILED" : "passed", same));
+  for (const auto& p : check.problems) doc.paragraph(s, "Problem: " + p);
+  Table t{"gate-table", "Key figures outside the baseline's margin, or missing", "worse: value > baseline + allowed; better: value < baseline − allowed.",
+          {"figure", "status", "baseline", "now", "allowed"}, {}};
+  for (const auto& l : check.lines)
+    if (l.status != "same")
+      t.rows.push_back({{l.key, "code"}, {l.status, l.status == "worse" || l.status == "missing" ? "bad" : "good"},
+                        {g3(l.base), "num"}, {g3(l.value), "num"}, {g3(l.allowed), "num"}});
+  if (!t.rows.empty()) doc.table(s, std::move(t));
+  doc.sections.push_back(std::move(s));
+}
+
+// ---- output --------------------------------------------------------------------------
+constexpr const char* kCss = R"css(
+:root { --ink:#1b1b1b; --muted:#5a5a5a; --rule:#d0d0d0; --bad:#b00020; --good:#1b7f3b; --warn:#8a5a00; }
+* { box-sizing: border-box; }
+body { font: 15px/1.45 "DejaVu Sans", "Helvetica Neue", Arial, sans-serif; color: var(--ink); margin: 0 auto; max-width: 1100px; padding: 1.5em 2em 4em; background: #fff; }
+h1 { font-size: 1.7em; margin: 0 0 .2em; } h2 { font-size: 1.3em; margin-top: 2.2em; border-bottom: 2px solid var(--rule); padding-bottom: .2em; }
+p.lead { color: var(--muted); margin-top: 0; }
+nav ol { columns: 2; padding-left: 1.4em; } nav a { color: #0b4f8a; }
+table { border-collapse: collapse; margin: .6em 0 1.4em; font-size: 13px; width: 100%; }
+caption { text-align: left; font-weight: bold; padding: .3em 0; caption-side: top; }
+th, td { border: 1px solid var(--rule); padding: .25em .45em; vertical-align: top; text-align: left; }
+th { background: #f2f2f2; } td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
+td.rowhead { font-weight: bold; white-space: nowrap; } td.code { font-family: "DejaVu Sans Mono", monospace; font-size: 12px; }
+td.over { background: #fff1d6; } td.bad { color: var(--bad); font-weight: bold; } td.good { color: var(--good); }
+td.verdict { font-weight: bold; white-space: nowrap; } td.holds { color: var(--good); } td.qualified { color: var(--warn); }
+td.fails { color: var(--bad); } td.study { color: #0b4f8a; } td.none { color: var(--muted); font-style: italic; font-weight: normal; }
+p.note { color: var(--muted); font-size: 13px; margin: -.8em 0 1.2em; }
+figure { margin: 1.2em 0 2em; } figure svg { width: 100%; height: auto; border: 1px solid #eee; }
+figcaption { font-size: 13.5px; color: #333; margin-top: .4em; } figcaption b { color: var(--ink); }
+.figerror { border: 2px solid var(--bad); color: var(--bad); padding: .8em; white-space: pre-wrap; font-family: monospace; }
+.problems { border: 2px solid var(--bad); background: #fff5f6; padding: .4em 1.2em; margin: 1em 0; }
+.problems li.warning { color: var(--warn); } .problems li.error { color: var(--bad); }
+.ok { border: 1px solid var(--good); color: var(--good); padding: .4em 1em; }
+@media print {
+  body { max-width: none; padding: 0; font-size: 10.5pt; } nav { display: none; }
+  h2 { break-after: avoid; } figure, table { break-inside: avoid; } tr { break-inside: avoid; }
+  figure svg { border: none; } a { color: inherit; text-decoration: none; }
+  figcaption a[href]::after { content: " (" attr(href) ")"; font-size: 9pt; }
+  @page { size: A4; margin: 14mm; }
+}
+)css";
+
+std::string render_html(const Document& doc, const std::vector<Diagnostic>& problems) {
+  std::string h;
+  h += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
+  h += "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; style-src 'unsafe-inline'; img-src data:\">\n";
+  h += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
+  h += "<title>rotcheck — numerical-stability report</title>\n<style>" + std::string(kCss) + "</style>\n</head>\n<body>\n";
+  h += "<h1>rotcheck — the numerical-stability report</h1>\n";
+  h += "<p class=\"lead\">What the studies measured about the lecture “Quaternions for character animation”: the claim "
+       "ledger, drift along chains of compositions, the accuracy of every operation, interpolation, gimbal lock, and cost. "
+       "Every number comes from the study files named in each caption; this page computes none.</p>\n";
+  h += "<nav><ol>\n<li><a href=\"#problems\">Problems with the input</a></li>\n";
+  for (const auto& s : doc.sections) h += "<li><a href=\"#" + s.id + "\">" + html(s.title) + "</a></li>\n";
+  h += "</ol></nav>\n";
+  h += "<section id=\"problems\">\n<h2>Problems with the input</h2>\n";
+  if (problems.empty()) h += "<p class=\"ok\">None: every input was found and read.</p>\n";
+  else {
+    h += "<ul class=\"problems\">\n";
+    for (const auto& p : problems)
+      h += fmt::format("<li class=\"{}\"><b>{}</b>: {}</li>\n", p.level == Diagnostic::Level::error ? "error" : "warning",
+                       html(p.file), html(p.message));
+    h += "</ul>\n";
+  }
+  h += "</section>\n";
+  for (const auto& s : doc.sections) {
+    h += "<section id=\"" + s.id + "\">\n<h2>" + html(s.title) + "</h2>\n";
+    for (const auto& b : s.blocks) {
+      if (b.kind == Block::Kind::paragraph) h += "<p>" + html(b.text) + "</p>\n";
+      if (b.kind == Block::Kind::table) {
+        const Table& t = doc.tables[b.index];
+        h += "<table id=\"" + t.id + "\">\n<caption>" + html(t.title) + "</caption>\n<thead><tr>";
+        for (const auto& c : t.head) h += "<th>" + html(c) + "</th>";
+        h += "</tr></thead>\n<tbody>\n";
+        for (const auto& row : t.rows) {
+          h += "<tr>";
+          for (const auto& c : row) {
+            h += "<td" + (c.cls.empty() ? "" : " class=\"" + c.cls + "\"") + (c.title.empty() ? "" : " title=\"" + html(c.title) + "\"") + ">";
+            h += c.href.empty() ? html(c.text) : "<a href=\"" + html(c.href) + "\">" + html(c.text) + "</a>";
+            h += "</td>";
+          }
+          h += "</tr>\n";
+        }
+        h += "</tbody></table>\n";
+        if (!t.note.empty()) h += "<p class=\"note\">" + html(t.note) + "</p>\n";
+      }
+      if (b.kind == Block::Kind::figure) {
+        const Figure& f = doc.figures[b.index];
+        h += "<figure id=\"fig-" + f.id + "\" class=\"" + (f.svg.empty() ? "failed" : "drawn") + "\">\n";
+        if (f.svg.empty()) h += "<div class=\"figerror\">Figure “" + html(f.title) + "” could not be drawn: " + html(f.error) + "</div>\n";
+        else h += f.svg + "\n";
+        h += "<figcaption><b>" + html(f.title) + ".</b> " + html(f.caption) + " Data: <a href=\"" + html(f.data_file) +
+             "\">" + html(f.data_file) + "</a>; script: <a href=\"figures/" + html(f.id) + ".gp\">figures/" + html(f.id) + ".gp</a>.";
+        if (!f.warnings.empty()) h += " <i>gnuplot: " + html(f.warnings) + "</i>";
+        h += "</figcaption>\n</figure>\n";
+      }
+    }
+    h += "</section>\n";
+  }
+  h += "</body>\n</html>\n";
+  return h;
+}
+
+std::string render_markdown(const Document& doc, const std::vector<Diagnostic>& problems) {
+  std::string m = "# rotcheck — the numerical-stability report\n\n"
+                  "The same tables as index.html (which also has the figures inline).\n\n## Problems with the input\n\n";
+  if (problems.empty()) m += "None: every input was found and read.\n";
+  for (const auto& p : problems) m += "- **" + md(to_string(p)) + "**\n";
+  for (const auto& s : doc.sections) {
+    m += "\n## " + s.title + "\n\n";
+    for (const auto& b : s.blocks) {
+      if (b.kind == Block::Kind::paragraph) m += md(b.text) + "\n\n";
+      if (b.kind == Block::Kind::table) {
+        const Table& t = doc.tables[b.index];
+        m += "**" + md(t.title) + "**\n\n|";
+        for (const auto& c : t.head) m += " " + md(c) + " |";
+        m += "\n|";
+        for (std::size_t i = 0; i < t.head.size(); ++i) m += "---|";
+        m += "\n";
+        for (const auto& row : t.rows) {
+          m += "|";
+          for (const auto& c : row) m += " " + md(c.text) + (c.cls.find("over") != std::string::npos ? " ⚠" : "") + " |";
+          m += "\n";
+        }
+        if (!t.note.empty()) m += "\n" + md(t.note) + "\n";
+        m += "\n";
+      }
+      if (b.kind == Block::Kind::figure) {
+        const Figure& f = doc.figures[b.index];
+        if (f.svg.empty()) m += "*Figure “" + md(f.title) + "” could not be drawn: " + md(f.error) + "*\n\n";
+        else m += "![" + md(f.title) + "](" + f.svg_file + ")\n\n";
+        m += "*" + md(f.title) + ".* " + md(f.caption) + " Data: [" + f.data_file + "](" + f.data_file + ").\n\n";
+      }
+    }
+  }
+  return m;
+}
+
+}  // namespace
+
+ReportResult render_report(const Dataset& data, const ReportOptions& options) {
+  std::filesystem::create_directories(options.out);
+  Document doc;
+  header_section(doc, data, options);
+  ledger_section(doc, data);
+  drift_section(doc, data);
+  accuracy_section(doc, data);
+  interpolation_section(doc, data);
+  gimbal_section(doc, data);
+  cost_section(doc, data);
+  if (options.baseline) gate_section(doc, *options.baseline);
+
+  ReportResult result;
+  result.diagnostics = data.diagnostics;
+  for (Figure& f : doc.figures) {
+    if (draw(f, options.out, options.gnuplot)) ++result.figures_ok;
+    else {
+      ++result.figures_failed;
+      result.diagnostics.push_back({Diagnostic::Level::error, "figures/" + f.id + ".gp", "figure not drawn: " + f.error});
+    }
+  }
+  result.index_html = options.out / "index.html";
+  result.summary_md = options.out / "summary.md";
+  write_file_atomically(result.index_html, render_html(doc, result.diagnostics));
+  write_file_atomically(result.summary_md, render_markdown(doc, result.diagnostics));
+  return result;
+}
+
+}  // namespace rot::reports

@@ -1,0 +1,328 @@
+// Tests of the report (label `report`), as a reader sees it: the committed fixture study
+// folder (synthetic numbers following API.md's data contracts) rendered and opened in
+// headless Chromium; bad input named in the page; the regression gate's arithmetic.
+// ReaderView.QuickStudiesReport checks a real report the same way when the quick pipeline
+// (tests/quick_pipeline.sh) points ROT_REPORT_CHECK_DIR at it.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include <rot_reports/report.hpp>
+
+namespace fs = std::filesystem;
+using namespace rot::reports;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int count_of(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (std::size_t pos = 0; (pos = text.find(what, pos)) != std::string::npos; pos += what.size()) ++n;
+  return n;
+}
+
+// A fresh copy of the fixture study folder, to corrupt.
+fs::path fixture_copy(const std::string& name) {
+  const fs::path dir = fs::path(ROT_REPORT_TEST_OUT) / ("in-" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const auto& e : fs::directory_iterator(fs::path(ROT_REPORT_FIXTURES) / "study"))
+    fs::copy_file(e.path(), dir / e.path().filename());
+  return dir;
+}
+
+bool has_diagnostic(const std::vector<Diagnostic>& ds, const std::string& file, const std::string& fragment) {
+  for (const auto& d : ds)
+    if (d.file == file && d.message.find(fragment) != std::string::npos) return true;
+  return false;
+}
+std::string all(const std::vector<Diagnostic>& ds) {
+  std::string s;
+  for (const auto& d : ds) s += to_string(d) + "\n";
+  return s;
+}
+
+struct Run {
+  int status;
+  std::string out, err;
+};
+Run run(const std::string& command, const fs::path& scratch) {
+  const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
+  const int status = std::system((command + " >" + out.string() + " 2>" + err.string()).c_str());
+  return {status, slurp(out), slurp(err)};
+}
+
+// Opens index.html in headless Chromium (a fresh profile, no network services), dumps the
+// DOM, writes a screenshot next to the report, and checks what a reader would: no console
+// errors, every figure a non-empty SVG, a verdict for each of C1–C29.
+void check_in_chromium(const fs::path& report_dir) {
+  const std::string chromium = ROT_CHROMIUM;
+  if (chromium.empty()) GTEST_SKIP() << "chromium not found at configure time (make deps installs it)";
+  const fs::path scratch = fs::path(ROT_REPORT_TEST_OUT) / ("chromium-" + report_dir.filename().string());
+  fs::remove_all(scratch);
+  fs::create_directories(scratch / "profile");
+  const std::string base = chromium +
+                           " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
+                           " --disable-background-networking --disable-component-update --disable-sync"
+                           " --disable-dev-shm-usage --user-data-dir=" + (scratch / "profile").string() +
+                           " --enable-logging=stderr --v=0";
+  const std::string url = "file://" + fs::absolute(report_dir / "index.html").string();
+  const Run dom = run(base + " --dump-dom " + url, scratch);
+  ASSERT_EQ(dom.status, 0) << dom.err;
+  const fs::path shot = report_dir / "screenshot.png";
+  fs::remove(shot);
+  const Run pic = run(base + " --hide-scrollbars --window-size=1280,4000 --screenshot=" + shot.string() + " " + url, scratch);
+  EXPECT_EQ(pic.status, 0) << pic.err;
+  ASSERT_TRUE(fs::exists(shot)) << pic.err;
+  EXPECT_GT(fs::file_size(shot), 10000u);
+
+  // Console messages are logged as "...:INFO:CONSOLE(line)] "message", source: ..." lines.
+  for (const std::string* log : {&dom.err, &pic.err}) {
+    std::istringstream lines(*log);
+    for (std::string line; std::getline(lines, line);)
+      EXPECT_EQ(line.find(":CONSOLE("), std::string::npos) << "console message: " << line;
+  }
+  const std::string& d = dom.out;
+  ASSERT_NE(d.find("</html>"), std::string::npos) << "no DOM dumped";
+  // Every figure: drawn, with an inline SVG that holds drawing elements.
+  const int figures = count_of(d, "<figure ");
+  EXPECT_GT(figures, 0);
+  EXPECT_EQ(count_of(d, "class=\"failed\""), 0) << "a figure could not be drawn";
+  // (std::regex recurses per character in libstdc++ and overflows the stack on a page this
+  // size, so the figures are cut out by hand.)
+  int drawn = 0;
+  for (std::size_t at = d.find("<figure "); at != std::string::npos; at = d.find("<figure ", at + 1)) {
+    const std::size_t end = d.find("</figure>", at);
+    ASSERT_NE(end, std::string::npos);
+    const std::string body = d.substr(at, end - at);
+    const auto svg = body.find("<svg");
+    ASSERT_NE(svg, std::string::npos) << "a figure without an SVG: " << body.substr(0, 300);
+    EXPECT_GT(count_of(body, "<path"), 5) << "an SVG with (almost) nothing drawn: " << body.substr(0, 200);
+    ++drawn;
+  }
+  EXPECT_EQ(drawn, figures);
+  // Every claim of the ledger has a verdict cell.
+  const auto ledger = d.find("id=\"ledger-table\"");
+  ASSERT_NE(ledger, std::string::npos);
+  const std::string table = d.substr(ledger, d.find("</table>", ledger) - ledger);
+  for (int c = 1; c <= 29; ++c) {
+    const std::string head = "<tr><td class=\"rowhead\">C" + std::to_string(c) + "</td>";
+    const std::size_t row_at = table.find(head);
+    ASSERT_NE(row_at, std::string::npos) << "C" << c << " is not in the ledger";
+    const std::string row = table.substr(row_at, table.find("</tr>", row_at) - row_at);
+    const std::regex row_re("<tr><td class=\"rowhead\">C" + std::to_string(c) +
+                            "</td><td>[^<]*</td><td class=\"verdict [a-z]+\">(<a [^>]*>)?[a-z ]+");
+    EXPECT_TRUE(std::regex_search(row, row_re)) << "C" << c << " has no verdict cell: " << row;
+  }
+  // Self-contained: nothing fetched from the network (the SVG namespace URIs are names,
+  // not fetches).
+  for (const char* fetch : {"src=\"http", "href=\"http", "url(http", "@import", "<link", "<img", "<iframe"})
+    EXPECT_EQ(d.find(fetch), std::string::npos) << fetch;
+  EXPECT_EQ(d.find("<script"), std::string::npos);
+}
+
+}  // namespace
+
+TEST(ReaderView, FixtureReportRendersAndOpensCleanly) {
+  const Dataset data = load_dataset(fs::path(ROT_REPORT_FIXTURES) / "study");
+  EXPECT_TRUE(data.diagnostics.empty()) << all(data.diagnostics);
+  const fs::path out = fs::path(ROT_REPORT_TEST_OUT) / "fixture-report";
+  fs::remove_all(out);
+  const ReportResult r = render_report(data, {fs::path(ROT_REPORT_FIXTURES) / "study", out, "gnuplot", std::nullopt});
+  EXPECT_EQ(r.figures_failed, 0) << all(r.diagnostics);
+  EXPECT_GE(r.figures_ok, 10);
+  const std::string html = slurp(r.index_html), md = slurp(r.summary_md);
+  // The same tables in both: the ledger and the accuracy table of each scalar.
+  for (const char* title : {"The claim ledger", "Fitted growth", "Error in u — double", "Operation counts", "Measured speed"}) {
+    EXPECT_NE(html.find(title), std::string::npos) << title;
+    EXPECT_NE(md.find(title), std::string::npos) << title;
+  }
+  // Claims absent from claims.json get no verdict of the report's own.
+  EXPECT_EQ(count_of(html, "no evidence yet</td>"), 29 - 6);
+  // Every figure's data file is next to the report and linked from its caption.
+  for (const auto& e : fs::directory_iterator(out / "figures"))
+    if (e.path().extension() == ".svg") {
+      const std::string id = e.path().stem().string();
+      EXPECT_TRUE(fs::exists(out / "data" / (id + ".csv"))) << id;
+      EXPECT_NE(html.find("href=\"data/" + id + ".csv\""), std::string::npos) << id;
+    }
+  EXPECT_FALSE(fs::exists(out / "index.html.tmp"));
+  check_in_chromium(out);
+}
+
+TEST(ReaderView, QuickStudiesReport) {
+  const char* dir = std::getenv("ROT_REPORT_CHECK_DIR");
+  if (!dir) GTEST_SKIP() << "run by tests/quick_pipeline.sh on the report of the quick studies";
+  check_in_chromium(dir);
+}
+
+TEST(BadInput, TruncatedLastLineIsNamedAndTheRestRenders) {
+  const fs::path in = fixture_copy("truncated");
+  std::string csv = slurp(in / "drift.csv");
+  csv.resize(csv.size() - 25);  // cut the last record short, no final newline
+  write_file_atomically(in / "drift.csv", csv);
+  const Dataset data = load_dataset(in);
+  EXPECT_TRUE(has_diagnostic(data.diagnostics, "drift.csv", "truncated")) << all(data.diagnostics);
+  EXPECT_TRUE(has_diagnostic(data.diagnostics, "drift.csv", "line 1081")) << all(data.diagnostics);
+  EXPECT_EQ(data.drift.size(), 1079u);  // the 1079 complete records are kept
+  const fs::path out = fs::path(ROT_REPORT_TEST_OUT) / "truncated-report";
+  const ReportResult r = render_report(data, {in, out, "gnuplot", std::nullopt});
+  EXPECT_EQ(r.figures_failed, 0);
+  const std::string html = slurp(r.index_html);
+  EXPECT_NE(html.find("<b>drift.csv</b>: line 1081"), std::string::npos);
+  EXPECT_NE(html.find("Error in u — double"), std::string::npos);  // the rest renders
+}
+
+TEST(BadInput, MissingStudyIsNamed) {
+  const fs::path in = fixture_copy("missing");
+  fs::remove(in / "accuracy.csv");
+  fs::remove(in / "lecture.csv");
+  const Dataset data = load_dataset(in);
+  EXPECT_TRUE(has_diagnostic(data.diagnostics, "accuracy.csv", "not found")) << all(data.diagnostics);
+  EXPECT_TRUE(has_diagnostic(data.diagnostics, "lecture.csv", "not found")) << all(data.diagnostics);
+  const ReportResult r = render_report(data, {in, fs::path(ROT_REPORT_TEST_OUT) / "missing-report", "gnuplot", std::nullopt});
+  const std::string html = slurp(r.index_html);
+  EXPECT_NE(html.find("<b>accuracy.csv</b>: not found"), std::string::npos);
+  EXPECT_NE(html.find("No lecture data"), std::string::npos);
+  EXPECT_NE(html.find("Fitted growth"), std::string::npos);
+}
+
+TEST(BadInput, SidecarOfAnotherSchemaIsRefusedAndNamed) {
+  const fs::path in = fixture_copy("schema");
+  nlohmann::json side = nlohmann::json::parse(slurp(in / "lecture.json"));
+  side["schema_version"] = 2;
+  write_file_atomically(in / "lecture.json", side.dump());
+  const Dataset data = load_dataset(in);
+  EXPECT_TRUE(has_diagnostic(data.diagnostics, "lecture.json", "schema_version 2")) << all(data.diagnostics);
+  EXPECT_TRUE(data.lecture.empty());
+  EXPECT_FALSE(data.drift.empty());
+}
+
+TEST(BadInput, SidecarOfAnotherToolVersionIsNamed) {
+  const fs::path in = fixture_copy("version");
+  nlohmann::json side = nlohmann::json::parse(slurp(in / "drift.json"));
+  side["tool_version"] = "0.0.1";
+  write_file_atomically(in / "drift.json", side.dump());
+  const Dataset data = load_dataset(in);
+  EXPECT_TRUE(has_diagnostic(data.diagnostics, "drift.json", "rotcheck 0.0.1")) << all(data.diagnostics);
+  EXPECT_FALSE(data.drift.empty());  // the data are still shown, flagged
+}
+
+TEST(BadInput, MissingColumnAndNonNumericValueAreNamed) {
+  const fs::path in = fixture_copy("columns");
+  std::string fits = slurp(in / "drift_fits.csv");
+  fits.replace(fits.find("c_sqrtN_max"), 11, "c_max");
+  write_file_atomically(in / "drift_fits.csv", fits);
+  std::string gimbal = slurp(in / "gimbal.csv");
+  const auto second_line = gimbal.find('\n') + 1;
+  gimbal.replace(gimbal.find(",sigma_min,", second_line) + 11, 3, "abc");
+  write_file_atomically(in / "gimbal.csv", gimbal);
+  const Dataset data = load_dataset(in);
+  EXPECT_TRUE(has_diagnostic(data.diagnostics, "drift_fits.csv", "c_sqrtN_max")) << all(data.diagnostics);
+  EXPECT_TRUE(has_diagnostic(data.diagnostics, "gimbal.csv", "line 2")) << all(data.diagnostics);
+  EXPECT_TRUE(has_diagnostic(data.diagnostics, "gimbal.csv", "not a number")) << all(data.diagnostics);
+}
+
+TEST(BadInput, InvalidClaimsLeaveEveryClaimWithoutInventedVerdict) {
+  const fs::path in = fixture_copy("claims");
+  write_file_atomically(in / "claims.json", "[{\"claim\": \"C1\", ");
+  const Dataset data = load_dataset(in);
+  EXPECT_TRUE(has_diagnostic(data.diagnostics, "claims.json", "not valid JSON")) << all(data.diagnostics);
+  const ReportResult r = render_report(data, {in, fs::path(ROT_REPORT_TEST_OUT) / "claims-report", "gnuplot", std::nullopt});
+  EXPECT_EQ(count_of(slurp(r.index_html), "no evidence yet</td>"), 29);
+}
+
+TEST(BadInput, GnuplotFailureIsReportedInThePage) {
+  const Dataset data = load_dataset(fs::path(ROT_REPORT_FIXTURES) / "study");
+  const ReportResult r = render_report(data, {"fixture", fs::path(ROT_REPORT_TEST_OUT) / "nognuplot-report", "false", std::nullopt});
+  EXPECT_EQ(r.figures_ok, 0);
+  EXPECT_GT(r.figures_failed, 0);
+  const std::string html = slurp(r.index_html);
+  EXPECT_NE(html.find("could not be drawn: gnuplot failed (exit status 1) on figures/gimbal-sigma.gp"), std::string::npos);
+}
+
+// ---- the regression gate ------------------------------------------------------------
+namespace {
+BaselineCheck::Line line_of(const BaselineCheck& c, const std::string& key) {
+  for (const auto& l : c.lines)
+    if (l.key == key) return l;
+  return {key, 0, 0, 0, "absent"};
+}
+}  // namespace
+
+TEST(Baseline, FreshRunMatchesItsOwnBaseline) {
+  const Dataset data = load_dataset(fs::path(ROT_REPORT_FIXTURES) / "study");
+  const fs::path file = fs::path(ROT_REPORT_TEST_OUT) / "baseline-self.json";
+  fs::create_directories(file.parent_path());
+  write_file_atomically(file, baseline_json(data).dump(1));
+  const BaselineCheck c = check_baseline(data, file);
+  EXPECT_FALSE(c.failed());
+  EXPECT_FALSE(c.lines.empty());
+  for (const auto& l : c.lines) EXPECT_EQ(l.status, "same") << l.key;
+}
+
+TEST(Baseline, WorseBeyondTheMarginFailsAndNamesTheFigure) {
+  Dataset data = load_dataset(fs::path(ROT_REPORT_FIXTURES) / "study");
+  const fs::path file = fs::path(ROT_REPORT_TEST_OUT) / "baseline-worse.json";
+  write_file_atomically(file, baseline_json(data).dump(1));
+  const std::string acc_key = "accuracy.max_u/double/slerp/rot";
+  const double before = line_of(check_baseline(data, file), acc_key).base;
+  ASSERT_GT(before, 0);
+  // Raise the worst regime of double slerp by exactly its margin, then by a little more.
+  double* worst = nullptr;
+  for (auto& r : data.accuracy)
+    if (r.scalar == "double" && r.operation == "slerp" && r.metric == "max_u" && (!worst || r.value > *worst)) worst = &r.value;
+  const double allowed = std::max(0.05 * before, 0.25);
+  *worst = before + allowed;
+  EXPECT_EQ(line_of(check_baseline(data, file), acc_key).status, "same");
+  *worst = before + allowed * 1.01;
+  BaselineCheck c = check_baseline(data, file);
+  EXPECT_TRUE(c.failed());
+  EXPECT_EQ(line_of(c, acc_key).status, "worse");
+  *worst = before - 2 * allowed;
+  EXPECT_EQ(line_of(check_baseline(data, file), acc_key).status, "better");
+  EXPECT_FALSE(check_baseline(data, file).failed());  // improvements are reported, not failures
+
+  // Exponents: absolute margin 0.15.
+  auto& fit = data.drift_fits.front();
+  const std::string fit_key = "drift.exponent/" + fit.scalar + "/" + fit.representation + "/" + fit.policy + "/" + fit.generator + "/" + fit.metric;
+  fit.exponent += 0.14;
+  EXPECT_EQ(line_of(check_baseline(data, file), fit_key).status, "same");
+  fit.exponent += 0.02;
+  EXPECT_EQ(line_of(check_baseline(data, file), fit_key).status, "worse");
+
+  // A new NaN fails at once.
+  for (auto& r : data.accuracy)
+    if (r.metric == "nan_count" && r.scalar == "float") {
+      r.value = 1;
+      break;
+    }
+  bool nan_worse = false;
+  for (const auto& l : check_baseline(data, file).lines) nan_worse |= l.key.rfind("accuracy.nan_count/float/", 0) == 0 && l.status == "worse";
+  EXPECT_TRUE(nan_worse);
+}
+
+TEST(Baseline, MissingFigureAndOtherConfigurationFail) {
+  Dataset data = load_dataset(fs::path(ROT_REPORT_FIXTURES) / "study");
+  const fs::path file = fs::path(ROT_REPORT_TEST_OUT) / "baseline-config.json";
+  write_file_atomically(file, baseline_json(data).dump(1));
+  data.drift_fits.clear();
+  BaselineCheck c = check_baseline(data, file);
+  EXPECT_TRUE(c.failed());
+  EXPECT_EQ(line_of(c, "drift.exponent/double/matrix/none/uniform/angle_u").status, "missing");
+  data.sidecars["drift"]["preset"] = "default";
+  c = check_baseline(data, file);
+  ASSERT_FALSE(c.problems.empty());
+  EXPECT_NE(c.problems.front().find("another study configuration"), std::string::npos);
+  EXPECT_TRUE(check_baseline(data, fs::path(ROT_REPORT_TEST_OUT) / "no-such-baseline.json").failed());
+}
