@@ -1,1 +1,19 @@
-# properties: see the README in this folder.
+# properties: RapidCheck laws over every scalar type, run through GoogleTest (README.md).
+#
+# rot_property_support: the reusable part (scalar list, oracle, generators, tolerances, the
+# rc::check wrapper) and the property bodies in laws/, shared by the GoogleTest suites and by
+# `rotcheck prove`. Suites are split over several executables to keep compile times down.
+add_library(rot_property_support INTERFACE)
+target_include_directories(rot_property_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rot_property_support INTERFACE rot::rot rot::multiprecision rapidcheck GTest::gtest)
+
+rot_add_property(rot_properties_algebra
+  SOURCES algebra_test.cpp complex_test.cpp)
+rot_add_property(rot_properties_rotation
+  SOURCES rotation_test.cpp conversions_test.cpp)
+rot_add_property(rot_properties_euler
+  SOURCES euler_test.cpp)
+rot_add_property(rot_properties_slerp
+  SOURCES slerp_test.cpp counterexamples_test.cpp uniform_test.cpp)
+rot_add_property(rot_properties_regressions
+  SOURCES regressions_test.cpp)

@@ -1,0 +1,298 @@
+// Euler angles (C1, C3, C28): Euler → matrix → Euler away from gimbal lock, every sequence
+// (12 axis patterns × intrinsic/extrinsic), the stated ranges, and the gimbal-lock
+// degeneracy: R(a, θ*, c) depends on a ± c only, the Jacobian loses rank at θ* with the
+// smallest singular value vanishing like the distance, and matrix → Euler → matrix still
+// reproduces the rotation at lock, flagged.
+#pragma once
+
+#include <rot/euler.hpp>
+
+#include "../support/generators.hpp"
+#include "../support/require.hpp"
+#include "../support/tolerances.hpp"
+
+namespace rot_props::euler {
+
+using rot::EulerAngles;
+using rot::EulerSequence;
+using rot::Mat3;
+using rot::Quaternion;
+
+inline rc::Gen<EulerSequence> gen_sequence() {
+  return rc::gen::map(rc::gen::inRange(0, 24), [](int i) { return rot::all_euler_sequences()[static_cast<std::size_t>(i)]; });
+}
+
+// The oracle matrix of Euler angles (conventions.hpp): intrinsic ABC = R_A(a) R_B(b) R_C(c),
+// extrinsic abc = R_C(c) R_B(b) R_A(a).
+inline ref::M euler_matrix(const EulerSequence& seq, const ref::O& a, const ref::O& b, const ref::O& c) {
+  const ref::M A = ref::axis_rotation(seq.axes[0], a), B = ref::axis_rotation(seq.axes[1], b), C = ref::axis_rotation(seq.axes[2], c);
+  return seq.intrinsic ? ref::mmul(ref::mmul(A, B), C) : ref::mmul(ref::mmul(C, B), A);
+}
+
+// The singular middle angles in the oracle: {0, π} (proper) or {−π/2, π/2} (Tait–Bryan).
+inline ref::O lock_angle(const EulerSequence& seq, int which) {
+  if (rot::is_proper(seq)) return which == 0 ? ref::O(0) : ref::pi();
+  return which == 0 ? -ref::pi() / 2 : ref::pi() / 2;
+}
+
+// Distance of the middle angle b from the nearer lock.
+inline ref::O lock_distance(const EulerSequence& seq, const ref::O& b) {
+  const ref::O d0 = abs(b - lock_angle(seq, 0)), d1 = abs(b - lock_angle(seq, 1));
+  return d0 < d1 ? d0 : d1;
+}
+
+inline ref::O wrap(const ref::O& x) {
+  const ref::O two_pi = 2 * ref::pi();
+  return x - two_pi * round(x / two_pi);
+}
+
+template <class S>
+struct EulerCase {
+  EulerAngles<S> e;
+  std::string regime;
+};
+template <class S>
+std::ostream& operator<<(std::ostream& os, const EulerCase<S>& c) {
+  return os << c.regime << " " << rot::to_string(c.e.seq) << " (" << show_scalar(c.e.a) << ", " << show_scalar(c.e.b) << ", " << show_scalar(c.e.c) << ")";
+}
+
+// Angles k/2^12 (first and third in (−π, π)); the middle angle in one of three regimes:
+// generic interior, exactly at lock (the singular value rounded to S), within 1e-10 of lock
+// (offset k/256·2^-e, e ≥ 34), or at a moderate distance 2^-e, e in [4, 20].
+template <class S>
+rc::Gen<EulerCase<S>> gen_euler(bool allow_lock) {
+  return rc::gen::exec([allow_lock] {
+    const EulerSequence seq = *gen_sequence();
+    const S a = ldexp_s(S(*rc::gen::inRange(-12867, 12868)), -12);
+    const S c = ldexp_s(S(*rc::gen::inRange(-12867, 12868)), -12);
+    const int kind = allow_lock ? *rc::gen::weightedElement<int>({{3, 0}, {1, 1}, {1, 2}, {1, 3}}) : *rc::gen::weightedElement<int>({{3, 0}, {1, 3}});
+    const int which = *rc::gen::inRange(0, 2);
+    const S lock = static_cast<S>(lock_angle(seq, which));
+    const S inward = (rot::is_proper(seq) ? (which == 0 ? S(1) : S(-1)) : (which == 0 ? S(1) : S(-1)));
+    S b;
+    std::string regime;
+    if (kind == 0) {  // interior: lock + (1/8 + k/4096·(π − 1/4)) inward... simply a fraction of the range
+      const int k = *rc::gen::inRange(1, 4096);
+      const S width = rot::is_proper(seq) ? pi_s<S>() : pi_s<S>();
+      b = S(lock + inward * S(S(1) / S(8) + S(S(k) / S(4096)) * S(width - S(1) / S(4))));
+      regime = "middle angle generic";
+    } else if (kind == 1) {
+      b = lock;
+      regime = "at gimbal lock";
+    } else if (kind == 2) {
+      const int e = *rc::gen::inRange(34, std::max(35, std::numeric_limits<S>::digits + 10));
+      const int k = *rc::gen::inRange(1, 256);
+      b = S(lock + inward * ldexp_s(S(k) / S(256), -e));
+      regime = "within 1e-10 of gimbal lock";
+    } else {
+      const int e = *rc::gen::inRange(4, 21);
+      b = S(lock + inward * ldexp_s(S(1), -e));
+      regime = "near gimbal lock (2^-4..2^-20)";
+    }
+    EulerAngles<S> out;
+    out.a = a;
+    out.b = b;
+    out.c = c;
+    out.seq = seq;
+    return EulerCase<S>{out, regime};
+  });
+}
+
+template <class S>
+double trig3(const EulerAngles<S>& e) {
+  return tol::trig(static_cast<double>(e.a)) + tol::trig(static_cast<double>(e.b)) + tol::trig(static_cast<double>(e.c));
+}
+
+// C1: the three successive rotations give the oracle's matrix, in the order of conventions.hpp,
+// and to_quaternion gives the same rotation.
+template <class S>
+void eulerAnglesComposeTheThreeRotations() {
+  const auto c = *gen_euler<S>(true);
+  RC_TAG(c.regime);
+  RC_TAG(rot::to_string(c.e.seq));
+  const ref::M exact = euler_matrix(c.e.seq, rot_props::promote(c.e.a), rot_props::promote(c.e.b), rot_props::promote(c.e.c));
+  const double bound = tol::euler_forward + 2 * trig3(c.e);
+  require_within<S>(ref::in_u<S>(ref::diff(rot::to_matrix(c.e), exact)), bound, "to_matrix(EulerAngles)");
+  require_within<S>(ref::in_u<S>(ref::diff(rot::to_matrix(rot::to_quaternion(c.e)), exact)), bound + tol::to_matrix + 4 * tol::product, "to_matrix(to_quaternion(EulerAngles))");
+}
+
+// C1: Euler → matrix → Euler returns the same angles away from gimbal lock, within the
+// backward bound over the conditioning sin(distance to lock); the quaternion path as well.
+template <class S>
+void eulerMatrixEulerReturnsTheAngles() {
+  const auto c = *gen_euler<S>(false);
+  RC_TAG(c.regime);
+  const ref::O dist = lock_distance(c.e.seq, rot_props::promote(c.e.b));
+  const double cond = static_cast<double>(1 / sin(dist));
+  const double bound = (tol::euler_angles + 2 * trig3(c.e)) * cond;
+  for (int path = 0; path < 2; ++path) {
+    const EulerAngles<S> back = path == 0 ? rot::to_euler(rot::to_matrix(c.e), c.e.seq) : rot::to_euler(rot::to_quaternion(c.e), c.e.seq);
+    const char* name = path == 0 ? "to_euler(to_matrix(e))" : "to_euler(to_quaternion(e))";
+    require(!back.gimbal_lock, std::string(name) + " flagged gimbal lock away from it");
+    require(back.seq == c.e.seq, "to_euler changed the sequence");
+    require_within<S>(ref::in_u<S>(abs(wrap(rot_props::promote(back.a) - rot_props::promote(c.e.a)))), bound, std::string(name) + " first angle");
+    require_within<S>(ref::in_u<S>(abs(rot_props::promote(back.b) - rot_props::promote(c.e.b))), bound, std::string(name) + " middle angle");
+    require_within<S>(ref::in_u<S>(abs(wrap(rot_props::promote(back.c) - rot_props::promote(c.e.c)))), bound, std::string(name) + " third angle");
+  }
+}
+
+// conventions.hpp ranges, and matrix → Euler → matrix reproduces every rotation (all regimes).
+template <class S>
+void eulerAnglesAreInRangeAndReproduceTheRotation() {
+  const auto q = *gen_rotation<S>();
+  const EulerSequence seq = *gen_sequence();
+  RC_TAG(q.regime);
+  const EulerAngles<S> e = rot::to_euler(q.q, seq);
+  RC_CLASSIFY(e.gimbal_lock, "flagged gimbal lock");
+  const ref::O pi = ref::pi();
+  const ref::O a = rot_props::promote(e.a), b = rot_props::promote(e.b), c = rot_props::promote(e.c);
+  const ref::O pis = rot_props::promote(pi_s<S>());
+  const ref::O hi = pis > pi ? pis : pi;
+  require(a > -hi && a <= hi && c > -hi && c <= hi, "first/third angle outside (-pi, pi]");
+  if (rot::is_proper(seq)) require(b >= 0 && b <= hi, "proper middle angle outside [0, pi]");
+  else require(b >= -hi / 2 && b <= hi / 2, "Tait-Bryan middle angle outside [-pi/2, pi/2]");
+  const ref::M exact = ref::matrix(ref::promote(q.q));
+  require_within<S>(ref::in_u<S>(ref::diff(rot::to_matrix(e), exact)), tol::euler_backward + 2 * trig3(e), "to_matrix(to_euler(q))");
+}
+
+// C3, C28: at the singular middle angle θ*, R(a, θ*, c) depends only on a ± c: shifting a by
+// d and c by ∓d leaves the library's matrix unchanged (to rounding).
+template <class S>
+void atGimbalLockOnlyTheCombinationMatters() {
+  const EulerSequence seq = *gen_sequence();
+  const int which = *rc::gen::inRange(0, 2);
+  RC_TAG(rot::to_string(seq));
+  const S a = ldexp_s(S(*rc::gen::inRange(-6000, 6001)), -12), c = ldexp_s(S(*rc::gen::inRange(-6000, 6001)), -12);
+  const S d = ldexp_s(S(*rc::gen::inRange(-6000, 6001)), -12);
+  const S b = static_cast<S>(lock_angle(seq, which));
+  // Which combination is invariant, from the oracle at the exact θ*.
+  const ref::O A = rot_props::promote(a), C = rot_props::promote(c), D = rot_props::promote(d), B = lock_angle(seq, which);
+  const ref::M m0 = euler_matrix(seq, A, B, C);
+  const bool sum_invariant = ref::mdiff(euler_matrix(seq, A + D, B, C - D), m0) < ref::mdiff(euler_matrix(seq, A + D, B, C + D), m0);
+  const ref::M other = euler_matrix(seq, A + D, B, sum_invariant ? C - D : C + D);
+  require(ref::mdiff(other, m0) < ref::O(1e-100), "oracle: R(a, lock, c) does not depend on a +- c only");
+  EulerAngles<S> e0, e1;
+  e0.seq = e1.seq = seq;
+  e0.a = a; e0.b = b; e0.c = c;
+  e1.a = S(a + d); e1.b = b; e1.c = sum_invariant ? S(c - d) : S(c + d);
+  // Each matrix within the forward bound of the oracle at the rounded angles; θ* rounded to
+  // S is ε/2·|θ*| off the lock, which moves R by ≤ that times |d|·2.
+  const double bound = 2 * (tol::euler_forward + 2 * (trig3(e0) + trig3(e1)) / 2) + 2 * 2 * std::abs(static_cast<double>(d)) + 4;
+  require_within<S>(ref::in_u<S>(ref::diff(rot::to_matrix(e1), ref::promote(rot::to_matrix(e0)))), bound, "R(a + d, lock, c -+ d) vs R(a, lock, c)");
+}
+
+// The 3×3 Jacobian of the angles → rotation map (columns: the angular velocity of each angle,
+// ω_i = axial(Rᵀ ∂R/∂angle_i)), by central differences in the oracle.
+inline std::array<ref::V, 3> euler_jacobian(const EulerSequence& seq, const ref::O& a, const ref::O& b, const ref::O& c) {
+  const ref::O h = ref::O(1e-60);
+  const ref::M r = euler_matrix(seq, a, b, c);
+  const ref::M rt{{{r.m[0][0], r.m[1][0], r.m[2][0]}, {r.m[0][1], r.m[1][1], r.m[2][1]}, {r.m[0][2], r.m[1][2], r.m[2][2]}}};
+  std::array<ref::V, 3> j;
+  for (int i = 0; i < 3; ++i) {
+    const ref::O da = i == 0 ? h : ref::O(0), db = i == 1 ? h : ref::O(0), dc = i == 2 ? h : ref::O(0);
+    const ref::M p = euler_matrix(seq, a + da, b + db, c + dc), m = euler_matrix(seq, a - da, b - db, c - dc);
+    ref::M d;
+    for (int x = 0; x < 3; ++x)
+      for (int y = 0; y < 3; ++y) d.m[x][y] = (p.m[x][y] - m.m[x][y]) / (2 * h);
+    const ref::M w = ref::mmul(rt, d);
+    j[static_cast<std::size_t>(i)] = ref::V{(w.m[2][1] - w.m[1][2]) / 2, (w.m[0][2] - w.m[2][0]) / 2, (w.m[1][0] - w.m[0][1]) / 2};
+  }
+  return j;
+}
+
+// Singular values of a 3×3 matrix with columns j: square roots of the eigenvalues of JᵀJ
+// (symmetric; trigonometric solution of the characteristic cubic), ascending.
+inline std::array<ref::O, 3> singular_values(const std::array<ref::V, 3>& j) {
+  ref::O g[3][3];
+  for (int x = 0; x < 3; ++x)
+    for (int y = 0; y < 3; ++y) g[x][y] = ref::vdot(j[static_cast<std::size_t>(x)], j[static_cast<std::size_t>(y)]);
+  const ref::O p1 = g[0][1] * g[0][1] + g[0][2] * g[0][2] + g[1][2] * g[1][2];
+  const ref::O q = (g[0][0] + g[1][1] + g[2][2]) / 3;
+  const ref::O p2 = (g[0][0] - q) * (g[0][0] - q) + (g[1][1] - q) * (g[1][1] - q) + (g[2][2] - q) * (g[2][2] - q) + 2 * p1;
+  const ref::O p = sqrt(p2 / 6);
+  ref::O bm[3][3];
+  for (int x = 0; x < 3; ++x)
+    for (int y = 0; y < 3; ++y) bm[x][y] = (g[x][y] - (x == y ? q : ref::O(0))) / p;
+  const ref::O detb = bm[0][0] * (bm[1][1] * bm[2][2] - bm[1][2] * bm[2][1]) - bm[0][1] * (bm[1][0] * bm[2][2] - bm[1][2] * bm[2][0]) +
+                      bm[0][2] * (bm[1][0] * bm[2][1] - bm[1][1] * bm[2][0]);
+  ref::O r = detb / 2;
+  if (r < -1) r = -1;
+  if (r > 1) r = 1;
+  const ref::O phi = acos(r) / 3;
+  const ref::O e1 = q + 2 * p * cos(phi), e3 = q + 2 * p * cos(phi + 2 * ref::pi() / 3);
+  const ref::O e2 = 3 * q - e1 - e3;
+  auto s = [](const ref::O& x) { return x > 0 ? sqrt(x) : ref::O(0); };
+  return {s(e3), s(e2), s(e1)};
+}
+
+// C3, C28: the Euler-angle Jacobian has rank 2 at lock (σ_min = 0, σ_2 > 0) and rank 3
+// elsewhere, with σ_min vanishing like the distance δ to lock: σ_min(δ)/σ_min(δ/2) → 2.
+// The library's map equals the oracle's (eulerAnglesComposeTheThreeRotations), so this is
+// the library's Jacobian too. The unit quaternion map has no such point: its angular
+// velocity Jacobian is 2·I for every q (the columns 2 q*·(q·(0, e_i)) = 2 e_i).
+template <class S>
+void eulerJacobianLosesRankOnlyAtLock() {
+  const EulerSequence seq = *gen_sequence();
+  const int which = *rc::gen::inRange(0, 2);
+  const int e = *rc::gen::inRange(8, 30);
+  RC_TAG(rot::to_string(seq));
+  const ref::O a = ref::O(*rc::gen::inRange(-12867, 12868)) / 4096, c = ref::O(*rc::gen::inRange(-12867, 12868)) / 4096;
+  const ref::O lock = lock_angle(seq, which);
+  const ref::O inward = (which == 0) ? ref::O(1) : ref::O(-1);
+  const ref::O delta = ldexp(ref::O(1), -e);
+  const auto s0 = singular_values(euler_jacobian(seq, a, lock, c));
+  require(s0[0] < ref::O(1e-50), "Jacobian is not rank-deficient at lock");
+  require(s0[1] > ref::O(0.5), "Jacobian lost more than one rank at lock");
+  const auto s1 = singular_values(euler_jacobian(seq, a, lock + inward * delta, c));
+  const auto s2 = singular_values(euler_jacobian(seq, a, lock + inward * delta / 2, c));
+  require(s1[0] > 0, "Jacobian rank-deficient away from lock");
+  const ref::O ratio = s1[0] / s2[0];
+  require(abs(ratio - 2) < ref::O(1e-2), "sigma_min does not vanish linearly with the distance to lock");
+  // σ_min/δ is bounded away from 0 and ∞ (between 1/2 and 1 for unit-vector columns).
+  const ref::O slope = s1[0] / delta;
+  require(slope > ref::O(0.4) && slope < ref::O(1.01), "sigma_min / distance is not of order 1");
+  // The quaternion parametrization: tangent directions q·(0, e_i)/2 rotate at unit rate.
+  const auto rq = *gen_rotation<S>();
+  const ref::Q Q = ref::unit(ref::promote(rq.q));
+  for (int i = 0; i < 3; ++i) {
+    ref::Q t{0, 0, 0, 0};
+    (i == 0 ? t.x : i == 1 ? t.y : t.z) = 1;
+    const ref::Q w = ref::scale(ref::O(2), ref::mul(ref::conj(Q), ref::mul(Q, t)));
+    require(abs(ref::vnorm(ref::V{w.x, w.y, w.z}) - 2) < ref::O(1e-100), "quaternion map Jacobian is not 2I");
+  }
+}
+
+// C3, C28: matrix → Euler → matrix reproduces the rotation at gimbal lock, with the lock
+// flagged, the middle angle exactly singular and the third angle 0 (dm_control#555: 180° off
+// for ZYX/XZY/YZX; nalgebra#1482: wrong sign at lock; kornia#3993: atan2(0, 0)).
+template <class S>
+void matrixToEulerAtLockIsFlaggedAndReproducesTheRotation() {
+  const EulerSequence seq = *gen_sequence();
+  const int which = *rc::gen::inRange(0, 2);
+  const bool exact_lock = *rc::gen::weightedElement<bool>({{2, true}, {1, false}});
+  RC_TAG(rot::to_string(seq));
+  RC_TAG(exact_lock ? "at gimbal lock" : "within 1e-10 of gimbal lock");
+  const ref::O a = ref::O(*rc::gen::inRange(-12867, 12868)) / 4096, c = ref::O(*rc::gen::inRange(-12867, 12868)) / 4096;
+  const ref::O inward = (which == 0) ? ref::O(1) : ref::O(-1);
+  const ref::O offset = exact_lock ? ref::O(0) : ldexp(ref::O(*rc::gen::inRange(1, 256)), -8 - *rc::gen::inRange(34, 60));
+  const ref::M exact = euler_matrix(seq, a, lock_angle(seq, which) + inward * offset, c);
+  Mat3<S> r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r.m[i][j] = static_cast<S>(exact.m[i][j]);
+  const EulerAngles<S> e = rot::to_euler(r, seq);
+  const double offset_u = ref::in_u<S>(offset);
+  if (exact_lock) {
+    require(e.gimbal_lock, "gimbal lock not flagged at lock");
+  }
+  if (e.gimbal_lock) {
+    require(e.c == S(0), "third angle is not 0 at lock");
+    const auto sing = rot::euler_middle_singular<S>(seq);
+    require(e.b == sing[0] || e.b == sing[1], "middle angle at lock is not the singular value");
+  }
+  // Reproduced rotation: the backward bound, plus at a flagged lock the neglected offset
+  // (its effect on R is ≤ 2·offset).
+  const double bound = tol::euler_backward + 2 * trig3(e) + (e.gimbal_lock ? 2 * offset_u : 0.0);
+  require_within<S>(ref::in_u<S>(ref::diff(rot::to_matrix(e), exact)), bound + 0.5, "to_matrix(to_euler(R)) at lock");
+}
+
+}  // namespace rot_props::euler

@@ -1,0 +1,169 @@
+// Every tolerance of the property suite, in units of the tested scalar's machine epsilon ε
+// (ε = 2u, u the unit roundoff), each with the derivation of its bound.
+//
+// Notation: γ_n = n·u/(1 − n·u) < n·u·(1 + 1e-6) = (n/2)·ε·(1 + 1e-6) for every type under
+// test (Higham, "Accuracy and Stability of Numerical Algorithms", 2nd ed., §3.1). A sum of n
+// products has absolute error ≤ γ_n Σ|products| (Higham (3.4)); Σ over a Hamilton product
+// component of |p_i||q_j| is ≤ |p||q| (Cauchy–Schwarz, the q_j being a signed permutation).
+// The elementary functions (sin, cos, atan2, sqrt) of glibc, x87 and Boost.Multiprecision are
+// taken as ≤ 1 ulp ≈ ε/2·|result|... we budget 1ε each (faithful, not correctly rounded).
+// Inputs are exact in the oracle (promoted), so only the library's own roundings count.
+// Each bound carries a +1% (or +0.01ε) slack for the second-order terms (n·u)² dropped.
+// "observed" is the largest error seen in `make properties-thorough` (10,000 cases, all
+// five scalar types), so the reader can see how tight each bound is.
+#pragma once
+
+namespace rot_props::tol {
+
+// ---- quaternion algebra (quaternion.hpp) ------------------------------------------------------
+// Hamilton product, each component a signed sum of 4 products: γ_4|p||q| = 2ε|p||q|.
+inline constexpr double product = 2.01;
+// (pq)r against the exact product: γ_4|pq||r| for the second product, plus the first
+// product's error ‖Δ‖₂ ≤ √4·γ_4|p||q| carried through |·r|: (2 + 4)ε|p||q||r|.
+inline constexpr double triple_product = 6.05;
+// norm(q), relative: q/m (u per component), 4 squares and 3 sums (γ_4 on |q/m|², half of it
+// after the square root), the square root (u) and ·m (u): u + 2u + u + u = 5u = 2.5ε.
+inline constexpr double norm = 2.55;
+// norm(pq) against |p||q|: the product's ‖Δ‖₂ ≤ 2·γ_4|p||q| = 4ε, plus norm's 2.5ε.
+inline constexpr double norm_of_product = 6.55;
+// normalize(q), each component (≤ 1 in size): q/m (u), √|q/m|² (γ_4/2 + u = 3u), ÷ (u): 5u.
+inline constexpr double normalize = 2.55;
+// inverse(q), each component relative to |q|⁻¹: q/m (u), |q/m|² (γ_4), ·m (u), ÷ (u): 7u.
+inline constexpr double inverse = 3.55;
+// inverse(pq) against (pq)⁻¹: the input perturbation δ = ‖Δ‖/|pq| ≤ 4ε passes through the
+// inverse with condition 1 (|(q+Δ)⁻¹ − q⁻¹| ≤ δ/(1−δ)|q⁻¹|), plus the inverse's 3.5ε.
+inline constexpr double inverse_of_product = 7.6;
+// inverse(q')·inverse(q): two inverses (‖·‖₂ ≤ 2·3.5ε relative each) and the product (2ε).
+inline constexpr double product_of_inverses = 16.2;
+// q·inverse(q) against 1: the inverse's ‖Δ‖₂ ≤ 7ε relative, and the product's 2ε.
+inline constexpr double times_inverse = 9.1;
+
+// ---- rotation (quaternion.hpp, matrix.hpp, convert.hpp) ---------------------------------------
+// to_matrix(q), each entry: the squares/products (u), n = |q|² (γ_4 relative), the diagonal's
+// signed 4-term sum (γ_4 n absolute) and ÷n (u): 9u = 4.5ε; off-diagonal: s = 2/n (5u),
+// xy ± wz (γ_2(|xy| + |wz|), and 2(|xy| + |wz|) ≤ n), ·s (u): 8u.
+inline constexpr double to_matrix = 4.55;
+// ‖RᵀR − I‖_F ≤ 2‖E‖_F + ‖E‖²_F with ‖E‖_F ≤ 3·4.5ε (E the to_matrix error above).
+inline constexpr double orthogonality = 27.3;
+// |det R − 1| ≤ |tr(adj(R) E)| + O(ε²) ≤ ‖R‖_F‖E‖_F = √3·13.5ε.
+inline constexpr double determinant = 23.6;
+// R·v, each component relative to |v|: 3 products and 2 sums (γ_3·|row||v| = 1.5ε) plus
+// the entries' error (√3·4.5ε).
+inline constexpr double matrix_rotate = 9.4;
+// rotate_fast (Giesen): t = 2 u×v (γ_2|u||v| per component), w·t, u×t (γ_2|u||t| plus
+// √3·|u|·|Δt|), two sums (γ_2 of the three terms' sizes). With |u|, |w| ≤ 1 the sum of the
+// terms, maximised over |u|² + w² = 1, is ≤ 17u = 8.5ε; we state 9ε.
+inline constexpr double rotate_fast = 9.0;
+// rotate_sandwich: q·(0,v) (3-term sums: γ_3|q||v|) and ·q* (γ_4 plus the first product's
+// ‖Δ‖₂ ≤ √3·γ_3): (2 + 1.5·√3 + 1.5)ε ≤ 6.2ε.
+inline constexpr double rotate_sandwich = 6.2;
+// A non-unit input quaternion (|q|² = 1 + δ, δ from the generator's rounding) rotates with
+// rotate_fast to |q|²R v − δ v: an extra ≤ 2|δ||v|; with the sandwich to |q|²R v: ≤ |δ||v|.
+// The properties add these with the δ of each case measured in the oracle.
+inline constexpr double unit_defect_fast = 2.0;
+inline constexpr double unit_defect_sandwich = 1.0;
+// from_axis_angle_unit(n, θ): θ/2 exact, cos and sin (1ε each), ·n (u): 1.5ε per component.
+inline constexpr double from_axis_angle = 1.55;
+
+// ---- conversions (convert.hpp, axis_angle.hpp) ----------------------------------------------
+// to_quaternion(to_matrix(q)) against ±q/|q| (Shepperd): the pivot t_k = 1 ± R_00 ± R_11 ± R_22
+// has error ≤ 3·4.5ε + γ_3·4 = 19.5ε, t_k ≥ 1, and |q_k| = √t_k/2 has error Δt/(4√t_k) ≤
+// 4.9ε; the other components (R_ij ± R_ji)/(4|q_k|), |q_k| ≥ 1/2: (2·4.5ε + ε)/2 + rounding
+// of 1/(4|q_k|) (1.5ε) ≤ 6.5ε.
+inline constexpr double quaternion_round_trip = 6.6;
+// to_matrix(to_quaternion(R)) against R (R the rounded oracle matrix, |ΔR| ≤ ε/2): the
+// quaternion's error (6.5ε, now from an input with 0.5ε entries: ≤ 6.5ε/4.5·0.5 + rounding
+// ≤ 3ε) through to_matrix (∂R/∂q ≤ 4 per unit, 2‖Δq‖₂·2 = 4·2·3ε) plus to_matrix's 4.5ε.
+inline constexpr double matrix_round_trip = 30.0;
+
+}  // namespace rot_props::tol
+
+namespace rot_props::tol {
+// ---- 2D rotations by unit complex numbers (complex2d.hpp) --------------------------------------
+// rotation2d(θ) = (cos θ, sin θ): one elementary function each, trig(θ) below.
+// The elementary functions: glibc's and x87's sin/cos are faithful (< 1 ulp); Boost's
+// cpp_bin_float sin/cos reduce the argument with π to a few guard digits only, leaving an
+// absolute error that grows with |x| (seen: 1.62ε for sin(−2π) in cpp_bin_float_50). The
+// budget for sin(x), cos(x) is therefore 1ε + ε|x|/2 absolute.
+inline double trig(double x) { return 1.0 + 0.5 * (x < 0 ? -x : x); }
+// rotate2d(e^{iθ}, z) relative to |z|: the product's γ_2|z| (1ε) plus the entries' 1ε
+// through |x| + |y| ≤ √2|z|: (1 + √2)ε.
+inline constexpr double rotate2d = 2.45;
+// e^{ia}·e^{ib} against e^{i(a+b)}: the two factors' errors (√2·1ε each through a unit
+// factor) plus the product's 1ε: (1 + 2√2)ε.
+inline constexpr double compose2d = 3.9;
+// angle2d(rotation2d(θ)) against θ, relative to max(|θ|, ε-floor): cos, sin (1ε·|θ| each for
+// |θ| ≤ π, from d atan2 = (x dy − y dx)) and the atan2 (1ε): 3ε|θ|.
+inline constexpr double angle2d = 3.05;
+// Polar form |z|·e^{i arg z} against z, relative to |z|: |z| (2.5ε, as norm), arg z (1ε·π
+// absolute at most... it is an angle error, |Δθ| ≤ 1.6ε) and e^{iθ} (1ε each): 2.5 + 1.6 + 1 + 1.
+inline constexpr double polar_form = 6.15;
+}  // namespace rot_props::tol
+
+namespace rot_props::tol {
+// ---- axis-angle and rotation vectors (convert.hpp) ---------------------------------------------
+// to_axis_angle(q): θ = 2 atan2(|V|, |w|) relative to θ: |V| (2.5ε relative, as norm), the
+// atan2 (1ε; d atan2(n, w)/atan2 ≤ dn/n), ×2 exact: 3.5ε relative. Axis V/|V|: 2.5ε + u.
+inline constexpr double axis_angle_angle = 3.55;
+inline constexpr double axis_angle_axis = 3.05;
+// to_rotation_vector(q) relative to |θ|: the angle's 3.5ε, ÷|V| (2.5ε + u), ·V (u): 7.5ε.
+inline constexpr double rotation_vector = 7.55;
+// Rodrigues R = I + sin θ K + 2 sin²(θ/2) K²: sin θ and sin(θ/2) (trig budget each), the
+// square and ×2 (u, exact), the products with the axis (u each, the axis itself 1.5ε off
+// unit after normalization), the sums of the K² term (γ_3): 6ε on top of the trig budgets;
+// off-diagonals scale with min(θ, 1) (every term carries a factor sin θ or sin²(θ/2)).
+inline constexpr double rodrigues = 6.0;
+}  // namespace rot_props::tol
+
+namespace rot_props::tol {
+// ---- SLERP (slerp.hpp) ------------------------------------------------------------------------
+// slerp(q0, q1, t) against the oracle (q0 (q0* q1')^t): Ω = 2 atan2(|q0 − r|, |q0 + r|)
+// relative to itself (the differences are exact by Sterbenz for close inputs, else γ_1;
+// the norms 2.5ε each, atan2 1ε: 6ε relative), the sinc ratios (each sinc 2ε, three of them,
+// the products u each: 7ε relative in a and b, and Ω's error moves them by ≤ Ω·|∂a/∂Ω|·6εΩ
+// ≤ 6ε), the blend a q0 + b r (γ_2 with a, b ≥ 0 and a + b ≤ √2): ≈ (7 + 6 + 1)·√2 ≈ 20ε.
+inline constexpr double slerp = 20.0;
+// |slerp| − 1: implied by the above (≤ the component bound times 2).
+inline constexpr double slerp_norm = 40.0;
+// The lecture's forms (C18 power form, C19 sine form) are accurate only relative to the
+// conditioning of their formula: the sine form divides by sin θ with θ = acos(q·r), whose
+// absolute error is ≤ (2ε + 1ε)/sin θ; the power form's log/pow carries a similar 1/sin θ.
+// The bound is ((20 + 6) + 6/sin θ)ε.
+inline constexpr double slerp_form = 26.0;
+inline constexpr double slerp_form_conditioning = 6.0;
+}  // namespace rot_props::tol
+
+namespace rot_props::tol {
+// ---- Euler angles (euler.hpp) -----------------------------------------------------------------
+// to_matrix(EulerAngles) and to_quaternion(EulerAngles) against the oracle product of the
+// three elementary rotations: three cos/sin pairs (the trig budget of each angle, ×2 for the
+// entries that carry two of them), two products of elementals, each entry a sum of ≤ 2
+// non-zero products (γ_2 = 1ε each): 4ε on top of the trig budgets.
+inline constexpr double euler_forward = 4.0;
+// to_matrix(to_euler(R)) against R (backward error, valid at and near lock too): Shepperd's
+// quaternion (≤ 6.6ε from an accurate R), the half-angle pairs (a ± c, b) recovered by
+// atan2/hypot (1ε each, the combination passes to the rotation with gain ≤ 2), the forward
+// map back (4ε + trig budgets), and at lock the neglected middle-angle offset ≤ 2 atan(u) ≈ 1ε:
+// 6.6 + 4 + 4 + 1 ≈ 16ε on top of the trig budgets.
+inline constexpr double euler_backward = 16.0;
+// Euler → matrix → Euler angles against the input, at distance δ from lock: the backward
+// error above divided by the conditioning sin δ of the first and third angles (the middle
+// angle is well-conditioned).
+inline constexpr double euler_angles = 16.0;
+}  // namespace rot_props::tol
+
+namespace rot_props::tol {
+// accurate_cross: each component a 2×2 determinant by Kahan's FMA algorithm, relative error
+// ≤ 2u = 1ε (Jeannerod, Louvet & Muller 2013).
+inline constexpr double accurate_cross = 1.01;
+// angular_distance(a, b) relative to the angle θ: the compensated components of a* b (dot2:
+// relative error u plus u²·Σ|terms|, i.e. ≤ 1ε + 2ε·(ε/θ) for unit inputs with the vector
+// part ≈ sin(θ/2)), |V| (2.5ε), atan2 (1ε), the input's norm defect (their |a|, |b| ≠ 1 moves
+// only w and V together: angle-invariant to first order): 4.5ε + 4ε·(ε/θ).
+inline constexpr double angular_distance = 4.55;
+inline constexpr double angular_distance_floor = 4.0;
+// rotation_angle(R) absolute: |a| = |skew| from entries with ≤ 4.5ε error each (√3·2·4.5ε
+// on a vector of size 2 sin θ, halved by the atan2's factor 2), c = tr R − 1 (3·4.5ε + γ_3·3,
+// again halved): ≤ 8ε + 9ε, and atan2 1ε·θ: 17ε + π·1ε.
+inline constexpr double matrix_rotation_angle = 20.2;
+}  // namespace rot_props::tol
