@@ -176,13 +176,18 @@ TYPED_TEST(Conversions, specialAnglesSurviveEveryRoundTrip) {
     const rot::Quaternion<S> qr = rot::to_quaternion(rv);
     EXPECT_LE(rot_test::vec_rel_err_u(qr.vec(), rot::to_quaternion(rot::RotationVector<mp>{to_mp(rv.v)}).vec()),
               kRelative) << at;
-    // Matrices (Rodrigues from axis-angle and from rotation vector, and from the
+    // Matrices (from axis-angle and from rotation vector, both through the quaternion, the
+    // lecture's Rodrigues form, and from the
     // quaternion) against MPFR of the same inputs.
     const rot::Mat3<S> m = rot::to_matrix(aa);
     const double me = rot_test::abs_err_u(m, rot::to_matrix(aa_mp));
     EXPECT_LE(me, kMatrix) << at;
     EXPECT_LE(rot_test::abs_err_u(rot::to_matrix(rv), rot::to_matrix(rot::RotationVector<mp>{to_mp(rv.v)})), kMatrix) << at;
     EXPECT_LE(rot_test::abs_err_u(rot::to_matrix(q), rot::to_matrix(q_mp)), kMatrix) << at;
+    // Rodrigues' form as the lecture writes it: 1 − b(n_j² + n_k²) with b ≤ 2 cancels near
+    // π; its entries carry up to 2·(3u) from b·(…) plus the subtraction: ≤ 2·kMatrix.
+    EXPECT_LE(rot_test::abs_err_u(rot::to_matrix_rodrigues(aa), rot::to_matrix(aa_mp)), 2 * kMatrix) << at;
+    EXPECT_LE(rot_test::abs_err_u(rot::to_matrix_rodrigues(rv), rot::to_matrix(rot::RotationVector<mp>{to_mp(rv.v)})), 2 * kMatrix) << at;
     worst_mat = std::max(worst_mat, me);
     // Matrix → axis-angle: θ back, relative to θ (tiny angles included: Shepperd's w pivot
     // divides the skew entries, which are θ n to full relative accuracy).
@@ -194,7 +199,7 @@ TYPED_TEST(Conversions, specialAnglesSurviveEveryRoundTrip) {
   }
   rot_test::report_measured("axis-angle/rotvec round-trip angle, max rel err", name, worst_angle);
   rot_test::report_measured("quaternion vector part from axis-angle, max rel err", name, worst_rel);
-  rot_test::report_measured("Rodrigues matrix, max abs err", name, worst_mat);
+  rot_test::report_measured("to_matrix(AxisAngle), max abs err", name, worst_mat);
 }
 
 TYPED_TEST(Conversions, subnormalAnglesGiveNoNaN) {
