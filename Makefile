@@ -44,6 +44,12 @@ test: build
 report: build
 	$(ROTCHECK) study drift --preset default --out $(STUDY_DIR)
 	$(ROTCHECK) study accuracy --preset default --out $(STUDY_DIR)
+	@if $(ROTCHECK) study lecture --help >/dev/null 2>&1; then $(ROTCHECK) study lecture --out $(STUDY_DIR); \
+	  else echo "report: rotcheck has no 'study lecture' yet"; fi
+	@if $(ROTCHECK) opcount --help >/dev/null 2>&1; then $(ROTCHECK) opcount --json > $(STUDY_DIR)/opcount.json.tmp && \
+	  mv $(STUDY_DIR)/opcount.json.tmp $(STUDY_DIR)/opcount.json; else echo "report: rotcheck has no 'opcount' yet"; fi
+	@if $(ROTCHECK) prove --help >/dev/null 2>&1; then $(ROTCHECK) prove --all --json > $(STUDY_DIR)/claims.json.tmp; \
+	  mv $(STUDY_DIR)/claims.json.tmp $(STUDY_DIR)/claims.json; else echo "report: rotcheck has no 'prove' yet"; fi
 	$(ROTCHECK) report --in $(STUDY_DIR) --out $(REPORT_DIR)
 	@echo "report written to $(REPORT_DIR)/index.html and $(REPORT_DIR)/summary.md"
 

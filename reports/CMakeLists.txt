@@ -34,3 +34,17 @@ target_compile_definitions(rot_report_test PRIVATE
   ROT_REPORT_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/tests/fixtures"
   ROT_REPORT_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/test-out"
   ROT_CHROMIUM="${ROT_CHROMIUM}")
+
+# The quick studies -> report -> regression gate -> Chromium, through the built rotcheck
+# (skipped, exit 77, while `rotcheck study drift/accuracy` or reports/baseline.json are missing).
+add_test(NAME report.quick_studies_gate
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/quick_pipeline.sh $<TARGET_FILE:rotcheck>
+          $<TARGET_FILE:rot_report_test> ${CMAKE_CURRENT_SOURCE_DIR}/baseline.json
+          ${CMAKE_CURRENT_BINARY_DIR}/quick-pipeline)
+set_tests_properties(report.quick_studies_gate PROPERTIES LABELS report SKIP_RETURN_CODE 77 TIMEOUT 900)
+
+# `rotcheck report` on bad input names the file on stderr and still writes the page.
+add_test(NAME report.cli_names_bad_file
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_bad_input.sh $<TARGET_FILE:rotcheck>
+          ${CMAKE_CURRENT_SOURCE_DIR}/tests/fixtures/study ${CMAKE_CURRENT_BINARY_DIR}/cli-bad-input)
+set_tests_properties(report.cli_names_bad_file PROPERTIES LABELS report TIMEOUT 300)

@@ -46,6 +46,9 @@ Json configuration(const Dataset& d) {
     for (const char* k : {"preset", "configuration", "config"})
       if (side.contains(k)) {
         c[study] = side[k];
+        // The number of worker threads does not change what a study computes (same seed,
+        // same bytes), and differs between machines: not part of the fingerprint.
+        if (c[study].is_object()) c[study].erase("threads");
         break;
       }
   return c;

@@ -211,21 +211,44 @@ bool read_sidecar(Dataset& d, const std::string& study) {
   if (j->contains("study") && (*j)["study"].is_string() && (*j)["study"] != study)
     add(d, Diagnostic::Level::error, file,
         fmt::format("says it is the sidecar of study {}, not {}", (*j)["study"].dump(), study));
-  for (const char* key : {"tool_version", "version"}) {
-    if (!j->contains(key) || !(*j)[key].is_string()) continue;
-    const std::string v = (*j)[key];
-    if (v != ROT_REPORT_TOOL_VERSION)
+  for (const char* key : {"tool_version", "version", "build.version"}) {
+    const Json* v = json_path(*j, key);
+    if (!v || !v->is_string()) continue;
+    if (*v != ROT_REPORT_TOOL_VERSION)
       add(d, Diagnostic::Level::warning, file,
           fmt::format("was written by rotcheck {} and this report is rotcheck {}: the data are "
                       "shown, but rerun the study if the formats changed",
-                      v, ROT_REPORT_TOOL_VERSION));
+                      v->get<std::string>(), ROT_REPORT_TOOL_VERSION));
     break;
   }
+  for (const char* key : {"interrupted", "run.interrupted"}) {
+    const Json* v = json_path(*j, key);
+    if (v && v->is_boolean() && v->get<bool>()) {
+      add(d, Diagnostic::Level::warning, file,
+          fmt::format("says the {} study was interrupted: its data are incomplete", study));
+      break;
+    }
+  }
+  if (const Json* v = json_path(*j, "reference.self_check.passed"); v && v->is_boolean() && !v->get<bool>())
+    add(d, Diagnostic::Level::error, file, "says the reference failed its self-check: the errors shown are not trustworthy");
   d.sidecars[study] = std::move(*j);
   return true;
 }
 
 }  // namespace
+
+const nlohmann::json* json_path(const nlohmann::json& j, const std::string& dotted) {
+  const nlohmann::json* at = &j;
+  std::size_t from = 0;
+  while (true) {
+    const std::size_t dot = dotted.find('.', from);
+    const std::string key = dotted.substr(from, dot == std::string::npos ? std::string::npos : dot - from);
+    if (!at->is_object() || !at->contains(key)) return nullptr;
+    at = &(*at)[key];
+    if (dot == std::string::npos) return at;
+    from = dot + 1;
+  }
+}
 
 std::string to_string(const Diagnostic& d) {
   return fmt::format("{}: {}: {}", d.level == Diagnostic::Level::error ? "error" : "warning",

@@ -142,14 +142,15 @@ std::vector<std::string> sorted_unique(const C& values, std::initializer_list<co
 constexpr std::initializer_list<const char*> kScalarOrder = {"float", "double", "long-double"};
 
 // ---- sidecar fields for the header ---------------------------------------------------
+// The first of `keys` (dotted paths) present in j; then the same keys one level down.
 const Json* find_key(const Json& j, std::initializer_list<const char*> keys) {
   if (!j.is_object()) return nullptr;
   for (const char* k : keys)
-    if (j.contains(k)) return &j[k];
+    if (const Json* v = json_path(j, k)) return v;
   for (const auto& [name, v] : j.items())
     if (v.is_object())
       for (const char* k : keys)
-        if (v.contains(k)) return &v[k];
+        if (const Json* w = json_path(v, k)) return w;
   return nullptr;
 }
 std::string show(const Json* v) {
@@ -160,6 +161,7 @@ std::string show(const Json* v) {
     for (const auto& e : *v) out += (out.empty() ? "" : ", ") + (e.is_string() ? e.get<std::string>() : e.dump());
     return out.size() > 240 ? out.substr(0, 240) + "…" : out;
   }
+  if (v->is_number_float()) return fmt::format("{:.4g}", v->get<double>());
   std::string out = v->dump();
   return out.size() > 240 ? out.substr(0, 240) + "…" : out;
 }
@@ -235,14 +237,15 @@ void header_section(Document& doc, const Dataset& d, const ReportOptions& opt) {
       {"tool version", {"tool_version", "version"}},
       {"git revision", {"git_revision", "git", "revision", "git_describe"}},
       {"compiler", {"compiler"}},
+      {"build type", {"build_type"}},
       {"flags", {"flags", "compiler_flags", "cxx_flags", "build_flags"}},
-      {"seeds", {"seeds", "seed"}},
-      {"reference precision", {"reference_precision", "reference_bits", "reference_precision_bits", "reference"}},
-      {"reference self-check", {"reference_self_check", "self_check", "reference_check"}},
-      {"preset / configuration", {"preset", "configuration", "config"}},
-      {"machine", {"machine", "hostname", "host"}},
-      {"started", {"start_time", "started", "date", "start"}},
-      {"run time (s)", {"run_time_s", "run_time_seconds", "run_time", "elapsed_s", "seconds"}},
+      {"preset", {"configuration.preset", "preset"}},
+      {"seeds", {"seed_list", "seeds", "seed"}},
+      {"reference precision (bits)", {"reference.precision_bits", "reference_precision_bits", "reference_bits", "reference_precision"}},
+      {"reference self-check", {"reference.self_check.passed", "reference_self_check", "self_check"}},
+      {"machine", {"machine", "hostname", "host", "run.host"}},
+      {"started (UTC)", {"start_time", "run.started_utc", "started", "date"}},
+      {"run time (s)", {"run_time_seconds", "run.seconds", "run_time_s", "run_time", "elapsed_s"}},
   };
   for (const Field& f : fields) {
     std::vector<Cell> row{{f.label, "rowhead"}};
@@ -466,7 +469,7 @@ void accuracy_section(Document& doc, const Dataset& d) {
     scalars.insert(r.scalar);
     regimes.insert(r.regime);
   }
-  const auto regime_list = sorted_unique(regimes, {"uniform", "all"});
+  const auto regime_list = sorted_unique(regimes, {"all", "uniform"});
   // value lookup (scalar, op, alg, regime, metric) -> value
   std::map<std::tuple<std::string, std::string, std::string, std::string, std::string>, double> v;
   std::set<std::pair<std::string, std::string>> ops;
@@ -504,10 +507,15 @@ void accuracy_section(Document& doc, const Dataset& d) {
           const auto p = v.find({sc, op, alg, rg, m.p999});
           const auto n = v.find({sc, op, alg, rg, "count"});
           const auto nan = v.find({sc, op, alg, rg, "nan_count"});
+          const auto thrown = v.find({sc, op, alg, rg, "throw_count"});
           Cell c{g3(mx->second) + (p != v.end() ? " / " + g3(p->second) : ""), "num"};
           if (sc == "double" && (m.label != std::string("angle")) && !(mx->second <= 4.0)) c.cls += " over";
           if (nan != v.end() && nan->second != 0) {
             c.text += " · " + count(nan->second) + " NaN";
+            c.cls += " bad";
+          }
+          if (thrown != v.end() && thrown->second != 0) {
+            c.text += " · " + count(thrown->second) + " thrown";
             c.cls += " bad";
           }
           if (n != v.end()) c.title = count(n->second) + " inputs";
@@ -519,43 +527,45 @@ void accuracy_section(Document& doc, const Dataset& d) {
     doc.table(s, std::move(t));
   }
 
-  // singularity sweeps
-  std::set<std::pair<std::string, std::string>> sweeps;  // (singularity, scalar)
+  // Singularity sweeps: one figure per (singularity, scalar), one panel per operation, the
+  // library's algorithm (solid) beside the naive ones (dashed) it replaces.
   std::set<std::string> sweep_metrics;
-  for (const auto& r : d.accuracy_sweep) {
-    sweeps.insert({r.singularity, r.scalar});
-    sweep_metrics.insert(r.metric);
-  }
-  // One metric per figure: the maximum error when the study wrote it, else each metric.
-  std::vector<std::string> metrics;
-  if (sweep_metrics.count("max_u")) metrics = {"max_u"};
-  else metrics.assign(sweep_metrics.begin(), sweep_metrics.end());
-  for (const auto& [sing, sc] : sweeps) {
-    for (const auto& metric : metrics) {
-      std::map<std::string, std::map<double, double>> series;
-      for (const auto& r : d.accuracy_sweep)
-        if (r.singularity == sing && r.scalar == sc && r.metric == metric)
-          series[r.operation + " — " + r.algorithm][r.distance] = r.value;
-      if (series.empty()) continue;
-      Figure f{"sweep-" + sing + "-" + sc + (metrics.size() > 1 ? "-" + metric : ""), "", "", {}, 1, 960, 480, "", "", "", "", ""};
-      f.title = fmt::format("Error ({}) vs distance to the singularity “{}” — {}", metric, sing, sc);
-      Panel p{f.title, "distance to the singularity (rad)", "error / u (" + metric + ")", true, true, {}, {}, ""};
-      int k = 0;
-      for (const auto& [name, pts] : series) {
-        Series ser{name, {}, {}, {}, {}, "linespoints", k++, name.find("naive") != std::string::npos ? 2 : 1};
+  std::map<std::pair<std::string, std::string>, std::map<std::string, std::map<std::string, std::map<double, double>>>> S;
+  for (const auto& r : d.accuracy_sweep) sweep_metrics.insert(r.metric);
+  // The maximum error when the study wrote it, else its first metric.
+  const std::string metric = sweep_metrics.count("max_u") ? "max_u" : sweep_metrics.empty() ? "" : *sweep_metrics.begin();
+  for (const auto& r : d.accuracy_sweep)
+    if (r.metric == metric) S[{r.singularity, r.scalar}][r.operation][r.algorithm][r.distance] = r.value;
+  std::vector<std::pair<std::string, std::string>> keys;
+  for (const auto& [k, ops_] : S) keys.push_back(k);
+  std::stable_sort(keys.begin(), keys.end(), [](const auto& a, const auto& b) {
+    return std::tuple(rank(a.first, {"zero", "pi", "gimbal", "antipodal"}), a.first, rank(a.second, {"double", "float", "long-double"})) <
+           std::tuple(rank(b.first, {"zero", "pi", "gimbal", "antipodal"}), b.first, rank(b.second, {"double", "float", "long-double"}));
+  });
+  for (const auto& key : keys) {
+    const auto& [sing, sc] = key;
+    const auto& by_op = S.at(key);
+    Figure f{"sweep-" + sing + "-" + sc, "", "", {}, by_op.size() > 1 ? 2 : 1, 1000, 360, "", "", "", "", ""};
+    f.title = fmt::format("Error ({}) vs distance to the singularity “{}” — {}", metric, sing, sc);
+    for (const auto& [op, algs] : by_op) {
+      Panel p{op, "distance to the singularity", "error / u", true, true, {}, {},
+              "set key inside left top vertical spacing 1.0 width -2\nset title offset 0,-0.5\n"};
+      for (const auto& [alg, pts] : algs) {
+        const bool library = alg == "rot";
+        Series ser{alg, {}, {}, {}, {}, "linespoints", library ? 0 : 1 + static_cast<int>(p.series.size()), library ? 1 : 2};
         for (const auto& [x, y] : pts) {
           ser.x.push_back(x);
           ser.y.push_back(y);
         }
         p.series.push_back(std::move(ser));
       }
-      p.guides = {{"4", "4 u (goal)"}};
+      p.guides = {{"4", "4 u"}};
       f.panels.push_back(std::move(p));
-      f.caption = "What to look at: toward the singularity (to the left) the naive algorithms (dashed) lose accuracy "
-                  "— typically growing like 1/distance or 1/√distance — while the library's algorithm (solid) should stay "
-                  "flat near the 4 u line; that gap is why each accurate algorithm was chosen.";
-      doc.figure(s, std::move(f));
     }
+    f.caption = "What to look at: toward the singularity (to the left) a naive algorithm (dashed) loses accuracy — "
+                "typically like 1/distance or 1/√distance — while the library's algorithm (rot, solid) should stay flat "
+                "near the 4 u line; the gap is why each accurate algorithm was chosen. One panel per operation.";
+    doc.figure(s, std::move(f));
   }
   doc.sections.push_back(std::move(s));
 }
@@ -581,7 +591,7 @@ void interpolation_section(Document& doc, const Dataset& d) {
       Panel p{fmt::format("seen along {} ({}–{} plane)", a == std::string("x") && b == std::string("y") ? "+z" : "−y", a, b), a, b, false, false, {}, {},
               "set size ratio -1\nset xrange [-1.15:1.15]\nset yrange [-1.15:1.15]\n"
               "set object 1 circle at 0,0 size 1 fs empty border lc rgb \"#999999\" dt 3\n"
-              "set key below horizontal\n"};
+              "set key outside below center horizontal spacing 1.0\nset bmargin 6\n"};
       int k = 0;
       for (const auto& [method, metrics] : L["c2-path"]) {
         Series ser{method, {}, {}, {}, {}, "lines", k++, 1};
@@ -624,7 +634,7 @@ void interpolation_section(Document& doc, const Dataset& d) {
     Figure f{"c5-matrix-lerp", "C5: element-wise interpolation of two rotation matrices", "", {}, 2, 1000, 460, "", "", "", "", ""};
     for (const char* metric : {"ortho_defect", "det"}) {
       Panel p{metric == std::string("det") ? "det M(t)" : "orthogonality defect ‖MᵀM − I‖_F", "t",
-              metric == std::string("det") ? "det" : "‖MᵀM − I‖_F", false, false, {}, {}, "set key below horizontal\n"};
+              metric == std::string("det") ? "det" : "‖MᵀM − I‖_F", false, false, {}, {}, "set key outside below center horizontal spacing 1.0\nset bmargin 6\n"};
       int k = 0;
       for (const auto& [method, metrics] : L["c5-matrix-lerp"]) {
         if (!metrics.count(metric)) continue;
@@ -635,7 +645,10 @@ void interpolation_section(Document& doc, const Dataset& d) {
         }
         p.series.push_back(std::move(ser));
       }
-      if (metric == std::string("det")) p.guides = {{"1", "det = 1"}};
+      if (metric == std::string("det")) {
+        p.guides = {{"1", "det = 1"}};
+        p.settings += "set yrange [*:1.08]\n";  // keep the det = 1 guide off the frame
+      }
       f.panels.push_back(std::move(p));
     }
     f.caption = "What to look at: at the ends the matrices are rotations (defect 0, det 1); in between the "
@@ -651,7 +664,7 @@ void interpolation_section(Document& doc, const Dataset& d) {
       for (const auto& [metric, pts] : metrics) metric_names.insert(metric);
     Figure f{"lecture-" + fig, "Lecture figure " + fig, "", {}, metric_names.size() > 1 ? 2 : 1, 1000, 440, "", "", "", "", ""};
     for (const auto& metric : metric_names) {
-      Panel p{metric, "t", metric, false, false, {}, {}, "set key below horizontal\n"};
+      Panel p{metric, "t", metric, false, false, {}, {}, "set key outside below center horizontal spacing 1.0\nset bmargin 6\n"};
       int k = 0;
       for (const auto& [method, metrics] : methods) {
         if (!metrics.count(metric)) continue;
@@ -680,10 +693,14 @@ void gimbal_section(Document& doc, const Dataset& d) {
   std::map<std::string, std::map<std::string, std::map<double, double>>> G;  // metric -> seq -> angle -> v
   for (const auto& r : d.gimbal) G[r.metric][r.sequence][r.middle_angle] = r.value;
   Figure f{"gimbal-sigma", "C3: singular values of the Euler-angle Jacobian vs the middle angle", "", {}, G.size() > 1 ? 2 : 1, 1000, 460, "", "", "", "", ""};
-  for (const auto& [metric, seqs] : G) {
+  std::vector<std::string> order;  // σ_min first: it is the one that shows the lock
+  for (const auto& [metric, seqs] : G) order.push_back(metric);
+  std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return (a == "sigma_min") > (b == "sigma_min"); });
+  for (const auto& metric : order) {
+    const auto& seqs = G.at(metric);
     const std::string label = metric == "sigma_min" ? "σ_min" : metric == "sigma_max" ? "σ_max" : metric;
     Panel p{label + " of ∂(rotation)/∂(angles)", "middle angle (rad)", label, false, false, {}, {},
-            std::string(kPiTics) + "set key below horizontal\n"};
+            std::string(kPiTics) + "set key outside below center horizontal spacing 1.0\nset bmargin 6\n"};
     int k = 0;
     for (const auto& [seq, pts] : seqs) {
       Series ser{seq, {}, {}, {}, {}, "lines", k++, 1};

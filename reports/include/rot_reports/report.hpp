@@ -27,6 +27,9 @@ struct Diagnostic {
 };
 std::string to_string(const Diagnostic& d);  // "error: drift.csv: line 12 has 5 fields, ..."
 
+// The value at a dotted path ("reference.self_check.passed") in a JSON object, or nullptr.
+const nlohmann::json* json_path(const nlohmann::json& j, const std::string& dotted);
+
 // ---- the data the studies wrote (API.md, "Data contracts") ---------------------------
 struct DriftRow {
   std::string scalar, representation, policy, generator, metric;

@@ -1,0 +1,26 @@
+#!/bin/sh
+# The report of the quick studies, as `make test` checks it (label report):
+#   quick studies -> rotcheck report --check-baseline -> the page opened in headless Chromium.
+# usage: quick_pipeline.sh ROTCHECK REPORT_TEST_BINARY BASELINE WORKDIR
+# Exit 77 (CTest: skipped) while a stage it needs does not exist yet; otherwise the exit
+# status of the gate, or 1 when a stage fails.
+set -u
+R=$1 T=$2 BASE=$3 W=$4
+for s in drift accuracy; do
+  "$R" study "$s" --help >/dev/null 2>&1 || { echo "SKIP: rotcheck has no 'study $s' yet"; exit 77; }
+done
+[ -f "$BASE" ] || { echo "SKIP: no baseline $BASE yet (make one: rotcheck report --update-baseline)"; exit 77; }
+rm -rf "$W" && mkdir -p "$W/studies" || exit 1
+"$R" study drift --preset quick --out "$W/studies" || { echo "FAIL: study drift --preset quick"; exit 1; }
+"$R" study accuracy --preset quick --out "$W/studies" || { echo "FAIL: study accuracy --preset quick"; exit 1; }
+if "$R" study lecture --help >/dev/null 2>&1; then
+  "$R" study lecture --out "$W/studies" || { echo "FAIL: study lecture"; exit 1; }
+fi
+if "$R" opcount --help >/dev/null 2>&1; then
+  "$R" opcount --json > "$W/studies/opcount.json.tmp" && mv "$W/studies/opcount.json.tmp" "$W/studies/opcount.json" ||
+    { echo "FAIL: opcount --json"; exit 1; }
+fi
+"$R" report --in "$W/studies" --out "$W/report" --check-baseline --baseline "$BASE"
+gate=$?
+ROT_REPORT_CHECK_DIR="$W/report" "$T" --gtest_filter=ReaderView.QuickStudiesReport || { echo "FAIL: the page, as Chromium shows it"; exit 1; }
+exit $gate
