@@ -1,0 +1,4 @@
+# The drift study's sources, added to the studies library rot_studies (studies/CMakeLists.txt).
+target_sources(rot_studies PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/config.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/drift.cpp)

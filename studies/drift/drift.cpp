@@ -1,0 +1,682 @@
+// The drift study's engine: generate → run (reference, self-check, chains) → measure → write.
+// See drift.hpp and README.md.
+#include "drift/drift.hpp"
+
+#include <boost/multiprecision/mpfr.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "common/checkpoints.hpp"
+#include "common/fit.hpp"
+#include "common/interrupt.hpp"
+#include "common/parallel.hpp"
+#include "common/progress.hpp"
+#include "common/study_io.hpp"
+#include "drift/policy.hpp"
+#include "drift/reference.hpp"
+#include "drift/steps.hpp"
+#include "rot/distance.hpp"
+#include "rot/orthonormalize.hpp"
+
+namespace rot::studies::drift {
+
+namespace {
+
+using json = nlohmann::ordered_json;
+namespace mp = boost::multiprecision;
+
+// The reference precision and the self-check's higher precision (bits).
+constexpr mpfr_prec_t kReferenceBits = 256;
+constexpr mpfr_prec_t kCheckBits = 320;
+// The self-check runs the 320-bit chain over the checkpoints up to this step (all of them
+// when N is smaller): the "subset of checkpoints" of issue 5.
+constexpr std::int64_t kCheckSteps = 100000;
+// Metrics are computed from the stored states in ≥ 333 bits (100 decimal digits), which
+// holds the 320-bit states exactly.
+using Mp = mp::number<mp::mpfr_float_backend<100>, mp::et_off>;
+// The fits use checkpoints from this step on (before it the error is a few roundings).
+constexpr std::int64_t kFitMinStep = 10;
+// How often (in steps) the chains poll for Ctrl-C and report progress.
+constexpr std::int64_t kPollEvery = 4096;
+
+const std::vector<std::string>& metrics_for(Representation r) {
+  static const std::vector<std::string> matrix{"angle_rad", "angle_u", "ortho_defect", "det_defect", "vector_error"};
+  static const std::vector<std::string> quaternion{"angle_rad", "angle_u", "norm_defect", "vector_error"};
+  return r == Representation::matrix ? matrix : quaternion;
+}
+
+// The unit roundoff u = ε/2 = 2^-p of each scalar (p its significand digits).
+double unit_roundoff(ScalarKind s) {
+  switch (s) {
+    case ScalarKind::float32: return std::ldexp(1.0, -std::numeric_limits<float>::digits);
+    case ScalarKind::float64: return std::ldexp(1.0, -std::numeric_limits<double>::digits);
+    case ScalarKind::long_double: return std::ldexp(1.0, -std::numeric_limits<long double>::digits);
+  }
+  return 0;
+}
+
+struct Family {
+  ScalarKind scalar;
+  Representation rep;
+  std::uint64_t seed;
+  std::size_t index;
+};
+
+std::vector<Family> families_of(const Config& c) {
+  std::vector<Family> out;
+  for (ScalarKind s : c.scalars)
+    for (Representation r : c.representations)
+      for (int k = 0; k < c.seeds; ++k) out.push_back({s, r, c.seed + static_cast<std::uint64_t>(k), out.size()});
+  return out;
+}
+
+bool in_shard(const Config& c, std::size_t family_index) {
+  return family_index % static_cast<std::size_t>(c.shard_count) == static_cast<std::size_t>(c.shard_index - 1);
+}
+
+struct FamilyResult {
+  bool done = false;
+  std::vector<std::string> lines;  // CSV rows of this family, in output order
+  json info;                       // deterministic: reference defect, self-check
+  double check_discrepancy = 0;
+  double reference_ns = 0, check_ns = 0;
+  std::map<std::string, double> chain_ns;  // per policy
+};
+
+Mp to_mp(mpfr_srcptr v) {
+  Mp r;
+  mpfr_set(r.backend().data(), v, MPFR_RNDN);  // exact: Mp holds ≥ 320 bits
+  return r;
+}
+
+
+template <class In>
+Quaternion<Mp> snapshot(const MpfrQuaternionChain<In>& c) {
+  return {to_mp(c.component(0)), to_mp(c.component(1)), to_mp(c.component(2)), to_mp(c.component(3))};
+}
+
+template <class In>
+Mat3<Mp> snapshot(const MpfrMatrixChain<In>& c) {
+  Mat3<Mp> m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m.m[i][j] = to_mp(c.entry(i, j));
+  return m;
+}
+
+template <class S>
+Quaternion<Mp> promote(const Quaternion<S>& q) {
+  return {Mp(q.w), Mp(q.x), Mp(q.y), Mp(q.z)};
+}
+
+template <class S>
+Mat3<Mp> promote(const Mat3<S>& m) {
+  Mat3<Mp> r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r.m[i][j] = Mp(m.m[i][j]);
+  return r;
+}
+
+Mp max_abs_difference(const Quaternion<Mp>& a, const Quaternion<Mp>& b) {
+  using std::abs;
+  Mp m = abs(Mp(a.w - b.w));
+  for (const Mp& d : {Mp(a.x - b.x), Mp(a.y - b.y), Mp(a.z - b.z)})
+    if (abs(d) > m) m = abs(d);
+  return m;
+}
+
+Mp max_abs_difference(const Mat3<Mp>& a, const Mat3<Mp>& b) {
+  using std::abs;
+  Mp m(0);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (abs(Mp(a.m[i][j] - b.m[i][j])) > m) m = abs(Mp(a.m[i][j] - b.m[i][j]));
+  return m;
+}
+
+Vec3<Mp> test_vector() { return {Mp(2) / Mp(3), Mp(2) / Mp(3), Mp(1) / Mp(3)}; }
+
+// The metrics of one checkpoint. The chain's state (in S) is promoted exactly; everything is
+// then computed in Mp, so that the metric carries no rounding of S.
+//   angle_rad     geodesic angle between the rotation of the chain and the rotation of the
+//                 reference, each taken as its nearest rotation (q/|q|; the polar factor of
+//                 a matrix): what is left when the defect is projected away.
+//   vector_error  |A v − R_ref v| with A the chain's state applied as it stands (rot::rotate
+//                 of the unnormalized quaternion, the matrix product) and R_ref the rotation
+//                 of the reference: the error a user of the chain sees, defect included.
+std::vector<double> quaternion_metrics(const Quaternion<Mp>& chain, const Quaternion<Mp>& ref, double u) {
+  using std::abs;
+  const Mp angle = angular_distance(chain, ref);
+  const Vec3<Mp> v = test_vector();
+  const Mp verr = norm(Vec3<Mp>(rotate(chain, v) - rotate(normalize(ref), v)));
+  return {static_cast<double>(angle), static_cast<double>(Mp(angle / Mp(u))),
+          static_cast<double>(abs(Mp(norm(chain) - Mp(1)))), static_cast<double>(verr)};
+}
+
+std::vector<double> matrix_metrics(const Mat3<Mp>& chain, const Mat3<Mp>& ref_rotation, double u) {
+  using std::abs;
+  const Mp angle = angular_distance(nearest_rotation(chain), ref_rotation);
+  const Vec3<Mp> v = test_vector();
+  const Mp verr = norm(Vec3<Mp>(chain * v - ref_rotation * v));
+  return {static_cast<double>(angle), static_cast<double>(Mp(angle / Mp(u))),
+          static_cast<double>(orthogonality_defect(chain)), static_cast<double>(abs(Mp(determinant(chain) - Mp(1)))),
+          static_cast<double>(verr)};
+}
+
+double elapsed_ns(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - since).count();
+}
+
+// Rough cost of one step in each pass (ns), to weigh the progress bar.
+std::uint64_t weight(bool reference, Representation r) {
+  if (reference) return r == Representation::matrix ? 1700 : 1000;
+  return r == Representation::matrix ? 60 : 40;
+}
+
+template <class Chain, class State, class Next>
+std::optional<std::vector<State>> run_reference(Chain& chain, Next next, const std::vector<std::int64_t>& cps,
+                                                std::int64_t steps, Progress& progress, std::uint64_t w) {
+  std::vector<State> out;
+  std::size_t ci = 0;
+  chain.start(next());
+  for (std::int64_t n = 1;; ++n) {
+    if (n > 1) chain.step(next());
+    if (ci < cps.size() && cps[ci] == n) {
+      out.push_back(snapshot(chain));
+      ++ci;
+    }
+    if (n == steps) break;
+    if (n % kPollEvery == 0) {
+      progress.add(w * kPollEvery);
+      if (interrupt_requested()) return std::nullopt;
+    }
+  }
+  return out;
+}
+
+template <class S, class State, class Next>
+std::optional<std::vector<State>> run_chain(const Policy& p, Next next, const std::vector<std::int64_t>& cps,
+                                            Progress& progress, std::uint64_t w) {
+  std::vector<State> out;
+  std::size_t ci = 0;
+  auto x = next();
+  const std::int64_t steps = cps.back();
+  for (std::int64_t n = 1;; ++n) {
+    if (n > 1) x = compose(x, next());
+    apply_policy(p, n, x);
+    if (ci < cps.size() && cps[ci] == n) {
+      out.push_back(promote(x));
+      ++ci;
+    }
+    if (n == steps) break;
+    if (n % kPollEvery == 0) {
+      progress.add(w * kPollEvery);
+      if (interrupt_requested()) return std::nullopt;
+    }
+  }
+  return out;
+}
+
+template <class S>
+FamilyResult run_family(const Config& c, const Family& f, Progress& progress) {
+  FamilyResult res;
+  const std::vector<std::int64_t> cps = log_checkpoints(c.steps);
+  const std::int64_t check_steps = std::min(c.steps, kCheckSteps);
+  std::vector<std::int64_t> check_cps;
+  for (std::int64_t s : cps)
+    if (s <= check_steps) check_cps.push_back(s);
+  const double u = unit_roundoff(f.scalar);
+  const bool is_matrix = f.rep == Representation::matrix;
+  const std::uint64_t wref = weight(true, f.rep), wchain = weight(false, f.rep);
+
+  std::vector<Quaternion<Mp>> qref, qcheck;
+  std::vector<Mat3<Mp>> mref, mcheck;
+  // 1. The reference (256 bits) and its self-check (320 bits) from the same inputs.
+  {
+    auto t0 = std::chrono::steady_clock::now();
+    StepSource<S> src(c.generator, f.seed);
+    if (is_matrix) {
+      MpfrMatrixChain<S> chain(kReferenceBits);
+      auto r = run_reference<MpfrMatrixChain<S>, Mat3<Mp>>(chain, [&] { return src.next_matrix(); }, cps, c.steps, progress, wref);
+      if (!r) return res;
+      mref = std::move(*r);
+    } else {
+      MpfrQuaternionChain<S> chain(kReferenceBits);
+      auto r = run_reference<MpfrQuaternionChain<S>, Quaternion<Mp>>(chain, [&] { return src.next_quaternion(); }, cps, c.steps, progress, wref);
+      if (!r) return res;
+      qref = std::move(*r);
+    }
+    res.reference_ns = elapsed_ns(t0) / static_cast<double>(c.steps);
+    t0 = std::chrono::steady_clock::now();
+    StepSource<S> src2(c.generator, f.seed);
+    if (is_matrix) {
+      MpfrMatrixChain<S> chain(kCheckBits);
+      auto r = run_reference<MpfrMatrixChain<S>, Mat3<Mp>>(chain, [&] { return src2.next_matrix(); }, check_cps, check_steps, progress, wref);
+      if (!r) return res;
+      mcheck = std::move(*r);
+    } else {
+      MpfrQuaternionChain<S> chain(kCheckBits);
+      auto r = run_reference<MpfrQuaternionChain<S>, Quaternion<Mp>>(chain, [&] { return src2.next_quaternion(); }, check_cps, check_steps, progress, wref);
+      if (!r) return res;
+      qcheck = std::move(*r);
+    }
+    res.check_ns = elapsed_ns(t0) / static_cast<double>(check_steps);
+  }
+  Mp discrepancy(0);
+  for (std::size_t i = 0; i < check_cps.size(); ++i) {
+    const Mp d = is_matrix ? max_abs_difference(mref[i], mcheck[i]) : max_abs_difference(qref[i], qcheck[i]);
+    if (d > discrepancy) discrepancy = d;
+  }
+  res.check_discrepancy = static_cast<double>(discrepancy);
+  // The rotation of the reference at each checkpoint: q/|q| is implicit in angular_distance;
+  // for a matrix the polar factor (the inputs, rounded to S, are orthogonal only to ~u).
+  std::vector<Mat3<Mp>> mref_rotation;
+  if (is_matrix)
+    for (const auto& m : mref) mref_rotation.push_back(nearest_rotation(m));
+
+  // 2. The chains under test, one per policy, and their metrics.
+  const std::string prefix = fmt::format("drift,{},{},", to_string(f.scalar), to_string(f.rep));
+  for (const Policy& p : c.policies) {
+    if (!p.applies_to(f.rep)) continue;
+    const auto t0 = std::chrono::steady_clock::now();
+    StepSource<S> src(c.generator, f.seed);
+    std::vector<std::vector<double>> values;
+    if (is_matrix) {
+      auto r = run_chain<S, Mat3<Mp>>(p, [&] { return src.next_matrix(); }, cps, progress, wchain);
+      if (!r) return res;
+      res.chain_ns[p.name()] = elapsed_ns(t0) / static_cast<double>(c.steps);
+      for (std::size_t i = 0; i < cps.size(); ++i) values.push_back(matrix_metrics((*r)[i], mref_rotation[i], u));
+    } else {
+      auto r = run_chain<S, Quaternion<Mp>>(p, [&] { return src.next_quaternion(); }, cps, progress, wchain);
+      if (!r) return res;
+      res.chain_ns[p.name()] = elapsed_ns(t0) / static_cast<double>(c.steps);
+      for (std::size_t i = 0; i < cps.size(); ++i) values.push_back(quaternion_metrics((*r)[i], qref[i], u));
+    }
+    const auto& names = metrics_for(f.rep);
+    for (std::size_t i = 0; i < cps.size(); ++i)
+      for (std::size_t m = 0; m < names.size(); ++m) {
+        if (!std::isfinite(values[i][m]))
+          throw std::runtime_error(fmt::format("drift: {} {} {} seed {}: metric {} is not finite at step {}",
+                                               to_string(f.scalar), to_string(f.rep), p.name(), f.seed, names[m], cps[i]));
+        res.lines.push_back(prefix + fmt::format("{},{},{},{},{},{}\n", p.name(), c.generator.name(), f.seed, cps[i],
+                                                 names[m], format_value(values[i][m])));
+      }
+  }
+  // The reference's own distance from the rotation group at N: the inputs are rotations
+  // rounded to S, so the exact product drifts off the group too (by ~√N u); the chains'
+  // defects include it, their angles do not.
+  res.info["family"] = f.index;
+  res.info["scalar"] = to_string(f.scalar);
+  res.info["representation"] = to_string(f.rep);
+  res.info["seed"] = f.seed;
+  if (is_matrix) {
+    res.info["reference_ortho_defect_at_N"] = static_cast<double>(orthogonality_defect(mref.back()));
+  } else {
+    using std::abs;
+    res.info["reference_norm_defect_at_N"] = static_cast<double>(abs(Mp(norm(qref.back()) - Mp(1))));
+  }
+  res.info["self_check_steps"] = check_steps;
+  res.info["self_check_max_discrepancy"] = res.check_discrepancy;
+  res.done = true;
+  return res;
+}
+
+FamilyResult run_family_dispatch(const Config& c, const Family& f, Progress& progress) {
+  switch (f.scalar) {
+    case ScalarKind::float32: return run_family<float>(c, f, progress);
+    case ScalarKind::float64: return run_family<double>(c, f, progress);
+    case ScalarKind::long_double: return run_family<long double>(c, f, progress);
+  }
+  throw std::logic_error("drift: unknown scalar");
+}
+
+// ---- configuration ↔ JSON (the merge reads the sweep's configuration back) ----
+
+json config_json(const Config& c) {
+  json j;
+  j["preset"] = c.preset;
+  j["steps"] = c.steps;
+  json reps = json::array(), scalars = json::array(), policies = json::array();
+  for (auto r : c.representations) reps.push_back(to_string(r));
+  for (auto s : c.scalars) scalars.push_back(to_string(s));
+  for (const auto& p : c.policies) policies.push_back(p.name());
+  j["representations"] = reps;
+  j["scalars"] = scalars;
+  j["policies"] = policies;
+  j["generator"] = c.generator.name();
+  j["seed"] = c.seed;
+  j["seeds"] = c.seeds;
+  json seeds = json::array();
+  for (int k = 0; k < c.seeds; ++k) seeds.push_back(c.seed + static_cast<std::uint64_t>(k));
+  j["seed_list"] = seeds;
+  j["checkpoints"] = log_checkpoints(c.steps);
+  j["chain"] = "R_1 = S_1, R_n = R_(n-1) * S_n; the steps S_n are drawn in the chain's scalar from the seed "
+               "(rot::random_rotation / random_small_rotation / one fixed rotation about a random axis) and a "
+               "matrix step is to_matrix of the quaternion step in that scalar";
+  j["test_vector"] = "(2, 2, 1)/3";
+  return j;
+}
+
+Config config_from_json(const json& j) {
+  Config c;
+  c.preset = j.at("preset").get<std::string>();
+  c.steps = j.at("steps").get<std::int64_t>();
+  auto join = [](const json& a) {
+    std::string s;
+    for (const auto& v : a) s += (s.empty() ? "" : ",") + v.get<std::string>();
+    return s;
+  };
+  c.representations = parse_representations(join(j.at("representations")));
+  c.scalars = parse_scalars(join(j.at("scalars")));
+  c.policies = parse_policies(join(j.at("policies")));
+  c.generator = parse_generator(j.at("generator").get<std::string>());
+  c.seed = j.at("seed").get<std::uint64_t>();
+  c.seeds = j.at("seeds").get<int>();
+  return c;
+}
+
+std::string csv_header() { return "study,scalar,representation,policy,generator,seed,step,metric,value\n"; }
+std::string fits_header() {
+  return "study,scalar,representation,policy,generator,metric,seeds,exponent,exponent_min,exponent_max,c_sqrtN,c_sqrtN_min,c_sqrtN_max\n";
+}
+
+// The fits, from the CSV rows themselves (so that a merge, which re-reads them, computes the
+// same bytes). For each (scalar, representation, policy, metric) and each seed:
+//   exponent  the slope of log(value) against log(N) by least squares,
+//   c         the constant of value ≈ c·√N·u fitted in log space (slope fixed at ½):
+//             log c = mean(log value − ½ log N − log u)   (angle_u is already in units of u),
+// over the checkpoints N ≥ 10 with value > 0 (at least 3 of them, else the seed is left out);
+// the row gives the mean exponent and the geometric mean of c over seeds, with min and max.
+std::string fits_csv(const Config& c, const std::vector<std::string>& lines) {
+  struct Series {
+    std::vector<double> n, v;
+  };
+  // key: scalar|rep|policy|metric → seed → series
+  std::map<std::string, std::map<std::string, Series>> data;
+  for (const std::string& line : lines) {
+    const std::string row = line.substr(0, line.size() - (line.ends_with('\n') ? 1 : 0));
+    const auto f = split_csv_line(row);
+    if (f.size() != 9) throw std::runtime_error("drift: malformed CSV row: " + line);
+    const std::string key = fmt::format("{}|{}|{}|{}", f[1], f[2], f[3], f[7]);
+    Series& s = data[key][std::string(f[5])];
+    s.n.push_back(parse_value(f[6]));
+    s.v.push_back(parse_value(f[8]));
+  }
+  std::string out = fits_header();
+  for (ScalarKind sk : c.scalars)
+    for (Representation r : c.representations)
+      for (const Policy& p : c.policies) {
+        if (!p.applies_to(r)) continue;
+        for (const std::string& metric : metrics_for(r)) {
+          const auto it = data.find(fmt::format("{}|{}|{}|{}", to_string(sk), to_string(r), p.name(), metric));
+          if (it == data.end()) continue;
+          const double u = metric == "angle_u" ? 1.0 : unit_roundoff(sk);
+          std::vector<double> exps, logcs;
+          for (const auto& [seed, s] : it->second) {
+            std::vector<double> n, v;
+            for (std::size_t i = 0; i < s.n.size(); ++i)
+              if (s.n[i] >= static_cast<double>(kFitMinStep) && s.v[i] > 0) {
+                n.push_back(s.n[i]);
+                v.push_back(s.v[i]);
+              }
+            if (n.size() < 3) continue;
+            const LineFit fit = loglog_fit(n, v);
+            double lc = 0;
+            for (std::size_t i = 0; i < n.size(); ++i) lc += std::log(v[i]) - 0.5 * std::log(n[i]) - std::log(u);
+            exps.push_back(fit.slope);
+            logcs.push_back(lc / static_cast<double>(n.size()));
+          }
+          if (exps.empty()) continue;
+          double me = 0, mc = 0;
+          for (double e : exps) me += e;
+          for (double l : logcs) mc += l;
+          me /= static_cast<double>(exps.size());
+          mc /= static_cast<double>(logcs.size());
+          const auto [emin, emax] = std::minmax_element(exps.begin(), exps.end());
+          const auto [cmin, cmax] = std::minmax_element(logcs.begin(), logcs.end());
+          out += csv_line({"drift", to_string(sk), to_string(r), p.name(), c.generator.name(), metric,
+                           std::to_string(exps.size()), format_value(me), format_value(*emin), format_value(*emax),
+                           format_value(std::exp(mc)), format_value(std::exp(*cmin)), format_value(std::exp(*cmax))});
+        }
+      }
+  return out;
+}
+
+// The sidecar: deterministic apart from the `run` object.
+json sidecar(const Config& c, const std::vector<json>& infos, std::size_t families_total, const json& run) {
+  json j;
+  j["study"] = "drift";
+  const json build = build_info_json();
+  for (const auto& [k, v] : build.items()) j[k] = v;
+  j["configuration"] = config_json(c);
+  json ur;
+  for (ScalarKind s : c.scalars) ur[to_string(s)] = unit_roundoff(s);
+  j["unit_roundoff"] = ur;
+  double worst = 0, worst_ratio = 0;
+  bool passed = true;
+  for (const json& i : infos) {
+    const double d = i.at("self_check_max_discrepancy").get<double>();
+    const double thr = unit_roundoff(parse_scalars(i.at("scalar").get<std::string>()).front()) * std::ldexp(1.0, -64);
+    worst = std::max(worst, d);
+    worst_ratio = std::max(worst_ratio, d / thr);
+    passed = passed && d <= thr;
+  }
+  json ref;
+  ref["backend"] = "MPFR " MPFR_VERSION_STRING " C interface, preallocated temporaries, fixed precision";
+  ref["precision_bits"] = kReferenceBits;
+  ref["inputs"] = "the chain's own step values, promoted exactly";
+  ref["renormalization"] = "none: the reference is the exact product of the steps; every policy is compared with it";
+  json check;
+  check["precision_bits"] = kCheckBits;
+  check["checkpoints"] = fmt::format("all checkpoints up to step min(N, {})", kCheckSteps);
+  check["metric"] = "max |component(256-bit) - component(320-bit)| over those checkpoints";
+  check["threshold"] = "u of the chain's scalar * 2^-64 (far below any error measured)";
+  check["max_discrepancy"] = worst;
+  check["max_discrepancy_over_threshold"] = worst_ratio;
+  check["passed"] = passed;
+  ref["self_check"] = check;
+  ref["chains"] = infos;
+  j["reference"] = ref;
+  json fit;
+  fit["exponent"] = "least-squares slope of log(value) vs log(N), per seed; mean, min, max over seeds";
+  fit["c_sqrtN"] = "value ~ c sqrt(N) u fitted in log space with slope 1/2, per seed; geometric mean, min, max over seeds";
+  fit["points"] = fmt::format("checkpoints N >= {} with value > 0, at least 3 per seed", kFitMinStep);
+  j["fit"] = fit;
+  j["families_total"] = families_total;
+  j["families_done"] = infos.size();
+  j["complete"] = infos.size() == families_total;
+  j["run"] = run;
+  return j;
+}
+
+std::string assemble_csv(const std::map<std::size_t, std::vector<std::string>>& by_family) {
+  std::string out = csv_header();
+  for (const auto& [index, lines] : by_family)
+    for (const std::string& l : lines) out += l;
+  return out;
+}
+
+std::vector<std::string> all_lines(const std::map<std::size_t, std::vector<std::string>>& by_family) {
+  std::vector<std::string> out;
+  for (const auto& [index, lines] : by_family) out.insert(out.end(), lines.begin(), lines.end());
+  return out;
+}
+
+std::vector<std::filesystem::path> write_outputs(const std::filesystem::path& dir, const std::string& csv,
+                                                 const std::string& fits, const json& side) {
+  const std::vector<std::filesystem::path> files{dir / "drift.csv", dir / "drift_fits.csv", dir / "drift.json"};
+  write_file_atomically(files[0], csv);
+  write_file_atomically(files[1], fits);
+  write_file_atomically(files[2], side.dump(2) + "\n");
+  return files;
+}
+
+}  // namespace
+
+RunSummary run(const Config& config) {
+  validate(config);
+  const auto start = std::chrono::steady_clock::now();
+  const std::string started = utc_now_iso8601();
+  const std::vector<Family> all = families_of(config);
+  std::vector<Family> mine;
+  for (const Family& f : all)
+    if (in_shard(config, f.index)) mine.push_back(f);
+  const unsigned threads = config.threads ? config.threads : hardware_threads();
+
+  std::uint64_t total = 0;
+  const std::int64_t check_steps = std::min(config.steps, kCheckSteps);
+  for (const Family& f : mine) {
+    std::size_t pols = 0;
+    for (const Policy& p : config.policies) pols += p.applies_to(f.rep) ? 1 : 0;
+    total += weight(true, f.rep) * static_cast<std::uint64_t>(config.steps + check_steps) +
+             weight(false, f.rep) * pols * static_cast<std::uint64_t>(config.steps);
+  }
+  std::vector<FamilyResult> results(mine.size());
+  {
+    InterruptScope interrupt_scope;
+    Progress progress("drift", total, config.progress);
+    parallel_for(mine.size(), threads, [&](std::size_t i) {
+      if (interrupt_requested()) return;
+      results[i] = run_family_dispatch(config, mine[i], progress);
+    });
+    progress.finish();
+  }
+  // The self-check: the reference must agree with its 320-bit twin far below the errors.
+  for (std::size_t i = 0; i < mine.size(); ++i) {
+    if (!results[i].done) continue;
+    const double thr = unit_roundoff(mine[i].scalar) * std::ldexp(1.0, -64);
+    if (!(results[i].check_discrepancy <= thr))
+      throw std::runtime_error(fmt::format(
+          "drift: the reference is not good enough: for {} {} seed {} the {}-bit and {}-bit chains differ by {:.3g} "
+          "(threshold {:.3g} = u * 2^-64); nothing was written",
+          to_string(mine[i].scalar), to_string(mine[i].rep), mine[i].seed, kReferenceBits, kCheckBits,
+          results[i].check_discrepancy, thr));
+  }
+  std::map<std::size_t, std::vector<std::string>> by_family;
+  std::vector<json> infos;
+  json timing = json::array();
+  for (std::size_t i = 0; i < mine.size(); ++i) {
+    if (!results[i].done) continue;
+    by_family[mine[i].index] = std::move(results[i].lines);
+    infos.push_back(results[i].info);
+    json t;
+    t["scalar"] = to_string(mine[i].scalar);
+    t["representation"] = to_string(mine[i].rep);
+    t["seed"] = mine[i].seed;
+    t["reference_ns_per_step"] = results[i].reference_ns;
+    t["check_ns_per_step"] = results[i].check_ns;
+    json chains;
+    for (const auto& [name, ns] : results[i].chain_ns) chains[name] = ns;
+    t["chain_ns_per_step"] = chains;
+    timing.push_back(t);
+  }
+  RunSummary summary;
+  summary.families_total = mine.size();
+  summary.families_done = infos.size();
+  summary.complete = summary.families_done == summary.families_total;
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  json run_info;
+  run_info["started_utc"] = started;
+  run_info["seconds"] = summary.seconds;
+  run_info["threads"] = threads;
+  run_info["shard"] = fmt::format("{}/{}", config.shard_index, config.shard_count);
+  json shard_families = json::array();
+  for (const Family& f : mine) shard_families.push_back(f.index);
+  run_info["shard_families"] = shard_families;
+  run_info["interrupted"] = !summary.complete;
+  run_info["timing"] = timing;
+  const std::vector<std::string> lines = all_lines(by_family);
+  summary.files = write_outputs(config.out, assemble_csv(by_family), fits_csv(config, lines),
+                                sidecar(config, infos, all.size(), run_info));
+  return summary;
+}
+
+RunSummary merge(const std::vector<std::filesystem::path>& shard_dirs, const std::filesystem::path& out) {
+  const auto start = std::chrono::steady_clock::now();
+  if (shard_dirs.empty()) throw config_error("study merge: no shard folders given");
+  std::optional<json> configuration, build;
+  std::optional<Config> config;
+  std::map<std::size_t, std::vector<std::string>> by_family;
+  std::map<std::size_t, json> infos;
+  json merged_from = json::array();
+  for (const auto& dir : shard_dirs) {
+    const auto side_path = dir / "drift.json";
+    if (!std::filesystem::exists(side_path))
+      throw std::runtime_error(fmt::format("study merge: {} has no drift.json (merge combines drift shards)", dir.string()));
+    const json side = json::parse(read_file(side_path));
+    if (side.at("run").at("interrupted").get<bool>())
+      throw std::runtime_error(fmt::format("study merge: shard {} was interrupted; rerun it first", dir.string()));
+    json b;
+    const json own_build = build_info_json();
+    for (const auto& [k, v] : own_build.items()) b[k] = side.at(k);
+    if (!configuration) {
+      configuration = side.at("configuration");
+      build = b;
+      config = config_from_json(*configuration);
+    } else {
+      if (side.at("configuration") != *configuration)
+        throw std::runtime_error(fmt::format("study merge: {} belongs to a different sweep (its configuration differs from {})",
+                                             dir.string(), shard_dirs.front().string()));
+      if (b != *build)
+        throw std::runtime_error(fmt::format("study merge: {} was written by a different build ({} vs {})", dir.string(),
+                                             b.dump(), build->dump()));
+    }
+    merged_from.push_back(json{{"dir", dir.string()}, {"shard", side.at("run").at("shard")}});
+    for (const json& info : side.at("reference").at("chains")) {
+      const std::size_t idx = info.at("family").get<std::size_t>();
+      if (infos.count(idx))
+        throw std::runtime_error(fmt::format("study merge: chain family {} appears in two shards", idx));
+      infos[idx] = info;
+      by_family[idx];
+    }
+    // Rows belong to the family of their (scalar, representation, seed).
+    std::map<std::string, std::size_t> family_of;
+    for (const Family& f : families_of(*config))
+      family_of[fmt::format("{},{},{}", to_string(f.scalar), to_string(f.rep), f.seed)] = f.index;
+    const auto lines = split_lines(read_file(dir / "drift.csv"));
+    if (lines.empty() || lines.front() + "\n" != csv_header())
+      throw std::runtime_error(fmt::format("study merge: {}/drift.csv has no drift header", dir.string()));
+    for (std::size_t i = 1; i < lines.size(); ++i) {
+      const auto f = split_csv_line(lines[i]);
+      if (f.size() != 9) throw std::runtime_error(fmt::format("study merge: {}/drift.csv line {} is malformed", dir.string(), i + 1));
+      const auto it = family_of.find(fmt::format("{},{},{}", f[1], f[2], f[5]));
+      if (it == family_of.end() || !infos.count(it->second))
+        throw std::runtime_error(fmt::format("study merge: {}/drift.csv line {} belongs to no chain of this shard", dir.string(), i + 1));
+      by_family[it->second].push_back(lines[i] + "\n");
+    }
+  }
+  const std::size_t total = families_of(*config).size();
+  std::vector<std::size_t> missing;
+  for (std::size_t i = 0; i < total; ++i)
+    if (!infos.count(i)) missing.push_back(i);
+  if (!missing.empty())
+    throw std::runtime_error(fmt::format("study merge: the shards do not cover the sweep: {} of {} chain families missing (first: {})",
+                                         missing.size(), total, missing.front()));
+  std::vector<json> info_list;
+  for (auto& [k, v] : infos) info_list.push_back(v);
+  RunSummary summary;
+  summary.families_total = summary.families_done = total;
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  json run_info;
+  run_info["started_utc"] = utc_now_iso8601();
+  run_info["seconds"] = summary.seconds;
+  run_info["merged_from"] = merged_from;
+  run_info["interrupted"] = false;
+  // The sidecar is built by the same function as a run's: identical apart from `run`
+  // (and the build fields, which were checked to agree, are this binary's — see README).
+  json side = sidecar(*config, info_list, total, run_info);
+  for (auto& [k, v] : build->items()) side[k] = v;
+  summary.files = write_outputs(out, assemble_csv(by_family), fits_csv(*config, all_lines(by_family)), side);
+  return summary;
+}
+
+}  // namespace rot::studies::drift

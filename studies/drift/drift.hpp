@@ -1,0 +1,95 @@
+// The drift study (`rotcheck study drift`, issue 5): how the error of a long chain of
+// compositions grows with its length N, for rotation matrices and unit quaternions in float,
+// double and long double, under renormalization policies, against a high-precision reference
+// (MPFR, 256 bits) of the same chain from the same inputs, which checks itself against a
+// 320-bit run. See studies/drift/README.md for the question, the hypothesis and the results.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace rot::studies::drift {
+
+// A configuration that makes no sense (unknown name, K = 0, Gram–Schmidt on quaternions, a
+// bad shard, ...). Raised before any work starts; the CLI turns it into a usage error.
+class config_error : public std::invalid_argument {
+ public:
+  explicit config_error(const std::string& what) : std::invalid_argument(what) {}
+};
+
+enum class Representation { matrix, quaternion };
+enum class ScalarKind { float32, float64, long_double };
+
+struct Policy {
+  enum class Kind { none, exact, gram_schmidt, rescale };
+  Kind kind = Kind::none;
+  std::int64_t every = 1;  // K: renormalize after every K-th composition (exact, gram-schmidt)
+  std::string name() const;  // "none", "exact:1", "gram-schmidt:10", "rescale"
+  bool applies_to(Representation r) const { return !(kind == Kind::gram_schmidt && r == Representation::quaternion); }
+  friend bool operator==(const Policy&, const Policy&) = default;
+};
+
+struct Generator {
+  enum class Kind { uniform, small, fixed };
+  Kind kind = Kind::uniform;
+  double parameter = 0;  // small: the angle scale (angles uniform in [scale/10, scale]); fixed: the angle
+  std::string name() const;  // "uniform", "small:0.1", "fixed:0.001"
+};
+
+struct Config {
+  std::string preset = "none";
+  std::int64_t steps = 1000;
+  std::vector<Representation> representations{Representation::matrix, Representation::quaternion};
+  std::vector<ScalarKind> scalars{ScalarKind::float32, ScalarKind::float64};
+  std::vector<Policy> policies{Policy{}};
+  Generator generator{};
+  std::uint64_t seed = 1;
+  int seeds = 1;
+  unsigned threads = 0;  // 0: all cores
+  int shard_index = 1;   // 1-based: shard I of N
+  int shard_count = 1;
+  std::filesystem::path out;
+  bool progress = true;  // draw a progress bar when stderr is a terminal
+};
+
+std::string to_string(Representation r);
+std::string to_string(ScalarKind s);
+
+// Parsers for the option values; each throws config_error naming the bad text and the
+// accepted values. Lists are comma-separated; the result is sorted into the canonical order
+// and duplicates are removed, so the same set in any order gives the same output bytes.
+std::vector<Representation> parse_representations(std::string_view text);
+std::vector<ScalarKind> parse_scalars(std::string_view text);
+std::vector<Policy> parse_policies(std::string_view text);
+Generator parse_generator(std::string_view text);
+void parse_shard(std::string_view text, int& index, int& count);
+
+// Presets: "default" (what `make report` runs) and "quick" (the tests' tiny configuration).
+Config preset_config(std::string_view name);
+
+// Checks the whole configuration (combinations included); throws config_error.
+void validate(const Config& config);
+
+struct RunSummary {
+  bool complete = true;        // false if interrupted (Ctrl-C): only finished chains written
+  std::size_t families_done = 0;
+  std::size_t families_total = 0;
+  double seconds = 0;
+  std::vector<std::filesystem::path> files;
+};
+
+// Runs the study and writes drift.csv, drift_fits.csv and drift.json into config.out.
+// Throws config_error for a bad configuration (before any work) and std::runtime_error if
+// the reference fails its self-check (nothing is written then).
+RunSummary run(const Config& config);
+
+// Combines the outputs of the shards of one sweep into `out`: exactly the bytes one
+// unsharded run would write (drift.json equal apart from its `run` object). Throws
+// std::runtime_error if the shards do not belong to one sweep or do not cover it.
+RunSummary merge(const std::vector<std::filesystem::path>& shard_dirs, const std::filesystem::path& out);
+
+}  // namespace rot::studies::drift

@@ -1,0 +1,30 @@
+# The fast study tests (label study): each runs a tiny configuration in seconds.
+rot_add_test(rot_study_drift_test
+  SOURCES drift_test.cpp
+  LABELS study
+  LIBS rot_studies rot::multiprecision
+  TIMEOUT 300)
+# The CLI tests run the rotcheck binary (refusals, exit codes).
+if(TARGET rotcheck OR EXISTS ${CMAKE_SOURCE_DIR}/src/cli/CMakeLists.txt)
+  target_compile_definitions(rot_study_drift_test PRIVATE ROTCHECK_EXE="$<TARGET_FILE:rotcheck>")
+endif()
+# The accuracy and lecture studies (studies/accuracy, studies/lecture): quick presets and
+# their invariants.
+rot_add_test(rot_study_accuracy_test
+  SOURCES accuracy_test.cpp
+  LABELS study
+  LIBS rot_studies rot::multiprecision
+  TIMEOUT 300)
+rot_add_test(rot_study_lecture_test
+  SOURCES lecture_test.cpp
+  LABELS study
+  LIBS rot_studies rot::multiprecision
+  TIMEOUT 120)
+# The blending study (studies/blend): one clip pair at one weight, its invariants.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/blend_test.cpp)
+  rot_add_test(rot_study_blend_test
+    SOURCES blend_test.cpp
+    LABELS study
+    LIBS rot_studies
+    TIMEOUT 120)
+endif()

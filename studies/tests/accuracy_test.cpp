@@ -1,0 +1,212 @@
+// The accuracy study's own invariants, on its quick preset (label study, seconds):
+// it runs, the library's algorithms never return NaN or throw, double errors stay within the
+// 4u goal for the operations that meet it, the naive algorithms are visibly worse near their
+// singularity, and the same seed gives the same bytes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+#include <string>
+
+#include "accuracy/accuracy.hpp"
+#include "accuracy/mp.hpp"
+#include "accuracy/naive.hpp"
+#include "accuracy/ops.hpp"
+
+namespace acc = rot_study::accuracy;
+
+namespace {
+
+// One quick run shared by the tests below (it is the expensive part).
+const acc::Result& quick() {
+  static const acc::Result r = [] {
+    acc::Config c = acc::preset_config("quick");
+    return acc::run(c);
+  }();
+  return r;
+}
+
+double value(const acc::Result& r, const std::string& scalar, const std::string& op, const std::string& alg,
+             const std::string& regime, const std::string& metric) {
+  for (const auto& row : r.rows)
+    if (row.scalar == scalar && row.operation == op && row.algorithm == alg && row.regime == regime &&
+        row.metric == metric)
+      return row.value;
+  ADD_FAILURE() << "no row " << scalar << " " << op << " " << alg << " " << regime << " " << metric;
+  return NAN;
+}
+
+// The largest max_u of a sweep over all distances.
+double sweep_max(const acc::Result& r, const std::string& scalar, const std::string& op, const std::string& alg,
+                 const std::string& singularity) {
+  double m = -1;
+  for (const auto& row : r.sweep)
+    if (row.scalar == scalar && row.operation == op && row.algorithm == alg && row.singularity == singularity &&
+        row.metric == "max_u")
+      m = std::max(m, std::isnan(row.value) ? std::numeric_limits<double>::infinity() : row.value);
+  EXPECT_GE(m, 0) << "no sweep " << scalar << " " << op << " " << alg << " " << singularity;
+  return m;
+}
+
+}  // namespace
+
+TEST(AccuracyStudy, quickPresetCoversEveryOperationScalarAndRegime) {
+  const acc::Result& r = quick();
+  EXPECT_FALSE(r.interrupted);
+  // 21 non-Euler operations + 4 × 12 intrinsic Euler ones.
+  EXPECT_EQ(r.operations, 21u + 48u);
+  EXPECT_EQ(r.inputs_per_operation, 600u);
+  std::set<std::string> ops, scalars;
+  for (const auto& row : r.rows) {
+    ops.insert(row.operation);
+    scalars.insert(row.scalar);
+  }
+  EXPECT_EQ(ops.size(), r.operations);
+  EXPECT_EQ(scalars, (std::set<std::string>{"float", "double", "long-double"}));
+  // Every regime of every operation got inputs.
+  for (const auto& row : r.rows)
+    if (row.metric == "count") {
+      EXPECT_GT(row.value, 0) << row.operation << " " << row.regime;
+    }
+  EXPECT_FALSE(r.sweep.empty());
+}
+
+TEST(AccuracyStudy, libraryAlgorithmsNeverReturnNanOrThrow) {
+  for (const auto& row : quick().rows) {
+    if (row.algorithm.rfind("naive", 0) == 0) continue;
+    if (row.metric == "nan_count" || row.metric == "throw_count") {
+      EXPECT_EQ(row.value, 0) << row.scalar << " " << row.operation << " " << row.algorithm << " " << row.regime
+                              << " " << row.metric;
+    }
+  }
+}
+
+// The 4u goal in double: asserted for every library operation that meets it in the default
+// run (README.md lists them); the others are reported on stdout, not asserted.
+TEST(AccuracyStudy, doubleErrorsMeetTheFourUGoalWhereTheLibraryMeetsIt) {
+  const acc::Result& r = quick();
+  std::size_t met = 0;
+  for (const auto& g : r.goals) {
+    if (g.met) {
+      ++met;
+      continue;
+    }
+    std::printf("[ goal not met ] %s %s: %.3g u in %s, %llu NaN\n", g.operation.c_str(), g.algorithm.c_str(),
+                g.worst_u, g.worst_regime.c_str(), static_cast<unsigned long long>(g.nan_count));
+  }
+  // These operations meet 4u in every regime (quick and default runs); a regression fails.
+  const std::set<std::string> expected_met{
+      "quaternion_to_matrix", "matrix_to_quaternion", "axis_angle_to_quaternion", "quaternion_to_rotation_vector",
+      "rotation_vector_to_quaternion", "angular_distance_quaternion", "rotation_angle_quaternion",
+      "rotate_matrix", "rotate_fast", "slerp"};
+  for (const auto& g : r.goals)
+    if (g.algorithm == "rot" && expected_met.count(g.operation)) {
+      EXPECT_TRUE(g.met) << g.operation << ": " << g.worst_u << " u in " << g.worst_regime;
+    }
+  EXPECT_GE(met, expected_met.size());
+}
+
+// Errors per regime are sane in every scalar: the library's uniform-regime errors are a few u.
+TEST(AccuracyStudy, uniformErrorsAreAFewUInEveryScalar) {
+  for (const std::string s : {"float", "double", "long-double"}) {
+    // Shepperd's quaternion from a matrix: a few roundings per component; the bound 8u allows
+    // the square root (0.5u), the pivot sum (3u) and the division (1u) with margin.
+    EXPECT_LE(value(quick(), s, "matrix_to_quaternion", "rot", "uniform", "max_u"), 8) << s;
+    EXPECT_LE(value(quick(), s, "quaternion_to_matrix", "rot", "uniform", "max_u"), 8) << s;
+  }
+}
+
+TEST(AccuracyStudy, naiveAlgorithmsAreVisiblyWorseNearTheirSingularity) {
+  const acc::Result& r = quick();
+  struct Case {
+    const char *op, *naive, *singularity;
+  };
+  const Case cases[] = {{"angular_distance_quaternion", "naive-acos", "zero"},
+                        {"rotation_angle_quaternion", "naive-acos", "zero"},
+                        {"rotation_angle_matrix", "naive-acos", "zero"},
+                        {"rotation_angle_matrix", "naive-acos", "pi"},
+                        {"matrix_to_quaternion", "naive-trace", "pi"},
+                        {"matrix_to_axis_angle", "naive-trace", "pi"},
+                        {"quaternion_to_axis_angle", "naive-acos", "zero"},
+                        {"quaternion_to_euler_ZYX", "naive-asin", "gimbal"},
+                        {"matrix_to_euler_ZXZ", "naive-asin", "gimbal"},
+                        {"slerp", "sine-acos", "zero"}};
+  for (const std::string s : {"float", "double", "long-double"})
+    for (const Case& c : cases) {
+      const double lib = sweep_max(r, s, c.op, "rot", c.singularity);
+      const double naive = sweep_max(r, s, c.op, c.naive, c.singularity);
+      // "Visibly worse": at least 100× the library's largest error on the same sweep (the
+      // naive errors grow like u/d or √u; the library's stay at a few u).
+      EXPECT_GT(naive, 100 * std::max(lib, 1.0)) << s << " " << c.op << " " << c.naive << " near " << c.singularity
+                                                 << ": naive " << naive << " u, rot " << lib << " u";
+    }
+}
+
+TEST(AccuracyStudy, sameSeedGivesTheSameBytesWhateverTheThreads) {
+  acc::Config c = acc::preset_config("quick");
+  c.only = "slerp";
+  c.samples = 300;
+  c.threads = 1;
+  const acc::Result a = acc::run(c);
+  c.threads = 3;
+  const acc::Result b = acc::run(c);
+  EXPECT_EQ(acc::accuracy_csv(a), acc::accuracy_csv(b));
+  EXPECT_EQ(acc::sweep_csv(a), acc::sweep_csv(b));
+  c.seed = 2;
+  const acc::Result other = acc::run(c);
+  EXPECT_NE(acc::accuracy_csv(a), acc::accuracy_csv(other));
+}
+
+TEST(AccuracyStudy, badConfigurationIsRefusedBeforeAnyWork) {
+  EXPECT_THROW(acc::preset_config("huge"), std::invalid_argument);
+  acc::Config c = acc::preset_config("quick");
+  c.scalars = {"half"};
+  EXPECT_THROW(acc::run(c), std::invalid_argument);
+  c = acc::preset_config("quick");
+  c.only = "no-such-operation";
+  EXPECT_THROW(acc::run(c), std::invalid_argument);
+  c = acc::preset_config("quick");
+  c.sweep_sequences = {"zxz"};
+  EXPECT_THROW(acc::run(c), std::invalid_argument);
+}
+
+// The metrics themselves, on known answers.
+TEST(AccuracyMetrics, geodesicAngleIsTheRotationAngleBetween) {
+  using rot_study::Mp;
+  const rot::Quaternion<Mp> a = rot::Quaternion<Mp>::identity();
+  const Mp angle = Mp(1) / Mp(1000000);
+  const rot::Quaternion<Mp> b = rot::from_axis_angle_unit(rot::Vec3<Mp>{Mp(0), Mp(0), Mp(1)}, angle);
+  EXPECT_NEAR(acc::geodesic(a, b), 1e-6, 1e-18);
+  EXPECT_NEAR(acc::geodesic(a, rot::Quaternion<Mp>(-b)), 1e-6, 1e-18);  // q ≡ −q
+  EXPECT_NEAR(acc::geodesic(rot::to_matrix(a), rot::to_matrix(b)), 1e-6, 1e-18);
+  const rot::Quaternion<Mp> c = rot::from_axis_angle_unit(rot::Vec3<Mp>{Mp(1), Mp(0), Mp(0)}, Mp(2));
+  EXPECT_NEAR(acc::geodesic(a, c), 2.0, 1e-15);
+  EXPECT_NEAR(acc::geodesic(rot::to_matrix(a), rot::to_matrix(c)), 2.0, 1e-15);
+  EXPECT_NEAR(acc::angle_error(Mp(3), Mp(-3)), 2 * M_PI - 6, 1e-15);  // circular
+}
+
+// The naive formulas are right away from their singularities (otherwise the comparison would
+// be against a wrong formula): round trip of random rotations in double.
+TEST(AccuracyNaive, naiveFormulasAreCorrectAwayFromSingularities) {
+  std::mt19937_64 rng(7);
+  const auto all = rot::all_euler_sequences();
+  for (int n = 0; n < 200; ++n) {
+    const rot::Quaternion<double> q = rot::random_rotation<double>(rng);
+    const rot::Mat3<double> m = rot::to_matrix(q);
+    for (std::size_t k = 0; k < 12; ++k) {
+      const rot::EulerAngles<double> e = rot_study::naive::to_euler_asin(m, all[k]);
+      // 1e-9 rad: far below any formula error, far above the conditioning loss of random
+      // rotations (the middle angle is at least ~1e-4 from lock in 200 draws).
+      EXPECT_LT(rot::angular_distance(rot::to_quaternion(e), q), 1e-9) << rot::to_string(all[k]);
+    }
+    EXPECT_LT(rot::angular_distance(rot_study::naive::to_quaternion_trace(m), q), 1e-9);
+    const rot::AxisAngle<double> aa = rot::to_axis_angle(q);
+    EXPECT_LT(rot::angular_distance(rot::to_quaternion(rot_study::naive::to_axis_angle_acos(q)), q), 1e-7);
+    EXPECT_LT(rot::angular_distance(rot::to_quaternion(rot_study::naive::to_axis_angle_trace(m)), q), 1e-7);
+    EXPECT_LT(rot::angular_distance(rot_study::naive::to_matrix_1mcos(aa), m), 1e-12);
+    EXPECT_NEAR(rot_study::naive::angular_distance_acos(q, rot::Quaternion<double>::identity()),
+                rot::rotation_angle(q), 1e-7);
+  }
+}

@@ -1,0 +1,404 @@
+// The drift study's own invariants on its quick configuration, determinism, sharding, and
+// the refusal of invalid configurations. Fast: every run here is a few thousand steps.
+#include <gtest/gtest.h>
+
+#include <boost/multiprecision/cpp_bin_float.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <random>
+#include <string>
+#include <thread>
+#include <chrono>
+#include <unistd.h>
+#include <sys/wait.h>
+
+#include <nlohmann/json.hpp>
+
+#include "common/checkpoints.hpp"
+#include "common/fit.hpp"
+#include "common/interrupt.hpp"
+#include "common/study_io.hpp"
+#include "drift/drift.hpp"
+#include "drift/reference.hpp"
+#include "drift/steps.hpp"
+
+namespace fs = std::filesystem;
+namespace drift = rot::studies::drift;
+using rot::studies::parse_value;
+using rot::studies::read_file;
+using rot::studies::split_csv_line;
+using rot::studies::split_lines;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("rot_drift_test_" + std::to_string(::getpid())) / name;
+  fs::remove_all(p);
+  return p;
+}
+
+drift::Config quick(const fs::path& out) {
+  drift::Config c = drift::preset_config("quick");
+  c.out = out;
+  c.progress = false;
+  c.threads = 2;
+  return c;
+}
+
+// key "scalar,rep,policy,seed,metric" → step → value
+using Table = std::map<std::string, std::map<long long, double>>;
+
+Table read_table(const fs::path& csv) {
+  Table t;
+  const auto lines = split_lines(read_file(csv));
+  EXPECT_EQ(lines.at(0), "study,scalar,representation,policy,generator,seed,step,metric,value");
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const auto f = split_csv_line(lines[i]);
+    EXPECT_EQ(f.size(), 9u);
+    const std::string key = std::string(f[1]) + "," + std::string(f[2]) + "," + std::string(f[3]) + "," +
+                            std::string(f[5]) + "," + std::string(f[7]);
+    t[key][static_cast<long long>(parse_value(f[6]))] = parse_value(f[8]);
+  }
+  return t;
+}
+
+std::string without_run(const fs::path& json_path) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(read_file(json_path));
+  j.erase("run");
+  return j.dump(2);
+}
+
+// The quick run is shared by the invariant tests (runs once).
+const fs::path& quick_run() {
+  static const fs::path dir = [] {
+    const fs::path d = scratch("quick");
+    drift::run(quick(d));
+    return d;
+  }();
+  return dir;
+}
+
+}  // namespace
+
+TEST(StudyCommon, CheckpointsAreTheOneTwoFiveSeriesAndN) {
+  EXPECT_EQ(rot::studies::log_checkpoints(1), (std::vector<std::int64_t>{1}));
+  EXPECT_EQ(rot::studies::log_checkpoints(7), (std::vector<std::int64_t>{1, 2, 5, 7}));
+  EXPECT_EQ(rot::studies::log_checkpoints(1000), (std::vector<std::int64_t>{1, 2, 5, 10, 20, 50, 100, 200, 500, 1000}));
+  EXPECT_EQ(rot::studies::log_checkpoints(2000).back(), 2000);
+}
+
+TEST(StudyCommon, LogLogFitRecoversAPowerLaw) {
+  std::vector<double> n, y;
+  for (double x : {10.0, 20.0, 50.0, 100.0, 1000.0}) {
+    n.push_back(x);
+    y.push_back(3.0 * std::pow(x, 0.5));
+  }
+  const auto f = rot::studies::loglog_fit(n, y);
+  EXPECT_NEAR(f.slope, 0.5, 1e-12);
+  EXPECT_NEAR(std::exp(f.intercept), 3.0, 1e-12);
+}
+
+TEST(StudyCommon, AtomicWriteLeavesNoTemporary) {
+  const fs::path d = scratch("atomic");
+  rot::studies::write_file_atomically(d / "x.csv", "a,b\n1,2\n");
+  EXPECT_EQ(read_file(d / "x.csv"), "a,b\n1,2\n");
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(d)) files += e.is_regular_file() ? 1 : 0;
+  EXPECT_EQ(files, 1u);
+}
+
+// The C-interface MPFR chains against the same products through rot::compose in a
+// 256-bit cpp_bin_float: both are ~2^-256-accurate, so after 300 steps they agree to far
+// better than 2^-200 (300 steps × a few roundings of 2^-256 each, times |entries| ≤ 1).
+TEST(DriftReference, MpfrChainsAgreeWithTheGenericChain) {
+  using Big = boost::multiprecision::number<
+      boost::multiprecision::cpp_bin_float<256, boost::multiprecision::digit_base_2>, boost::multiprecision::et_off>;
+  drift::Generator g{drift::Generator::Kind::uniform, 0};
+  const Big tol = ldexp(Big(1), -200);
+  {
+    drift::StepSource<double> src(g, 7);
+    drift::MpfrQuaternionChain<double> a(256);
+    drift::GenericQuaternionChain<Big, double> b;
+    auto s = src.next_quaternion();
+    a.start(s);
+    b.start(s);
+    for (int n = 2; n <= 300; ++n) {
+      s = src.next_quaternion();
+      a.step(s);
+      b.step(s);
+    }
+    const Big comps[4] = {b.state().w, b.state().x, b.state().y, b.state().z};
+    for (int i = 0; i < 4; ++i) {
+      Big ai;
+      ai = Big(mpfr_get_ld(a.component(i), MPFR_RNDN));  // coarse check first: same value to 64 bits
+      EXPECT_LT(abs(Big(ai - comps[i])), ldexp(Big(1), -60)) << "component " << i;
+      // full check: the exact difference in MPFR
+      mpfr_t d;
+      mpfr_init2(d, 600);
+      mpfr_set_str(d, comps[i].str(0, std::ios_base::scientific).c_str(), 10, MPFR_RNDN);
+      mpfr_sub(d, a.component(i), d, MPFR_RNDN);
+      EXPECT_LT(std::fabs(mpfr_get_d(d, MPFR_RNDN)), static_cast<double>(tol)) << "component " << i;
+      mpfr_clear(d);
+    }
+  }
+  {
+    drift::StepSource<float> src(g, 8);
+    drift::MpfrMatrixChain<float> a(256);
+    drift::GenericMatrixChain<Big, float> b;
+    auto s = src.next_matrix();
+    a.start(s);
+    b.start(s);
+    for (int n = 2; n <= 300; ++n) {
+      s = src.next_matrix();
+      a.step(s);
+      b.step(s);
+    }
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        mpfr_t d;
+        mpfr_init2(d, 600);
+        mpfr_set_str(d, b.state().m[i][j].str(0, std::ios_base::scientific).c_str(), 10, MPFR_RNDN);
+        mpfr_sub(d, a.entry(i, j), d, MPFR_RNDN);
+        EXPECT_LT(std::fabs(mpfr_get_d(d, MPFR_RNDN)), static_cast<double>(tol)) << "entry " << i << j;
+        mpfr_clear(d);
+      }
+  }
+}
+
+TEST(DriftStudy, QuickRunWritesTheThreeFilesAndPassesTheSelfCheck) {
+  const fs::path& d = quick_run();
+  ASSERT_TRUE(fs::exists(d / "drift.csv"));
+  ASSERT_TRUE(fs::exists(d / "drift_fits.csv"));
+  ASSERT_TRUE(fs::exists(d / "drift.json"));
+  const auto j = nlohmann::json::parse(read_file(d / "drift.json"));
+  EXPECT_TRUE(j.at("reference").at("self_check").at("passed").get<bool>());
+  EXPECT_EQ(j.at("reference").at("precision_bits").get<int>(), 256);
+  EXPECT_TRUE(j.at("complete").get<bool>());
+  // The 256- and 320-bit chains agree to ~2^-250 (a few thousand roundings of 2^-256).
+  EXPECT_LT(j.at("reference").at("self_check").at("max_discrepancy").get<double>(), 1e-70);
+  EXPECT_TRUE(j.contains("git_revision"));
+  EXPECT_TRUE(j.contains("flags"));
+}
+
+TEST(DriftStudy, QuickRunHasNoNanAndEveryRowOfTheContract) {
+  const Table t = read_table(quick_run() / "drift.csv");
+  // 2 scalars × (matrix 5 metrics + quaternion 4 metrics) × 2 policies × 2 seeds series.
+  EXPECT_EQ(t.size(), 2u * (5u + 4u) * 2u * 2u);
+  for (const auto& [key, series] : t) {
+    EXPECT_EQ(series.size(), rot::studies::log_checkpoints(2000).size()) << key;
+    for (const auto& [step, v] : series) {
+      EXPECT_TRUE(std::isfinite(v)) << key << " step " << step;
+      EXPECT_GE(v, 0.0) << key << " step " << step;
+    }
+  }
+}
+
+// Rounding errors accumulate: the angle error at N = 2000 exceeds the one at N = 10 in every
+// unnormalized chain (a random walk of 2000 steps of ~u has grown ~14× in expectation; a
+// decrease would mean the metric measures nothing).
+TEST(DriftStudy, AngleErrorGrowsAlongTheChain) {
+  const Table t = read_table(quick_run() / "drift.csv");
+  for (const char* scalar : {"float", "double"})
+    for (const char* rep : {"matrix", "quaternion"})
+      for (const char* seed : {"1", "2"}) {
+        const std::string key = std::string(scalar) + "," + rep + ",none," + seed + ",angle_u";
+        const auto& s = t.at(key);
+        EXPECT_GT(s.at(2000), s.at(10)) << key;
+        EXPECT_GT(s.at(2000), 0.0) << key;
+      }
+}
+
+// In units of u the errors of float and double are alike (the same algorithm); in radians
+// double is ~2^29 ≈ 5e8 times smaller. Asserting ≥ 1e5 leaves room for the 2–3× seed scatter
+// and the different rounding patterns of the two types.
+TEST(DriftStudy, DoubleErrorIsFarBelowFloatError) {
+  const Table t = read_table(quick_run() / "drift.csv");
+  for (const char* rep : {"matrix", "quaternion"})
+    for (const char* pol : {"none", "exact:1"})
+      for (const char* seed : {"1", "2"}) {
+        const double f = t.at(std::string("float,") + rep + "," + pol + "," + seed + ",angle_rad").at(2000);
+        const double d = t.at(std::string("double,") + rep + "," + pol + "," + seed + ",angle_rad").at(2000);
+        EXPECT_GT(f, 1e5 * d) << rep << " " << pol << " seed " << seed;
+      }
+}
+
+// A quaternion normalized after every step has |q| = 1 to the rounding of the last
+// normalization: q/|q| in S has a norm error of at most ~3u (the sqrt, the division and the
+// rounding of each component: |q/|q|| − 1 ≤ (1 + 2u)(1 + u) − 1 + O(u²) per component sum,
+// bounded by 4u with the squares). And the matrix made the nearest rotation after every step
+// is orthonormal to the rounding of the Newton iteration: ‖RᵀR − I‖_F ≤ ~(3·√3 + 4)u ≈ 10u.
+TEST(DriftStudy, NormalizedChainsStayOnTheGroup) {
+  const Table t = read_table(quick_run() / "drift.csv");
+  for (const char* scalar : {"float", "double"}) {
+    const double u = std::string(scalar) == "float" ? std::ldexp(1.0, -24) : std::ldexp(1.0, -53);
+    for (const char* seed : {"1", "2"}) {
+      for (const auto& [step, v] : t.at(std::string(scalar) + ",quaternion,exact:1," + seed + ",norm_defect"))
+        EXPECT_LE(v, 4 * u) << scalar << " step " << step;
+      for (const auto& [step, v] : t.at(std::string(scalar) + ",matrix,exact:1," + seed + ",ortho_defect"))
+        EXPECT_LE(v, 10 * u) << scalar << " step " << step;
+      // Without renormalization the quaternion's norm drifts beyond that (a random walk, so
+      // the largest value over the chain is checked, not the last one).
+      double worst = 0;
+      for (const auto& [step, v] : t.at(std::string(scalar) + ",quaternion,none," + seed + ",norm_defect"))
+        worst = std::max(worst, v);
+      EXPECT_GT(worst, 4 * u) << scalar << " seed " << seed;
+    }
+  }
+}
+
+TEST(DriftStudy, FitsCoverEveryConfigurationWithSaneExponents) {
+  const auto lines = split_lines(read_file(quick_run() / "drift_fits.csv"));
+  ASSERT_EQ(lines.at(0),
+            "study,scalar,representation,policy,generator,metric,seeds,exponent,exponent_min,exponent_max,c_sqrtN,"
+            "c_sqrtN_min,c_sqrtN_max");
+  bool saw_angle = false;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const auto f = split_csv_line(lines[i]);
+    ASSERT_EQ(f.size(), 13u);
+    const double e = parse_value(f[7]), emin = parse_value(f[8]), emax = parse_value(f[9]);
+    EXPECT_LE(emin, e);
+    EXPECT_LE(e, emax);
+    if (f[5] == "angle_u" && f[3] == "none") {
+      saw_angle = true;
+      // A random walk grows as N^0.5, a systematic drift as N^1; anything outside [0, 1.5]
+      // over 10..2000 steps would be a broken metric, not rounding.
+      EXPECT_GT(e, 0.0) << lines[i];
+      EXPECT_LT(e, 1.5) << lines[i];
+    }
+  }
+  EXPECT_TRUE(saw_angle);
+}
+
+TEST(DriftStudy, SameSeedSameBytes) {
+  const fs::path a = scratch("same_a"), b = scratch("same_b");
+  drift::Config ca = quick(a), cb = quick(b);
+  ca.steps = cb.steps = 500;
+  cb.threads = 1;  // and the thread count does not matter
+  drift::run(ca);
+  drift::run(cb);
+  EXPECT_EQ(read_file(a / "drift.csv"), read_file(b / "drift.csv"));
+  EXPECT_EQ(read_file(a / "drift_fits.csv"), read_file(b / "drift_fits.csv"));
+  EXPECT_EQ(without_run(a / "drift.json"), without_run(b / "drift.json"));
+}
+
+TEST(DriftStudy, MergeOfShardsEqualsTheUnshardedRun) {
+  const fs::path whole = scratch("whole"), s1 = scratch("s1"), s2 = scratch("s2"), s3 = scratch("s3"),
+                 merged = scratch("merged");
+  drift::Config c = quick(whole);
+  c.steps = 300;
+  c.seeds = 3;
+  c.policies = drift::parse_policies("none,rescale,exact:7");
+  drift::run(c);
+  for (int i = 1; i <= 3; ++i) {
+    drift::Config cs = c;
+    cs.out = i == 1 ? s1 : i == 2 ? s2 : s3;
+    cs.shard_index = i;
+    cs.shard_count = 3;
+    drift::run(cs);
+  }
+  drift::merge({s3, s1, s2}, merged);  // any order
+  EXPECT_EQ(read_file(whole / "drift.csv"), read_file(merged / "drift.csv"));
+  EXPECT_EQ(read_file(whole / "drift_fits.csv"), read_file(merged / "drift_fits.csv"));
+  EXPECT_EQ(without_run(whole / "drift.json"), without_run(merged / "drift.json"));
+  // A missing shard is refused.
+  EXPECT_THROW(drift::merge({s1, s2}, scratch("partial")), std::runtime_error);
+}
+
+TEST(DriftStudy, OtherPoliciesGeneratorsAndLongDoubleRun) {
+  const fs::path d = scratch("others");
+  drift::Config c = quick(d);
+  c.steps = 200;
+  c.seeds = 1;
+  c.representations = drift::parse_representations("matrix");
+  c.scalars = drift::parse_scalars("long-double");
+  c.policies = drift::parse_policies("gram-schmidt:5,rescale,exact:3");
+  c.generator = drift::parse_generator("fixed:0.001");
+  drift::run(c);
+  const Table t = read_table(d / "drift.csv");
+  const double u = std::ldexp(1.0, -64);
+  for (const char* p : {"gram-schmidt:5", "rescale", "exact:3"}) {
+    const auto& s = t.at(std::string("long-double,matrix,") + p + ",1,ortho_defect");
+    for (const auto& [step, v] : s) EXPECT_LE(v, 100 * u) << p << " step " << step;  // stays orthonormal
+    EXPECT_GT(t.at(std::string("long-double,matrix,") + p + ",1,angle_u").at(200), 0.0) << p;
+  }
+}
+
+// Ctrl-C (simulated by setting the flag from another thread) stops the run within a few
+// thousand steps; what is written says it is incomplete. N = 10^6 takes seconds per chain,
+// the interrupt comes after 0.2 s, so no family can have finished.
+TEST(DriftStudy, InterruptWritesOnlyFinishedChainsAndSaysSo) {
+  const fs::path d = scratch("interrupt");
+  drift::Config c = quick(d);
+  c.steps = 1000000;
+  std::thread stopper([] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    rot::studies::set_interrupt_requested(true);
+  });
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto s = drift::run(c);
+  stopper.join();
+  rot::studies::set_interrupt_requested(false);
+  EXPECT_FALSE(s.complete);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+  const auto j = nlohmann::json::parse(read_file(d / "drift.json"));
+  EXPECT_FALSE(j.at("complete").get<bool>());
+  EXPECT_TRUE(j.at("run").at("interrupted").get<bool>());
+}
+
+TEST(DriftConfig, InvalidCombinationsAreRefusedWithAClearMessage) {
+  auto message = [](auto&& f) {
+    try {
+      f();
+    } catch (const drift::config_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_NE(message([] { drift::parse_policies("exact:0"); }).find("K must be at least 1"), std::string::npos);
+  EXPECT_NE(message([] { drift::parse_policies("exact"); }).find("needs ':K'"), std::string::npos);
+  EXPECT_NE(message([] { drift::parse_policies("polar:2"); }).find("unknown policy 'polar:2'"), std::string::npos);
+  EXPECT_NE(message([] { drift::parse_scalars("float,half"); }).find("unknown scalar 'half'"), std::string::npos);
+  EXPECT_NE(message([] { drift::parse_representations("euler"); }).find("unknown representation 'euler'"), std::string::npos);
+  EXPECT_NE(message([] { drift::parse_generator("gaussian"); }).find("unknown generator"), std::string::npos);
+  EXPECT_NE(message([] { drift::parse_generator("small:-1"); }).find("(0, pi]"), std::string::npos);
+  int i = 0, n = 0;
+  EXPECT_NE(message([&] { drift::parse_shard("3/2", i, n); }).find("between 1 and N"), std::string::npos);
+  EXPECT_NE(message([&] { drift::parse_shard("0/2", i, n); }).find("at least 1"), std::string::npos);
+  EXPECT_NE(message([&] { drift::parse_shard("x", i, n); }).find("I/N"), std::string::npos);
+  drift::Config c = drift::preset_config("quick");
+  c.out = "unused";
+  c.policies = drift::parse_policies("gram-schmidt:1");
+  EXPECT_NE(message([&] { drift::validate(c); }).find("matrices only"), std::string::npos);
+  EXPECT_NE(message([] { drift::preset_config("huge"); }).find("unknown preset"), std::string::npos);
+}
+
+#ifdef ROTCHECK_EXE
+// Through the CLI: a refused option exits with 2 and a message, before writing anything.
+TEST(DriftCli, RefusesGramSchmidtOnQuaternionsBeforeAnyWork) {
+  const fs::path d = scratch("cli_refused");
+  const fs::path err = scratch("cli_err.txt");
+  const std::string cmd = std::string(ROTCHECK_EXE) + " study drift --preset quick --reps quaternion --policies gram-schmidt:2 --out " +
+                          d.string() + " 2> " + err.string();
+  const int rc = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(rc));
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  EXPECT_NE(read_file(err).find("matrices only"), std::string::npos) << read_file(err);
+  EXPECT_FALSE(fs::exists(d / "drift.csv"));
+}
+
+TEST(DriftCli, QuickPresetRunsAndMergeWorks) {
+  const fs::path a = scratch("cli_a"), b = scratch("cli_b"), m = scratch("cli_m"), w = scratch("cli_w");
+  const std::string base = std::string(ROTCHECK_EXE) + " study drift --preset quick --steps 100 --no-progress --out ";
+  ASSERT_EQ(std::system((base + w.string() + " > /dev/null").c_str()), 0);
+  ASSERT_EQ(std::system((base + a.string() + " --shard 1/2 > /dev/null").c_str()), 0);
+  ASSERT_EQ(std::system((base + b.string() + " --shard 2/2 > /dev/null").c_str()), 0);
+  ASSERT_EQ(std::system((std::string(ROTCHECK_EXE) + " study merge --out " + m.string() + " " + a.string() + " " +
+                         b.string() + " > /dev/null").c_str()), 0);
+  EXPECT_EQ(read_file(w / "drift.csv"), read_file(m / "drift.csv"));
+  EXPECT_EQ(read_file(w / "drift_fits.csv"), read_file(m / "drift_fits.csv"));
+  EXPECT_EQ(without_run(w / "drift.json"), without_run(m / "drift.json"));
+}
+#endif
