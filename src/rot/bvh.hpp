@@ -67,7 +67,7 @@ struct Token {
 
 inline bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
 
-inline std::string quoted(std::string_view s) {
+inline std::string quote_text(std::string_view s) {
   if (s.size() > 40) return "\"" + std::string(s.substr(0, 40)) + "…\"";
   return "\"" + std::string(s) + "\"";
 }
@@ -80,9 +80,9 @@ inline double parse_number(std::string_view text, std::size_t line, const std::s
   double v = 0.0;
   const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
   if (t.empty() || r.ec == std::errc::invalid_argument || r.ptr != t.data() + t.size())
-    throw bvh_error(line, "expected a number for " + what + ", found " + quoted(text));
+    throw bvh_error(line, "expected a number for " + what + ", found " + quote_text(text));
   if (r.ec == std::errc::result_out_of_range || !std::isfinite(v))
-    throw bvh_error(line, "expected a finite number for " + what + ", found " + quoted(text));
+    throw bvh_error(line, "expected a finite number for " + what + ", found " + quote_text(text));
   return v;
 }
 
@@ -142,15 +142,15 @@ class Parser {
     Clip clip;
     expect_word("HIERARCHY", "the keyword HIERARCHY at the start of the file");
     const Token root = take("ROOT");
-    if (root.text != "ROOT") throw bvh_error(root.line, "expected ROOT, found " + quoted(root.text));
+    if (root.text != "ROOT") throw bvh_error(root.line, "expected ROOT, found " + quote_text(root.text));
     parse_joint(clip.skeleton, -1, false);
     const Token motion = take("MOTION");
     if (motion.text == "}")
       throw bvh_error(motion.line, "unbalanced braces: a '}' with no open '{' (expected MOTION after the hierarchy)");
     if (motion.text == "ROOT" || motion.text == "JOINT")
-      throw bvh_error(motion.line, "expected MOTION after the root joint's closing '}', found " + quoted(motion.text) +
+      throw bvh_error(motion.line, "expected MOTION after the root joint's closing '}', found " + quote_text(motion.text) +
                                        " (only one ROOT is supported)");
-    if (motion.text != "MOTION") throw bvh_error(motion.line, "expected MOTION, found " + quoted(motion.text));
+    if (motion.text != "MOTION") throw bvh_error(motion.line, "expected MOTION, found " + quote_text(motion.text));
     parse_motion(clip, motion.line);
     return clip;
   }
@@ -164,7 +164,7 @@ class Parser {
 
   void expect_word(std::string_view word, const std::string& what) {
     const Token t = take(what);
-    if (t.text != word) throw bvh_error(t.line, "expected " + what + ", found " + quoted(t.text));
+    if (t.text != word) throw bvh_error(t.line, "expected " + what + ", found " + quote_text(t.text));
   }
 
   double number(const std::string& what) {
@@ -182,14 +182,14 @@ class Parser {
     } else {
       const Token name = take("a joint name");
       if (name.text == "{" || name.text == "}")
-        throw bvh_error(name.line, "expected a joint name after ROOT/JOINT, found " + quoted(name.text));
+        throw bvh_error(name.line, "expected a joint name after ROOT/JOINT, found " + quote_text(name.text));
       j.name = std::string(name.text);
     }
     const Token open = take("'{'");
     if (open.text != "{")
-      throw bvh_error(open.line, "expected '{' to open joint " + quoted(j.name) + ", found " + quoted(open.text));
+      throw bvh_error(open.line, "expected '{' to open joint " + quote_text(j.name) + ", found " + quote_text(open.text));
     const std::size_t open_line = open.line;
-    expect_word("OFFSET", "OFFSET in joint " + quoted(j.name));
+    expect_word("OFFSET", "OFFSET in joint " + quote_text(j.name));
     const double ox = number("OFFSET x of " + j.name);
     const double oy = number("OFFSET y of " + j.name);
     const double oz = number("OFFSET z of " + j.name);
@@ -199,13 +199,13 @@ class Parser {
     if (!end_site) {
       const Token ch = take("CHANNELS");
       if (ch.text != "CHANNELS")
-        throw bvh_error(ch.line, "expected CHANNELS in joint " + quoted(j.name) + ", found " + quoted(ch.text));
+        throw bvh_error(ch.line, "expected CHANNELS in joint " + quote_text(j.name) + ", found " + quote_text(ch.text));
       const Token count = take("the channel count");
       std::size_t n = 0;
       const auto r = std::from_chars(count.text.data(), count.text.data() + count.text.size(), n);
       if (r.ec != std::errc() || r.ptr != count.text.data() + count.text.size() || n > 6)
-        throw bvh_error(count.line, "expected a channel count from 0 to 6 for joint " + quoted(j.name) + ", found " +
-                                        quoted(count.text));
+        throw bvh_error(count.line, "expected a channel count from 0 to 6 for joint " + quote_text(j.name) + ", found " +
+                                        quote_text(count.text));
       int rotations = 0;
       bool seen[6] = {false, false, false, false, false, false};
       for (std::size_t k = 0; k < n; ++k) {
@@ -213,18 +213,18 @@ class Parser {
         Channel channel;
         if (!parse_channel(c.text, channel))
           throw bvh_error(c.line, "expected a channel name (Xposition, Yposition, Zposition, Xrotation, Yrotation, "
-                                  "Zrotation) for joint " + quoted(j.name) + " (channel " + std::to_string(k + 1) +
-                                      " of " + std::to_string(n) + "), found " + quoted(c.text));
+                                  "Zrotation) for joint " + quote_text(j.name) + " (channel " + std::to_string(k + 1) +
+                                      " of " + std::to_string(n) + "), found " + quote_text(c.text));
         if (seen[static_cast<int>(channel)])
           throw bvh_error(c.line, "channel " + std::string(to_string(channel)) + " appears twice in joint " +
-                                      quoted(j.name));
+                                      quote_text(j.name));
         seen[static_cast<int>(channel)] = true;
         if (is_rotation(channel)) ++rotations;
         j.channels.push_back(channel);
       }
       if (rotations != 0 && rotations != 3)
         throw bvh_error(ch.line, "expected no rotation channel or three (about distinct axes) in joint " +
-                                     quoted(j.name) + ", found " + std::to_string(rotations));
+                                     quote_text(j.name) + ", found " + std::to_string(rotations));
       sk.channel_count += n;
     }
     sk.joints.push_back(std::move(j));
@@ -233,13 +233,13 @@ class Parser {
       Token t;
       if (!lex_.next(t))
         throw bvh_error(lex_.last_line(), "unbalanced braces: end of file inside joint " +
-                                         quoted(sk.joints[index].name) + " opened at line " +
+                                         quote_text(sk.joints[index].name) + " opened at line " +
                                          std::to_string(open_line) + " (expected '}')");
       if (t.text == "}") return;
       if (end_site)
         throw bvh_error(t.line, "expected '}' to close the End Site of " +
-                                    quoted(sk.joints[static_cast<std::size_t>(parent)].name) + ", found " +
-                                    quoted(t.text));
+                                    quote_text(sk.joints[static_cast<std::size_t>(parent)].name) + ", found " +
+                                    quote_text(t.text));
       if (t.text == "JOINT") {
         parse_joint(sk, static_cast<int>(index), false);
       } else if (t.text == "End") {
@@ -247,11 +247,11 @@ class Parser {
         if (site.text != "Site") throw bvh_error(site.line, "expected \"End Site\", found \"End " + std::string(site.text) + "\"");
         parse_joint(sk, static_cast<int>(index), true);
       } else if (t.text == "MOTION") {
-        throw bvh_error(t.line, "unbalanced braces: MOTION inside joint " + quoted(sk.joints[index].name) +
+        throw bvh_error(t.line, "unbalanced braces: MOTION inside joint " + quote_text(sk.joints[index].name) +
                                     " opened at line " + std::to_string(open_line) + " (expected '}')");
       } else {
-        throw bvh_error(t.line, "expected JOINT, End Site or '}' in joint " + quoted(sk.joints[index].name) +
-                                    ", found " + quoted(t.text));
+        throw bvh_error(t.line, "expected JOINT, End Site or '}' in joint " + quote_text(sk.joints[index].name) +
+                                    ", found " + quote_text(t.text));
       }
     }
   }
@@ -283,7 +283,7 @@ class Parser {
     std::string_view rest;
     next_line(rest);
     if (!tokens(rest).empty())
-      throw bvh_error(motion_line, "expected the end of the line after MOTION, found " + quoted(tokens(rest)[0]));
+      throw bvh_error(motion_line, "expected the end of the line after MOTION, found " + quote_text(tokens(rest)[0]));
     // Frames: N and Frame Time: t, each on its own (non-empty) line.
     std::size_t last_content = motion_line;  // where an unexpected end of file is reported
     auto header_line = [&](const char* what) {
@@ -299,19 +299,19 @@ class Parser {
     };
     const auto frames = header_line("\"Frames: N\"");
     if (frames.size() != 2 || frames[0] != "Frames:")
-      throw bvh_error(line, "expected \"Frames: N\" after MOTION, found " + quoted(frames[0]));
+      throw bvh_error(line, "expected \"Frames: N\" after MOTION, found " + quote_text(frames[0]));
     std::size_t n = 0;
     {
       const auto r = std::from_chars(frames[1].data(), frames[1].data() + frames[1].size(), n);
       if (r.ec != std::errc() || r.ptr != frames[1].data() + frames[1].size())
-        throw bvh_error(line, "expected a non-negative whole number of frames, found " + quoted(frames[1]));
+        throw bvh_error(line, "expected a non-negative whole number of frames, found " + quote_text(frames[1]));
     }
     const std::size_t frames_line = line;
     const auto ft = header_line("\"Frame Time: t\"");
     if (ft.size() != 3 || ft[0] != "Frame" || ft[1] != "Time:")
-      throw bvh_error(line, "expected \"Frame Time: t\" after \"Frames:\", found " + quoted(ft[0]));
+      throw bvh_error(line, "expected \"Frame Time: t\" after \"Frames:\", found " + quote_text(ft[0]));
     clip.frame_time = parse_number(ft[2], line, "the frame time");
-    if (!(clip.frame_time > 0.0)) throw bvh_error(line, "expected a positive frame time, found " + quoted(ft[2]));
+    if (!(clip.frame_time > 0.0)) throw bvh_error(line, "expected a positive frame time, found " + quote_text(ft[2]));
     const std::size_t m = clip.skeleton.channel_count;
     // Refuse absurd counts before reserving (a file cannot hold more frames than bytes).
     if (n > text_.size())
