@@ -4,3 +4,6 @@ target_link_libraries(rotcheck PRIVATE rot::rot rot_project_options CLI11::CLI11
 # `rotcheck report` (reports/README.md)
 target_sources(rotcheck PRIVATE report.cpp)
 target_link_libraries(rotcheck PRIVATE rot_reports)
+target_link_libraries(rotcheck PRIVATE rot_studies)
+# `rotcheck study accuracy` (studies/accuracy/README.md)
+target_sources(rotcheck PRIVATE study_accuracy.cpp study_lecture.cpp)

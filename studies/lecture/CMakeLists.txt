@@ -1,0 +1,2 @@
+# The lecture study's sources, added to the studies library rot_studies (studies/CMakeLists.txt).
+target_sources(rot_studies PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/lecture.cpp)
