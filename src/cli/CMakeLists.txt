@@ -1,5 +1,5 @@
 # The rotcheck command-line tool: the one place that wires the stages together.
-add_executable(rotcheck main.cpp convert.cpp opcount.cpp)
+add_executable(rotcheck main.cpp convert.cpp opcount.cpp study_drift.cpp)
 target_link_libraries(rotcheck PRIVATE rot::rot rot_project_options CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 # `rotcheck report` (reports/README.md)
 target_sources(rotcheck PRIVATE report.cpp)

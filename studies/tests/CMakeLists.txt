@@ -7,6 +7,7 @@ rot_add_test(rot_study_drift_test
 # The CLI tests run the rotcheck binary (refusals, exit codes).
 if(TARGET rotcheck OR EXISTS ${CMAKE_SOURCE_DIR}/src/cli/CMakeLists.txt)
   target_compile_definitions(rot_study_drift_test PRIVATE ROTCHECK_EXE="$<TARGET_FILE:rotcheck>")
+  add_dependencies(rot_study_drift_test rotcheck)  # the CLI tests must not run a stale binary
 endif()
 # The accuracy and lecture studies (studies/accuracy, studies/lecture): quick presets and
 # their invariants.

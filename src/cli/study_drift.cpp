@@ -1,0 +1,114 @@
+// `rotcheck study drift` and `rotcheck study merge`: the CLI side of the drift study
+// (studies/drift/). Parses and checks every option before any work starts; bad options are
+// usage errors (exit 2) with a message naming what was wrong.
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "common/progress.hpp"
+#include "drift/drift.hpp"
+
+namespace rotcheck::cli {
+
+namespace {
+
+struct DriftOptions {
+  std::string preset = "default";
+  std::int64_t steps = 0;
+  std::string reps, scalars, policies, generator, shard;
+  std::uint64_t seed = 0;
+  int seeds = 0;
+  unsigned threads = 0;
+  std::string out;
+  bool no_progress = false;
+};
+
+namespace drift = rot::studies::drift;
+
+drift::Config build_config(const DriftOptions& o, const CLI::App& cmd) {
+  try {
+    drift::Config c = drift::preset_config(o.preset);
+    auto given = [&](const char* name) { return cmd.get_option(name)->count() > 0; };
+    if (given("--preset")) c.preset = o.preset;
+    if (given("--steps")) c.steps = o.steps;
+    if (given("--reps")) c.representations = drift::parse_representations(o.reps);
+    if (given("--scalars")) c.scalars = drift::parse_scalars(o.scalars);
+    if (given("--policies")) c.policies = drift::parse_policies(o.policies);
+    if (given("--generator")) c.generator = drift::parse_generator(o.generator);
+    if (given("--seed")) c.seed = o.seed;
+    if (given("--seeds")) c.seeds = o.seeds;
+    if (given("--shard")) drift::parse_shard(o.shard, c.shard_index, c.shard_count);
+    // A configuration that is not exactly a preset is named "custom" in the sidecar.
+    if (given("--steps") || given("--reps") || given("--scalars") || given("--policies") || given("--generator") ||
+        given("--seed") || given("--seeds"))
+      c.preset = "custom (from " + o.preset + ")";
+    c.threads = o.threads;
+    c.out = o.out;
+    c.progress = !o.no_progress;
+    drift::validate(c);
+    return c;
+  } catch (const drift::config_error& e) {
+    throw usage_error(std::string("study drift: ") + e.what());
+  }
+}
+
+}  // namespace
+
+void add_study_drift_command(CLI::App& study, Context& ctx) {
+  auto opts = std::make_shared<DriftOptions>();
+  CLI::App* cmd = study.add_subcommand(
+      "drift", "Error growth of long chains of compositions (matrix vs quaternion) against a 256-bit MPFR reference");
+  cmd->add_option("--preset", opts->preset, "default (what `make report` runs) or quick (tiny, for tests)")->default_str("default");
+  cmd->add_option("--steps", opts->steps, "chain length N (checkpoints at 1, 2, 5 x 10^k and N)");
+  cmd->add_option("--reps", opts->reps, "representations: matrix,quaternion");
+  cmd->add_option("--scalars", opts->scalars, "scalars: float,double,long-double");
+  cmd->add_option("--policies", opts->policies, "renormalization: none,exact:K,gram-schmidt:K (matrices),rescale");
+  cmd->add_option("--generator", opts->generator, "steps: uniform | small:SCALE (angles in [0, SCALE) rad) | fixed:ANGLE (R^N)");
+  cmd->add_option("--seed", opts->seed, "first seed");
+  cmd->add_option("--seeds", opts->seeds, "number of seeds K (chains with seeds S, S+1, ..., S+K-1)");
+  cmd->add_option("--threads", opts->threads, "worker threads (default: all cores)");
+  cmd->add_option("--shard", opts->shard, "run shard I of N of the chain families (1-based), combine with `study merge`");
+  cmd->add_option("--out", opts->out, "output folder for drift.csv, drift_fits.csv, drift.json")->required();
+  cmd->add_flag("--no-progress", opts->no_progress, "no progress bar (it is drawn only on a terminal anyway)");
+  cmd->callback([opts, cmd, &ctx] {
+    const drift::Config config = build_config(*opts, *cmd);
+    const drift::RunSummary s = drift::run(config);
+    if (!s.complete) {
+      std::fprintf(stderr,
+                   "rotcheck: study drift: interrupted: wrote the %zu of %zu chain families that had finished to %s "
+                   "(drift.json says complete: false)\n",
+                   s.families_done, s.families_total, config.out.string().c_str());
+      ctx.exit_code = 130;
+      return;
+    }
+    std::printf("study drift: %zu chain families in %s, written to %s\n", s.families_done,
+                rot::studies::format_duration(s.seconds).c_str(), config.out.string().c_str());
+  });
+}
+
+void add_study_merge_command(CLI::App& study, Context& ctx) {
+  auto out = std::make_shared<std::string>();
+  auto dirs = std::make_shared<std::vector<std::string>>();
+  CLI::App* cmd = study.add_subcommand(
+      "merge", "Combine the output folders of `study drift --shard I/N` into the bytes of one unsharded run");
+  cmd->add_option("--out", *out, "output folder")->required();
+  cmd->add_option("shards", *dirs, "the shard output folders")->required();
+  cmd->callback([out, dirs, &ctx] {
+    std::vector<std::filesystem::path> paths(dirs->begin(), dirs->end());
+    drift::RunSummary s;
+    try {
+      s = drift::merge(paths, *out);
+    } catch (const drift::config_error& e) {
+      throw usage_error(e.what());
+    }
+    std::printf("study merge: %zu shard folders, %zu chain families, written to %s\n", paths.size(), s.families_done,
+                out->c_str());
+    ctx.exit_code = 0;
+  });
+}
+
+}  // namespace rotcheck::cli
