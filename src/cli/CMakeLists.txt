@@ -7,3 +7,5 @@ target_link_libraries(rotcheck PRIVATE rot_reports)
 target_link_libraries(rotcheck PRIVATE rot_studies)
 # `rotcheck study accuracy` (studies/accuracy/README.md)
 target_sources(rotcheck PRIVATE study_accuracy.cpp study_lecture.cpp)
+# CLI tests (label cli): run the built rotcheck binary.
+add_subdirectory(tests)

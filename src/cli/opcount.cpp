@@ -16,30 +16,16 @@
 #include <utility>
 #include <vector>
 
+#include <rot/axis_angle.hpp>
 #include <rot/convert.hpp>
 #include <rot/counted.hpp>
-#include <rot/matrix.hpp>
-#include <rot/quaternion.hpp>
-#include <rot/vec3.hpp>
-#if __has_include(<rot/axis_angle.hpp>)
-#include <rot/axis_angle.hpp>
-#endif
-#if __has_include(<rot/slerp.hpp>)
-#include <rot/slerp.hpp>
-#define ROTCHECK_HAVE_SLERP 1
-#endif
-#if __has_include(<rot/distance.hpp>)
 #include <rot/distance.hpp>
-#define ROTCHECK_HAVE_DISTANCE 1
-#endif
-#if __has_include(<rot/euler.hpp>)
 #include <rot/euler.hpp>
-#define ROTCHECK_HAVE_EULER 1
-#endif
-#if __has_include(<rot/orthonormalize.hpp>)
+#include <rot/matrix.hpp>
 #include <rot/orthonormalize.hpp>
-#define ROTCHECK_HAVE_ORTHONORMALIZE 1
-#endif
+#include <rot/quaternion.hpp>
+#include <rot/slerp.hpp>
+#include <rot/vec3.hpp>
 
 #include "commands.hpp"
 
@@ -85,10 +71,13 @@ const rot::Quaternion<double> kQ0 = rot::normalize(rot::Quaternion<double>{1, 2,
 const rot::Quaternion<double> kQ1 = rot::normalize(rot::Quaternion<double>{-5, 1, 7, 2});
 const rot::Vec3<double> kV{0.25, -1.5, 2.0};
 
-// Each row group is guarded by what the library provides (its headers are written in
-// parallel with this command); a missing function leaves its rows out, never faked.
-template <class T> concept HasAxisAngle = requires(T q) { rot::to_axis_angle(q); rot::to_rotation_vector(q); };
-template <class T> concept HasRotateAxisAngle = requires(T q, V v) { rot::rotate(rot::to_axis_angle(q), v); };
+std::string counts_text(const rot::OpCounts& n) {
+  std::string s = fmt::format("{} mul + {} add", n.mul, n.add);
+  if (n.div) s += fmt::format(" + {} div", n.div);
+  if (n.sqrt) s += fmt::format(" + {} sqrt", n.sqrt);
+  if (n.trig) s += fmt::format(" + {} trig", n.trig);
+  return s;
+}
 
 void add_compose_and_rotate(std::vector<Row>& rows) {
   const Q q0 = lift(kQ0), q1 = lift(kQ1);
@@ -99,7 +88,7 @@ void add_compose_and_rotate(std::vector<Row>& rows) {
                   "9 entries, each a 3-term dot product (3 mul + 2 add)"});
   rows.push_back({"compose", "quaternion", measure([&] { return rot::compose(q0, q1); }), LectureFigure{16, 12, {}},
                   "the Hamilton product written out: 4 components of 4 products and 3 sums"});
-  if constexpr (HasAxisAngle<Q>) {
+  {
     const auto a0 = rot::to_axis_angle(q0), a1 = rot::to_axis_angle(q1);
     const auto r0 = rot::to_rotation_vector(q0), r1 = rot::to_rotation_vector(q1);
     rows.push_back({"compose", "axis-angle", measure([&] { return rot::compose(a0, a1); }), std::nullopt,
@@ -110,28 +99,36 @@ void add_compose_and_rotate(std::vector<Row>& rows) {
 
   rows.push_back({"rotate", "matrix", measure([&] { return rot::rotate(m0, v); }), LectureFigure{9, 6, {}},
                   "3 dot products of 3 terms"});
+  // Sub-operations, measured on the library's own functions, to explain the totals.
+  const rot::OpCounts hamilton = measure([&] { return q0 * q1; });
+  const rot::OpCounts cross = measure([&] { return rot::cross(v, v); });
   rows.push_back({"rotate", "quaternion-sandwich", measure([&] { return rot::rotate_sandwich(q0, v); }),
                   LectureFigure{21, 18, {}},
-                  "q (0, v) q* exactly as the lecture writes it (C16) costs two full Hamilton products "
-                  "(2 x (16 mul + 12 add)); the conjugate is free. Skipping the known zero of (0, v) "
-                  "and the unused scalar part of the result would give 24 mul + 17 add; the lecture's "
-                  "21 + 18 is neither form"});
+                  "q (0, v) q* exactly as the lecture writes it (C16) is two full Hamilton products (each " +
+                      counts_text(hamilton) +
+                      ", measured); the conjugate is free, and the zero scalar part of (0, v) is multiplied like "
+                      "any other number. Skipping that zero and the unused scalar part of the result would need "
+                      "24 mul + 17 add (by hand); the lecture's 21 + 18 is neither form"});
   rows.push_back({"rotate", "quaternion-fast", measure([&] { return rot::rotate_fast(q0, v); }),
                   LectureFigure{21, 18, {}},
-                  "t = 2 (u x v), v' = v + w t + u x t (Giesen 2019): two cross products (6 mul + 3 add "
-                  "each), the doubling (3 mul), w t (3 mul), two vector sums (6 add). Doubling by t + t "
-                  "instead would trade 3 mul for 3 add (15 mul + 15 add)"});
-  if constexpr (HasRotateAxisAngle<Q>) {
+                  "t = 2 (u x v), v' = v + w t + u x t (Giesen 2019): two cross products (each " +
+                      counts_text(cross) +
+                      ", measured), two scalings of a vector (2 (u x v) and w t, 3 mul each) and two vector "
+                      "sums (3 add each) - cheaper than the lecture's quaternion figure. Doubling by t + t "
+                      "instead of 2 t would trade 3 mul for 3 add"});
+  {
     const auto a0 = rot::to_axis_angle(q0);
-    rows.push_back({"rotate", "axis-angle", measure([&] { return rot::rotate(a0, v); }),
-                    LectureFigure{23, 16, 2},
-                    "Rodrigues v + sin t (n x v) + 2 sin^2(t/2) n x (n x v): the library renormalizes "
-                    "the axis on every call (an overflow-safe norm: divisions and a sqrt) and uses "
-                    "sin(t/2) instead of cos t, because 1 - cos t cancels for small t"});
+    const rot::OpCounts unit_axis = measure([&] { return rot::detail::unit_axis(a0, "opcount"); });
+    const rot::OpCounts total = measure([&] { return rot::rotate(a0, v); });
+    rows.push_back({"rotate", "axis-angle", total, LectureFigure{23, 16, 2},
+                    "Rodrigues v + sin t (n x v) + 2 sin^2(t/2) n x (n x v). The library renormalizes the "
+                    "axis on every call (an overflow-safe norm and a division, " +
+                        counts_text(unit_axis) + ", measured); the formula itself is " +
+                        counts_text(total - unit_axis) +
+                        ": it uses n x (n x v) for n (n.v) - v and 2 sin^2(t/2) for 1 - cos t, which "
+                        "cancels for small t"});
   }
 }
-
-template <class T> concept HasRotvecToQuat = requires(T r) { rot::to_quaternion(r); rot::to_matrix(r); rot::to_axis_angle(r); };
 
 void add_conversions(std::vector<Row>& rows) {
   const Q q = lift(kQ0);
@@ -140,7 +137,7 @@ void add_conversions(std::vector<Row>& rows) {
                   "full-diagonal form divided by |q|^2 (valid for non-unit q)"});
   rows.push_back({"convert", "matrix-to-quaternion", measure([&] { return rot::to_quaternion(m); }), std::nullopt,
                   "Shepperd's largest pivot: one sqrt, one division"});
-  if constexpr (HasAxisAngle<Q>) {
+  {
     const auto a = rot::to_axis_angle(q);
     const auto r = rot::to_rotation_vector(q);
     rows.push_back({"convert", "quaternion-to-axis-angle", measure([&] { return rot::to_axis_angle(q); }),
@@ -151,7 +148,7 @@ void add_conversions(std::vector<Row>& rows) {
                     std::nullopt, "through Shepperd's quaternion"});
     rows.push_back({"convert", "matrix-to-rotvec", measure([&] { return rot::to_rotation_vector(m); }),
                     std::nullopt, "through Shepperd's quaternion"});
-    if constexpr (HasRotvecToQuat<decltype(a)> && HasRotvecToQuat<decltype(r)>) {
+    {
       rows.push_back({"convert", "axis-angle-to-quaternion", measure([&] { return rot::to_quaternion(a); }),
                       std::nullopt, "(cos(t/2), sin(t/2) n) after renormalizing the axis"});
       rows.push_back({"convert", "axis-angle-to-matrix", measure([&] { return rot::to_matrix(a); }),
@@ -166,7 +163,6 @@ void add_conversions(std::vector<Row>& rows) {
                       std::nullopt, "axis v/|v|, angle |v|"});
     }
   }
-#ifdef ROTCHECK_HAVE_EULER
   for (const char* name : {"ZXZ", "ZYX"}) {
     const rot::EulerSequence seq = rot::parse_euler_sequence(name);
     const std::string s = name;
@@ -180,7 +176,6 @@ void add_conversions(std::vector<Row>& rows) {
     rows.push_back({"convert", "euler:" + s + "-to-matrix", measure([&] { return rot::to_matrix(e); }),
                     std::nullopt, "three elementary rotations"});
   }
-#endif
 }
 
 void add_inverse_and_normalize(std::vector<Row>& rows) {
@@ -196,7 +191,6 @@ void add_inverse_and_normalize(std::vector<Row>& rows) {
                   "q/|q| scaled by the largest component: one sqrt"});
   rows.push_back({"normalize", "quaternion-first-order", measure([&] { return rot::rescale_first_order(qd); }),
                   std::nullopt, "q 2/(1 + |q|^2): no sqrt"});
-#ifdef ROTCHECK_HAVE_ORTHONORMALIZE
   M md = m;
   md.m[0][1] += 1e-3;
   md.m[2][0] -= 1e-3;
@@ -205,13 +199,11 @@ void add_inverse_and_normalize(std::vector<Row>& rows) {
   rows.push_back({"orthonormalize", "matrix-nearest-rotation", measure([&] { return rot::nearest_rotation(md); }),
                   std::nullopt, "polar decomposition by Newton iteration: the count depends on how far from a "
                                 "rotation the input is (measured 1e-3 off)"});
-#endif
 }
 
 void add_interpolation_and_distance(std::vector<Row>& rows) {
-  [[maybe_unused]] const Q q0 = lift(kQ0), q1 = lift(kQ1);
-  [[maybe_unused]] const C t = 0.3;
-#ifdef ROTCHECK_HAVE_SLERP
+  const Q q0 = lift(kQ0), q1 = lift(kQ1);
+  const C t = 0.3;
   rows.push_back({"slerp", "quaternion", measure([&] { return rot::slerp(q0, q1, t); }), std::nullopt,
                   "the library's default (shortest path, accurate near 0 and near pi)"});
   rows.push_back({"slerp", "quaternion-power", measure([&] { return rot::slerp_power(q0, q1, t); }),
@@ -220,14 +212,11 @@ void add_interpolation_and_distance(std::vector<Row>& rows) {
                   std::nullopt, "the lecture's sine form (C19)"});
   rows.push_back({"nlerp", "quaternion", measure([&] { return rot::nlerp(q0, q1, t); }), std::nullopt,
                   "linear blend then normalize"});
-#endif
-#ifdef ROTCHECK_HAVE_DISTANCE
   const M m0 = lift(rot::to_matrix(kQ0)), m1 = lift(rot::to_matrix(kQ1));
   rows.push_back({"distance", "quaternion", measure([&] { return rot::angular_distance(q0, q1); }),
                   std::nullopt, "geodesic angle with compensated arithmetic (no acos of a dot product)"});
   rows.push_back({"distance", "matrix", measure([&] { return rot::angular_distance(m0, m1); }), std::nullopt,
                   "geodesic angle between two matrices"});
-#endif
 }
 
 std::vector<Row> measure_all() {

@@ -7,6 +7,7 @@
 #include <rot/matrix.hpp>
 #include <rot/quaternion.hpp>
 #include <rot/vec3.hpp>
+#include <rot/rot.hpp>
 
 #include <gtest/gtest.h>
 
@@ -206,6 +207,65 @@ TEST(CountedLibrary, conversionsGiveTheSameBitsAsDouble) {
   const rot::Quaternion<C> n = rot::normalize(counted(rot::Quaternion<double>{1, 2, 3, 4}));
   EXPECT_EQ(n.w.value(), kQ.w);
   EXPECT_EQ(n.z.value(), kQ.z);
+}
+
+// Every header of the library instantiates with Counted<double>, and because Counted only
+// observes the arithmetic, each result has exactly the bits of the double computation.
+void expect_same(const rot::Quaternion<C>& c, const rot::Quaternion<double>& d, const char* what) {
+  EXPECT_EQ(c.w.value(), d.w) << what;
+  EXPECT_EQ(c.x.value(), d.x) << what;
+  EXPECT_EQ(c.y.value(), d.y) << what;
+  EXPECT_EQ(c.z.value(), d.z) << what;
+}
+void expect_same(const rot::Vec3<C>& c, const rot::Vec3<double>& d, const char* what) {
+  EXPECT_EQ(c.x.value(), d.x) << what;
+  EXPECT_EQ(c.y.value(), d.y) << what;
+  EXPECT_EQ(c.z.value(), d.z) << what;
+}
+void expect_same(const rot::Mat3<C>& c, const rot::Mat3<double>& d, const char* what) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) EXPECT_EQ(c.m[i][j].value(), d.m[i][j]) << what << " " << i << j;
+}
+
+TEST(CountedLibrary, everyHeaderInstantiatesAndGivesTheBitsOfDouble) {
+  const rot::Quaternion<C> q = counted(kQ), p = counted(kP);
+  const rot::Vec3<C> v{C(0.25), C(-1.5), C(2.0)};
+  const rot::Vec3<double> vd{0.25, -1.5, 2.0};
+  const C t = 0.3;
+  expect_same(rot::slerp(q, p, t), rot::slerp(kQ, kP, 0.3), "slerp");
+  expect_same(rot::slerp_power(q, p, t), rot::slerp_power(kQ, kP, 0.3), "slerp_power");
+  expect_same(rot::slerp_sine(q, p, t), rot::slerp_sine(kQ, kP, 0.3), "slerp_sine");
+  expect_same(rot::nlerp(q, p, t), rot::nlerp(kQ, kP, 0.3), "nlerp");
+  expect_same(rot::exp(q), rot::exp(kQ), "exp");
+  expect_same(rot::log(q), rot::log(kQ), "log");
+  expect_same(rot::pow(q, t), rot::pow(kQ, 0.3), "pow");
+  EXPECT_EQ(rot::angular_distance(q, p).value(), rot::angular_distance(kQ, kP));
+  EXPECT_EQ(rot::angular_distance(rot::to_matrix(q), rot::to_matrix(p)).value(),
+            rot::angular_distance(rot::to_matrix(kQ), rot::to_matrix(kP)));
+  const rot::AxisAngle<C> a = rot::to_axis_angle(q);
+  const rot::AxisAngle<double> ad = rot::to_axis_angle(kQ);
+  expect_same(a.axis, ad.axis, "to_axis_angle");
+  EXPECT_EQ(a.angle.value(), ad.angle);
+  expect_same(rot::rotate(a, v), rot::rotate(ad, vd), "rotate(AxisAngle)");
+  expect_same(rot::to_matrix(a), rot::to_matrix(ad), "to_matrix(AxisAngle)");
+  expect_same(rot::to_quaternion(rot::to_rotation_vector(q)), rot::to_quaternion(rot::to_rotation_vector(kQ)),
+              "rotation vector");
+  expect_same(rot::rotate_fast(q, v), rot::rotate_fast(kQ, vd), "rotate_fast");
+  for (const char* name : {"ZXZ", "zyx", "YXY", "XYZ"}) {
+    const rot::EulerSequence seq = rot::parse_euler_sequence(name);
+    const rot::EulerAngles<C> e = rot::to_euler(q, seq);
+    const rot::EulerAngles<double> ed = rot::to_euler(kQ, seq);
+    EXPECT_EQ(e.a.value(), ed.a) << name;
+    EXPECT_EQ(e.b.value(), ed.b) << name;
+    EXPECT_EQ(e.c.value(), ed.c) << name;
+    EXPECT_EQ(e.gimbal_lock, ed.gimbal_lock) << name;
+    expect_same(rot::to_quaternion(e), rot::to_quaternion(ed), name);
+    expect_same(rot::to_matrix(e), rot::to_matrix(ed), name);
+  }
+  rot::Mat3<double> md = rot::to_matrix(kQ);
+  md.m[0][1] += 1e-3;
+  expect_same(rot::nearest_rotation(counted(md)), rot::nearest_rotation(md), "nearest_rotation");
+  expect_same(rot::gram_schmidt(counted(md)), rot::gram_schmidt(md), "gram_schmidt");
 }
 
 }  // namespace
