@@ -42,7 +42,8 @@ double unit_roundoff(const std::string& scalar) {
 // against the quick baseline.
 Json configuration(const Dataset& d) {
   Json c = Json::object();
-  for (const auto& [study, side] : d.sidecars)
+  for (const auto& [study, side] : d.sidecars) {
+    if (study != "drift" && study != "accuracy") continue;  // the studies the key figures come from
     for (const char* k : {"preset", "configuration", "config"})
       if (side.contains(k)) {
         c[study] = side[k];
@@ -51,6 +52,7 @@ Json configuration(const Dataset& d) {
         if (c[study].is_object()) c[study].erase("threads");
         break;
       }
+  }
   return c;
 }
 

@@ -545,11 +545,11 @@ void accuracy_section(Document& doc, const Dataset& d) {
   for (const auto& key : keys) {
     const auto& [sing, sc] = key;
     const auto& by_op = S.at(key);
-    Figure f{"sweep-" + sing + "-" + sc, "", "", {}, by_op.size() > 1 ? 2 : 1, 1000, 360, "", "", "", "", ""};
+    Figure f{"sweep-" + sing + "-" + sc, "", "", {}, by_op.size() > 1 ? 2 : 1, 1000, 430, "", "", "", "", ""};
     f.title = fmt::format("Error ({}) vs distance to the singularity “{}” — {}", metric, sing, sc);
     for (const auto& [op, algs] : by_op) {
       Panel p{op, "distance to the singularity", "error / u", true, true, {}, {},
-              "set key inside left top vertical spacing 1.0 width -2\nset title offset 0,-0.5\n"};
+              "set key outside below center horizontal spacing 1.0\nset bmargin 7\nset title offset 0,-0.5\n"};
       for (const auto& [alg, pts] : algs) {
         const bool library = alg == "rot";
         Series ser{alg, {}, {}, {}, {}, "linespoints", library ? 0 : 1 + static_cast<int>(p.series.size()), library ? 1 : 2};
@@ -738,7 +738,7 @@ void cost_section(Document& doc, const Dataset& d) {
   if (ops && ops->is_array()) {
     Table t{"opcount", "Operation counts measured with the counting scalar Counted<double> (opcount.json), beside the lecture's",
             "add counts additions and subtractions; a fused multiply-add counts as one mul and one add.",
-            {"operation", "representation", "mul", "add", "div", "sqrt", "trig", "lecture mul", "lecture add", "as the lecture?"}, {}};
+            {"operation", "representation", "mul", "add", "div", "sqrt", "trig", "lecture mul", "lecture add", "lecture trig", "as the lecture?"}, {}};
     for (const auto& o : *ops) {
       if (!o.is_object() || !o.contains("operation")) continue;
       if (o.contains("bytes") || o.contains("sizeof")) continue;  // memory entries, below
@@ -746,13 +746,15 @@ void cost_section(Document& doc, const Dataset& d) {
       std::string same = "—";
       std::string cls;
       if (lecture.is_object()) {
-        const bool eq = lecture.value("mul", -1.0) == o.value("mul", -2.0) && lecture.value("add", -1.0) == o.value("add", -2.0);
+        const bool eq = lecture.value("mul", -1.0) == o.value("mul", -2.0) && lecture.value("add", -1.0) == o.value("add", -2.0) &&
+                        (!lecture.contains("trig") || lecture.value("trig", -1.0) == o.value("trig", -2.0));
         same = eq ? "same" : "differs";
         cls = eq ? "good" : "over";
       }
       t.rows.push_back({{show(&o["operation"]), "rowhead"}, {o.contains("representation") ? show(&o["representation"]) : "—"},
                         {num(o, "mul"), "num"}, {num(o, "add"), "num"}, {num(o, "div"), "num"}, {num(o, "sqrt"), "num"},
-                        {num(o, "trig"), "num"}, {num(lecture, "mul"), "num"}, {num(lecture, "add"), "num"}, {same, cls}});
+                        {num(o, "trig"), "num"}, {num(lecture, "mul"), "num"}, {num(lecture, "add"), "num"},
+                        {num(lecture, "trig"), "num"}, {same, cls}});
       if (!memory && (o.contains("bytes") || o.contains("sizeof"))) memory = nullptr;
     }
     doc.table(s, std::move(t));
