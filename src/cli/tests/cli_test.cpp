@@ -4,6 +4,10 @@
 // reproducing the lecture's 27 + 18, 16 + 12 and 9 + 6 from the counted code.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
