@@ -103,8 +103,9 @@ Config preset_config(const std::string& preset) {
     c.sweep_samples = 6;
     c.sweep_points_per_decade = 2;
   } else if (preset == "default") {
-    // 40 000 per operation and scalar: ~4 min of CPU on 2 cores (the MPFR reference is
-    // ~95% of it); --samples 1000000 reaches 10^6 in ~100 min.
+    // 40 000 per operation and scalar: ~12 ms of CPU per input index over all operations
+    // and scalars (the MPFR reference is ~95% of it), ~8 min of CPU, ~4 min on 2 idle
+    // cores; --samples 1000000 reaches 10^6 in ~3.4 h of CPU.
     c.samples = 40000;
     c.sweep_samples = 64;
     c.sweep_points_per_decade = 4;

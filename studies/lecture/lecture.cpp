@@ -203,16 +203,25 @@ Result run(const Config& config) {
     std::sort(pts.begin(), pts.end(), [](const Point& x, const Point& y) { return x.b < y.b; });
     pts.erase(std::unique(pts.begin(), pts.end(), [](const Point& x, const Point& y) { return x.b == y.b; }), pts.end());
     double ratio_smallest = 0, sigma_at_lock = -1;
+    // The true singular values in MPFR: the long double middle angles near π or ±π/2 are off
+    // the lock by their rounding too (|π − fl(π)| ≈ 5e-20), which the distance must include.
+    const Mp half_pi = Mp(mp_pi() / Mp(2));
+    const Mp lock_mp[2] = {rot::is_proper(seq) ? Mp(0) : Mp(-half_pi), rot::is_proper(seq) ? mp_pi() : half_pi};
+    for (Point& p : pts) {
+      using std::abs;
+      const Mp d0 = Mp(abs(Mp(Mp(p.b) - lock_mp[0]))), d1 = Mp(abs(Mp(Mp(p.b) - lock_mp[1])));
+      p.distance = static_cast<LD>(d0 < d1 ? d0 : d1);
+    }
     for (const Point& p : pts) {
       const std::array<double, 2> sv = euler_jacobian_singular_values(seq, 0.3L, p.b, 0.2L);
       r.gimbal.push_back({name, dbl(p.b), "sigma_min", sv[0]});
       r.gimbal.push_back({name, dbl(p.b), "sigma_max", sv[1]});
       r.gimbal.push_back({name, dbl(p.b), "lock_distance", dbl(p.distance)});
-      if (p.distance == 0) sigma_at_lock = sv[0];
-      if (p.distance > 0 && std::fabs(dbl(p.distance) - config.gimbal_min_distance) <= 1e-3 * config.gimbal_min_distance)
+      if (p.b == lock[0]) sigma_at_lock = sv[0];  // the lock itself (exact for b = 0 and b = −π/2 rounded)
+      if (p.b == lock[0] + static_cast<LD>(config.gimbal_min_distance))
         ratio_smallest = sv[0] / dbl(p.distance);
     }
-    gimbal[name] = {{"sigma_min_at_lock", sigma_at_lock},
+    gimbal[name] = {{"sigma_min_at_lower_lock", sigma_at_lock},
                     {"sigma_min_over_distance_at_smallest_distance", ratio_smallest},
                     {"smallest_distance", config.gimbal_min_distance}};
   }

@@ -96,11 +96,15 @@ TEST(AccuracyStudy, doubleErrorsMeetTheFourUGoalWhereTheLibraryMeetsIt) {
     std::printf("[ goal not met ] %s %s: %.3g u in %s, %llu NaN\n", g.operation.c_str(), g.algorithm.c_str(),
                 g.worst_u, g.worst_regime.c_str(), static_cast<unsigned long long>(g.nan_count));
   }
-  // These operations meet 4u in every regime (quick and default runs); a regression fails.
-  const std::set<std::string> expected_met{
-      "quaternion_to_matrix", "matrix_to_quaternion", "axis_angle_to_quaternion", "quaternion_to_rotation_vector",
-      "rotation_vector_to_quaternion", "angular_distance_quaternion", "rotation_angle_quaternion",
-      "rotate_matrix", "rotate_fast", "slerp"};
+  // These operations meet 4u in every regime of the default run (10 000 inputs per operation,
+  // README.md); the quick run's inputs are a prefix of those streams, so they must meet it
+  // here too — a regression fails. The others are printed above, not asserted.
+  std::set<std::string> expected_met{
+      "quaternion_to_matrix", "quaternion_to_axis_angle", "axis_angle_to_quaternion", "quaternion_log",
+      "angular_distance_quaternion", "angular_distance_matrix", "rotation_angle_quaternion",
+      "rotation_angle_matrix", "rotate_matrix", "rotate_sandwich", "rotate_fast", "slerp"};
+  for (const char* seq : {"XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ", "XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"})
+    expected_met.insert(std::string("euler_to_matrix_") + seq);
   for (const auto& g : r.goals)
     if (g.algorithm == "rot" && expected_met.count(g.operation)) {
       EXPECT_TRUE(g.met) << g.operation << ": " << g.worst_u << " u in " << g.worst_regime;

@@ -88,9 +88,7 @@ TEST(LectureStudy, jacobianSigmaMinVanishesAtLockInProportionToTheDistance) {
       EXPECT_NEAR(m.at("sigma_min"), expect_min, 1e-12 * std::max(expect_min, 1e-300) + 1e-300) << seq << " b=" << b;
       EXPECT_NEAR(m.at("sigma_max"), std::sqrt(1 + c), 1e-12) << seq << " b=" << b;
       if (d == 0) {
-        // At the lock to the precision of long double: the singular value π (or ±π/2) is
-        // rounded, |π − fl(π)| ≤ u_ld·π ≈ 1.7e-19, so σ_min = √2 sin(δ/2) ≤ 1.2e-19 (0 at b = 0).
-        EXPECT_LE(m.at("sigma_min"), 1.2e-19) << seq << " b=" << b;
+        EXPECT_EQ(m.at("sigma_min"), 0.0) << seq << " b=" << b;  // b = 0 exactly: rank 2
       }
       if (d > 0 && d < 1e-6) {
         EXPECT_NEAR(m.at("sigma_min") / d, 1 / std::sqrt(2.0), 1e-6) << seq << " d=" << d;
