@@ -85,7 +85,7 @@ TYPED_TEST(Regressions, angleAbovePiIsReduced) {
   ROT_PROPERTY_PROFILE_GUARD(S);
   const S three_half_pi = S(S(3) * rot_props::pi_s<S>() / S(2));
   const rot::AxisAngle<S> a = rot::to_axis_angle(rot::from_axis_angle_unit(rot::Vec3<S>{S(0), S(0), S(1)}, three_half_pi));
-  EXPECT_LE(in_u<S>(abs(rot_props::promote(a.angle) - ref::pi() / 2)), 2 * rot_props::tol::axis_angle_angle + rot_props::tol::trig(4.8));
+  EXPECT_LE(in_u<S>(abs(rot_props::promote(a.angle) - ref::pi() / 2)), 2 * rot_props::tol::axis_angle_angle + rot_props::tol::trig<S>(4.8));
   EXPECT_EQ(a.axis, (rot::Vec3<S>{S(0), S(0), S(-1)}));
   const rot::RotationVector<S> rv = rot::to_rotation_vector(rot::AxisAngle<S>{rot::Vec3<S>{S(0), S(0), S(1)}, three_half_pi});
   EXPECT_LE(in_u<S>(abs(rot_props::promote(rv.v.z) + ref::pi() / 2)), 4 * rot_props::tol::rotation_vector);
@@ -125,7 +125,9 @@ TYPED_TEST(Regressions, logNearMinusOneIsFiniteAndAccurate) {
   EXPECT_LE(in_u<S>(ref::diff(l, L) / ref::pi()), 4.0);
   // The rotation vector of the same rotation is the tiny one, with all its digits.
   const rot::RotationVector<S> rv = rot::to_rotation_vector(q);
-  EXPECT_LE(in_u<S>(abs(rot_props::promote(rv.v.x) + 2 * rot_props::promote(tiny)) / (2 * rot_props::promote(tiny))), rot_props::tol::rotation_vector);
+  // Exact: −θ along x, θ = 2 atan(tiny) (≈ 2·tiny; the atan matters beyond double).
+  const ref::O theta = ref::angle(ref::promote(q));
+  EXPECT_LE(in_u<S>(abs(rot_props::promote(rv.v.x) + theta) / theta), rot_props::tol::rotation_vector);
 }
 
 // dm_control#555 (ZYX, XZY, YZX 180° off at lock), nalgebra#1482 (wrong sign at lock),
@@ -142,7 +144,7 @@ TYPED_TEST(Regressions, taitBryanAtLockReproducesTheRotation) {
         for (int j = 0; j < 3; ++j) r.m[i][j] = static_cast<S>(exact.m[i][j]);
       const rot::EulerAngles<S> e = rot::to_euler(r, seq);
       EXPECT_TRUE(e.gimbal_lock) << name;
-      EXPECT_LE(in_u<S>(ref::diff(rot::to_matrix(e), exact)), rot_props::tol::euler_backward + 2 * 3 * rot_props::tol::trig(3.2)) << name << " at " << sign << "pi/2";
+      EXPECT_LE(in_u<S>(ref::diff(rot::to_matrix(e), exact)), rot_props::tol::euler_backward + 2 * 3 * rot_props::tol::trig<S>(3.2)) << name << " at " << sign << "pi/2";
     }
   }
 }
@@ -171,8 +173,40 @@ TYPED_TEST(Regressions, rotation2dOfMinusTwoPiIsWithinTheTrigBudget) {
   ROT_PROPERTY_PROFILE_GUARD(S);
   const S a = S(S(-2) * rot_props::pi_s<S>());
   const std::complex<S> r = rot::rotation2d(a);
-  EXPECT_LE(in_u<S>(abs(rot_props::promote(r.imag()) - sin(rot_props::promote(a)))), rot_props::tol::trig(6.3));
-  EXPECT_LE(in_u<S>(abs(rot_props::promote(r.real()) - cos(rot_props::promote(a)))), rot_props::tol::trig(6.3));
+  EXPECT_LE(in_u<S>(abs(rot_props::promote(r.imag()) - sin(rot_props::promote(a)))), rot_props::tol::trig<S>(6.3));
+  EXPECT_LE(in_u<S>(abs(rot_props::promote(r.real()) - cos(rot_props::promote(a)))), rot_props::tol::trig<S>(6.3));
+}
+
+// Mutation testing found that a π rounded to double in a multiprecision type (pi<S>()) hid
+// behind consistent uses (Euler snapping, lock values); these known answers expose it: π
+// itself, log of a real negative quaternion (ln|q| + π i) and pow(−1, ½) = i.
+TYPED_TEST(Regressions, piAndLogOfNegativeRealsHaveFullPrecision) {
+  using S = TypeParam;
+  ROT_PROPERTY_PROFILE_GUARD(S);
+  EXPECT_LE(in_u<S>(abs(rot_props::promote(rot::pi<S>()) - ref::pi()) / ref::pi()), 0.5);
+  const rot::Quaternion<S> l = rot::log(rot::Quaternion<S>{S(-2), S(0), S(0), S(0)});
+  EXPECT_LE(in_u<S>(abs(rot_props::promote(l.x) - ref::pi()) / ref::pi()), 0.5);
+  EXPECT_LE(in_u<S>(abs(rot_props::promote(l.w) - boost::multiprecision::log(ref::O(2)))), 2.0);
+  const rot::Quaternion<S> r = rot::pow(rot::Quaternion<S>{S(-1), S(0), S(0), S(0)}, S(1) / S(2));
+  EXPECT_LE(in_u<S>(ref::diff(r, ref::Q{0, 1, 0, 0})), rot_props::tol::trig<S>(1.6) + 0.5);
+}
+
+// exp and log are inverse (C18's q^t = exp(t log q)) on fixed cases, near w ≈ −1 included.
+// log: ln|q| (norm 2.5ε, log 1ε) and atan2(|V|, w)/|V|·V (1ε + 2.5ε + 2.5ε + u): ≤ 8ε relative
+// to 1 + |log q|; exp back: e^w (1ε, times w's error), cos/sin of |V| (trig budget ≤ 4ε here)
+// and the products, on top of log's 8ε: ≤ 16ε relative to |q|.
+TYPED_TEST(Regressions, expOfLogIsTheQuaternion) {
+  using S = TypeParam;
+  ROT_PROPERTY_PROFILE_GUARD(S);
+  const S tiny = rot_props::ldexp_s(S(1), -40);
+  for (const rot::Quaternion<S>& q : {rot::Quaternion<S>{S(1), S(2), S(3), S(4)}, rot::Quaternion<S>{S(-1), tiny, S(0), S(0)},
+                                      rot::Quaternion<S>{tiny, S(0), S(1), S(0)}, rot::Quaternion<S>{S(3), S(0), S(0), S(0)}}) {
+    const ref::Q exact = ref::log(ref::promote(q));
+    const rot::Quaternion<S> l = rot::log(q);
+    EXPECT_LE(in_u<S>(ref::diff(l, exact) / (1 + ref::norm(exact))), 8.0) << rot_props::show_q(q);
+    const rot::Quaternion<S> back = rot::exp(l);
+    EXPECT_LE(in_u<S>(ref::diff(back, ref::promote(q)) / ref::norm(ref::promote(q))), 16.0) << rot_props::show_q(q);
+  }
 }
 
 }  // namespace

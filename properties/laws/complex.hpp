@@ -38,8 +38,8 @@ void multiplicationByUnitComplexRotates() {
   const std::complex<S> z = gen_small_complex<S>();
   const std::complex<S> r = rot::rotation2d(theta.angle);
   const ref::O t = rot_props::promote(theta.angle), c = cos(t), s = sin(t);
-  require_within<S>(ref::in_u<S>(abs(rot_props::promote(r.real()) - c)), tol::trig(static_cast<double>(theta.angle)), "cos of rotation2d");
-  require_within<S>(ref::in_u<S>(abs(rot_props::promote(r.imag()) - s)), tol::trig(static_cast<double>(theta.angle)), "sin of rotation2d");
+  require_within<S>(ref::in_u<S>(abs(rot_props::promote(r.real()) - c)), tol::trig<S>(static_cast<double>(theta.angle)), "cos of rotation2d");
+  require_within<S>(ref::in_u<S>(abs(rot_props::promote(r.imag()) - s)), tol::trig<S>(static_cast<double>(theta.angle)), "sin of rotation2d");
   const ref::O x = rot_props::promote(z.real()), y = rot_props::promote(z.imag());
   const ref::O nz = sqrt(x * x + y * y);
   if (nz == 0) return;
@@ -47,7 +47,7 @@ void multiplicationByUnitComplexRotates() {
   const ref::O ex = c * x - s * y, ey = s * x + c * y;
   const ref::O err = std::max(abs(rot_props::promote(rz.real()) - ex), abs(rot_props::promote(rz.imag()) - ey));
   // rotate2d's own error plus the entries' trig budget beyond 1ε through |x| + |y| ≤ √2|z|.
-  require_within<S>(ref::in_u<S>(err / nz), tol::rotate2d + 1.42 * (tol::trig(static_cast<double>(theta.angle)) - 1), "e^{i theta} z");
+  require_within<S>(ref::in_u<S>(err / nz), tol::rotate2d + 1.42 * (tol::trig<S>(static_cast<double>(theta.angle)) - 1), "e^{i theta} z");
 }
 
 // C9: e^{ia} e^{ib} = e^{i(a+b)}, and the angle of e^{iθ} is θ (mod 2π).
@@ -58,7 +58,7 @@ void rotationAnglesAdd() {
   const std::complex<S> ab = rot::compose2d(rot::rotation2d(a.angle), rot::rotation2d(b.angle));
   const ref::O t = rot_props::promote(a.angle) + rot_props::promote(b.angle);
   const ref::O err = std::max(abs(rot_props::promote(ab.real()) - cos(t)), abs(rot_props::promote(ab.imag()) - sin(t)));
-  require_within<S>(ref::in_u<S>(err), tol::compose2d + 1.42 * (tol::trig(static_cast<double>(a.angle)) + tol::trig(static_cast<double>(b.angle)) - 2), "e^{ia} e^{ib}");
+  require_within<S>(ref::in_u<S>(err), tol::compose2d + 1.42 * (tol::trig<S>(static_cast<double>(a.angle)) + tol::trig<S>(static_cast<double>(b.angle)) - 2), "e^{ia} e^{ib}");
   // The angle back, compared modulo 2π, relative to |θ| (tiny angles keep their digits).
   const ref::O th = rot_props::promote(a.angle);
   const ref::O back = rot_props::promote(S(rot::angle2d(rot::rotation2d(a.angle))));

@@ -82,7 +82,7 @@ void axisAngleRoundTripReturnsTheRotation() {
   const double th = static_cast<double>(aa.angle);
   // Back: the angle's relative error through sin, cos of θ/2 (≤ 3.55ε·θ/2), the axis
   // (3ε), the trig budget of θ/2 and the products (u).
-  const double bound = tol::axis_angle_angle * th / 2 + tol::axis_angle_axis + tol::trig(th / 2) + 0.5;
+  const double bound = tol::axis_angle_angle * th / 2 + tol::axis_angle_axis + tol::trig<S>(th / 2) + 0.5;
   require_within<S>(ref::in_u<S>(ref::diff_up_to_sign(back, ref::unit(Q))), bound, "to_quaternion(to_axis_angle(q))");
 }
 
@@ -112,7 +112,7 @@ void rotationVectorRoundTripReturnsTheRotation() {
   // carries the rotation vector's 7.5ε plus 4.5ε + trig; w = cos(θ/2) carries θ's absolute
   // error (7.5ε·θ) times sin(θ/2)/2 plus trig.
   const ref::O vpart = ref::vnorm(ref::V{ref::unit(Q).x, ref::unit(Q).y, ref::unit(Q).z});
-  const double bound = (tol::rotation_vector + 4.5 + tol::trig(th / 2)) * static_cast<double>(vpart) + tol::rotation_vector * th / 2 + tol::trig(th / 2);
+  const double bound = (tol::rotation_vector + 4.5 + tol::trig<S>(th / 2)) * static_cast<double>(vpart) + tol::rotation_vector * th / 2 + tol::trig<S>(th / 2);
   require_within<S>(ref::in_u<S>(ref::diff_up_to_sign(back, ref::unit(Q))), bound, "to_quaternion(to_rotation_vector(q))");
 }
 
@@ -132,7 +132,7 @@ void rodriguesMatchesTheRotation() {
   const ref::M exact = ref::matrix(ref::Q{cos(t / 2), sin(t / 2) * N.x, sin(t / 2) * N.y, sin(t / 2) * N.z});
   const Mat3<S> r = rot::to_matrix(rot::AxisAngle<S>{n, a.angle});
   const double th = std::abs(static_cast<double>(a.angle));
-  const double bound = tol::rodrigues + tol::trig(th) + 2 * tol::trig(th / 2);
+  const double bound = tol::rodrigues + tol::trig<S>(th) + 2 * tol::trig<S>(th / 2);
   const ref::O scale = abs(t) < 1 ? abs(t) : ref::O(1);  // in the oracle: θ can be below double's range
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
@@ -151,7 +151,7 @@ void rodriguesMatchesTheRotation() {
   require_within<S>(ref::in_u<S>(ref::diff(rot::rotate(rot::AxisAngle<S>{n, a.angle}, v.v), ev) / nv), bound + tol::matrix_rotate, "rotate(AxisAngle, v)");
   // The rotation vector form of the same rotation.
   const Mat3<S> rv = rot::to_matrix(rot::RotationVector<S>{Vec3<S>{S(a.angle * n.x), S(a.angle * n.y), S(a.angle * n.z)}});
-  require_within<S>(ref::in_u<S>(ref::diff(rv, exact)), bound + 2 * tol::trig(th), "to_matrix(RotationVector)");
+  require_within<S>(ref::in_u<S>(ref::diff(rv, exact)), bound + 2 * tol::trig<S>(th), "to_matrix(RotationVector)");
 }
 
 }  // namespace rot_props::conversions

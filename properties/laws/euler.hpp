@@ -63,8 +63,8 @@ template <class S>
 rc::Gen<EulerCase<S>> gen_euler(bool allow_lock) {
   return rc::gen::exec([allow_lock] {
     const EulerSequence seq = *gen_sequence();
-    const S a = ldexp_s(S(*rc::gen::inRange(-12867, 12868)), -12);
-    const S c = ldexp_s(S(*rc::gen::inRange(-12867, 12868)), -12);
+    const S a = ldexp_s(S(*gen_symmetric(12867)), -12);
+    const S c = ldexp_s(S(*gen_symmetric(12867)), -12);
     const int kind = allow_lock ? *rc::gen::weightedElement<int>({{3, 0}, {1, 1}, {1, 2}, {1, 3}}) : *rc::gen::weightedElement<int>({{3, 0}, {1, 3}});
     const int which = *rc::gen::inRange(0, 2);
     const S lock = static_cast<S>(lock_angle(seq, which));
@@ -100,7 +100,7 @@ rc::Gen<EulerCase<S>> gen_euler(bool allow_lock) {
 
 template <class S>
 double trig3(const EulerAngles<S>& e) {
-  return tol::trig(static_cast<double>(e.a)) + tol::trig(static_cast<double>(e.b)) + tol::trig(static_cast<double>(e.c));
+  return tol::trig<S>(static_cast<double>(e.a)) + tol::trig<S>(static_cast<double>(e.b)) + tol::trig<S>(static_cast<double>(e.c));
 }
 
 // C1: the three successive rotations give the oracle's matrix, in the order of conventions.hpp,
@@ -148,7 +148,8 @@ void eulerAnglesAreInRangeAndReproduceTheRotation() {
   const ref::O a = rot_props::promote(e.a), b = rot_props::promote(e.b), c = rot_props::promote(e.c);
   const ref::O pis = rot_props::promote(pi_s<S>());
   const ref::O hi = pis > pi ? pis : pi;
-  require(a > -hi && a <= hi && c > -hi && c <= hi, "first/third angle outside (-pi, pi]");
+  // (−π, π] in S: an outer angle may be −fl(π) (API.md, euler), so the test is ≥ −max(π, fl(π)).
+  require(a >= -hi && a <= hi && c >= -hi && c <= hi, "first/third angle outside [-pi, pi]");
   if (rot::is_proper(seq)) require(b >= 0 && b <= hi, "proper middle angle outside [0, pi]");
   else require(b >= -hi / 2 && b <= hi / 2, "Tait-Bryan middle angle outside [-pi/2, pi/2]");
   const ref::M exact = ref::matrix(ref::promote(q.q));
@@ -162,8 +163,8 @@ void atGimbalLockOnlyTheCombinationMatters() {
   const EulerSequence seq = *gen_sequence();
   const int which = *rc::gen::inRange(0, 2);
   RC_TAG(rot::to_string(seq));
-  const S a = ldexp_s(S(*rc::gen::inRange(-6000, 6001)), -12), c = ldexp_s(S(*rc::gen::inRange(-6000, 6001)), -12);
-  const S d = ldexp_s(S(*rc::gen::inRange(-6000, 6001)), -12);
+  const S a = ldexp_s(S(*gen_symmetric(6000)), -12), c = ldexp_s(S(*gen_symmetric(6000)), -12);
+  const S d = ldexp_s(S(*gen_symmetric(6000)), -12);
   const S b = static_cast<S>(lock_angle(seq, which));
   // Which combination is invariant, from the oracle at the exact θ*.
   const ref::O A = rot_props::promote(a), C = rot_props::promote(c), D = rot_props::promote(d), B = lock_angle(seq, which);
@@ -236,7 +237,7 @@ void eulerJacobianLosesRankOnlyAtLock() {
   const int which = *rc::gen::inRange(0, 2);
   const int e = *rc::gen::inRange(8, 30);
   RC_TAG(rot::to_string(seq));
-  const ref::O a = ref::O(*rc::gen::inRange(-12867, 12868)) / 4096, c = ref::O(*rc::gen::inRange(-12867, 12868)) / 4096;
+  const ref::O a = ref::O(*gen_symmetric(12867)) / 4096, c = ref::O(*gen_symmetric(12867)) / 4096;
   const ref::O lock = lock_angle(seq, which);
   const ref::O inward = (which == 0) ? ref::O(1) : ref::O(-1);
   const ref::O delta = ldexp(ref::O(1), -e);
@@ -272,7 +273,7 @@ void matrixToEulerAtLockIsFlaggedAndReproducesTheRotation() {
   const bool exact_lock = *rc::gen::weightedElement<bool>({{2, true}, {1, false}});
   RC_TAG(rot::to_string(seq));
   RC_TAG(exact_lock ? "at gimbal lock" : "within 1e-10 of gimbal lock");
-  const ref::O a = ref::O(*rc::gen::inRange(-12867, 12868)) / 4096, c = ref::O(*rc::gen::inRange(-12867, 12868)) / 4096;
+  const ref::O a = ref::O(*gen_symmetric(12867)) / 4096, c = ref::O(*gen_symmetric(12867)) / 4096;
   const ref::O inward = (which == 0) ? ref::O(1) : ref::O(-1);
   const ref::O offset = exact_lock ? ref::O(0) : ldexp(ref::O(*rc::gen::inRange(1, 256)), -8 - *rc::gen::inRange(34, 60));
   const ref::M exact = euler_matrix(seq, a, lock_angle(seq, which) + inward * offset, c);

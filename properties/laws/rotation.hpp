@@ -100,7 +100,7 @@ void quaternionOfHalfAngleRotatesByTheAngle() {
   const ref::O half = rot_props::promote(a.angle) / 2;
   const ref::V N = ref::promote(n);
   const ref::Q exact{cos(half), sin(half) * N.x, sin(half) * N.y, sin(half) * N.z};
-  require_within<S>(ref::in_u<S>(ref::diff(q, exact)), tol::from_axis_angle, "from_axis_angle_unit");
+  require_within<S>(ref::in_u<S>(ref::diff(q, exact)), tol::from_axis_angle + tol::trig<S>(static_cast<double>(a.angle) / 2), "from_axis_angle_unit");
   // The rotation of a vector perpendicular to N turns it by θ: cos θ = v·Rv/|v|², and
   // sin θ N = v × Rv / |v|² (oracle, from the library's rotation of the exact input).
   const ref::V p = ref::vcross(N, ref::V{N.y + 1, N.z - 2, N.x + 3});

@@ -81,7 +81,8 @@ void slerpMatchesTheGeodesic() {
   const Quaternion<S> s = rot::slerp(c.q0, c.q1, c.t);
   require(rot::is_finite(s.w) && rot::is_finite(s.x) && rot::is_finite(s.y) && rot::is_finite(s.z), "slerp returned NaN/inf");
   ref::O err = ref::diff(s, ref::slerp(A, B, T));
-  if (arc_is_ambiguous<S>(A, B)) err = std::min(err, ref::diff(s, ref::slerp(A, ref::scale(ref::O(-1), B), T)));
+  // Either arc, computed without the oracle's own shortest-path choice.
+  if (arc_is_ambiguous<S>(A, B)) err = std::min(ref::diff(s, ref::slerp(A, B, T, false)), ref::diff(s, ref::slerp(A, ref::scale(ref::O(-1), B), T, false)));
   require_within<S>(ref::in_u<S>(err), tol::slerp, "slerp against the oracle");
   require_within<S>(ref::in_u<S>(abs(ref::norm(ref::promote(s)) - 1)), tol::slerp_norm, "|slerp| - 1");
 }

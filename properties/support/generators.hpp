@@ -96,9 +96,17 @@ struct Ints4 {
 inline std::ostream& operator<<(std::ostream& os, const Ints4& i) {
   return os << "(" << i.a << ", " << i.b << ", " << i.c << ", " << i.d << ")";
 }
+// An integer in [−bound, bound] as sign × magnitude: RapidCheck shrinks inRange towards its
+// lower end, so a symmetric range would shrink to −bound; this shrinks to 0, then to +.
+inline rc::Gen<int> gen_symmetric(int bound) {
+  return rc::gen::map(rc::gen::tuple(rc::gen::inRange(0, bound + 1), rc::gen::arbitrary<bool>()),
+                      [](const std::tuple<int, bool>& t) { return std::get<1>(t) ? -std::get<0>(t) : std::get<0>(t); });
+}
+inline rc::Gen<int> gen_int_in(int lo, int hi) {
+  return lo == -hi ? gen_symmetric(hi) : rc::gen::inRange(lo, hi + 1);
+}
 inline rc::Gen<Ints4> gen_ints4(int lo, int hi) {
-  return rc::gen::map(rc::gen::tuple(rc::gen::inRange(lo, hi + 1), rc::gen::inRange(lo, hi + 1),
-                                     rc::gen::inRange(lo, hi + 1), rc::gen::inRange(lo, hi + 1)),
+  return rc::gen::map(rc::gen::tuple(gen_int_in(lo, hi), gen_int_in(lo, hi), gen_int_in(lo, hi), gen_int_in(lo, hi)),
                       [](const std::tuple<int, int, int, int>& t) {
                         return Ints4{std::get<0>(t), std::get<1>(t), std::get<2>(t), std::get<3>(t)};
                       });
@@ -291,14 +299,14 @@ template <class S>
 rc::Gen<AngleCase<S>> gen_angle_pi_multiple() {
   return rc::gen::exec([] {
     const int m = *rc::gen::inRange(0, 11);
-    const int k = *rc::gen::inRange(-(2 << m), (2 << m) + 1);
+    const int k = *gen_symmetric(2 << m);
     const S a = ldexp_s(S(S(k) * pi_s<S>()), -m);
     return AngleCase<S>{a, k == 0 ? "angle 0" : "multiple of pi/2^m", std::to_string(k) + "*pi/2^" + std::to_string(m)};
   });
 }
 template <class S>
 rc::Gen<AngleCase<S>> gen_angle_generic() {
-  return rc::gen::map(rc::gen::inRange(-12867, 12868), [](int k) {
+  return rc::gen::map(gen_symmetric(12867), [](int k) {
     return AngleCase<S>{ldexp_s(S(k), -12), "generic", std::to_string(k) + "/4096"};
   });
 }

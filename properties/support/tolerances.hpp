@@ -5,13 +5,19 @@
 // test (Higham, "Accuracy and Stability of Numerical Algorithms", 2nd ed., §3.1). A sum of n
 // products has absolute error ≤ γ_n Σ|products| (Higham (3.4)); Σ over a Hamilton product
 // component of |p_i||q_j| is ≤ |p||q| (Cauchy–Schwarz, the q_j being a signed permutation).
-// The elementary functions (sin, cos, atan2, sqrt) of glibc, x87 and Boost.Multiprecision are
-// taken as ≤ 1 ulp ≈ ε/2·|result|... we budget 1ε each (faithful, not correctly rounded).
+// sqrt and atan2 are budgeted 1ε relative each; sin and cos have their own budget, trig<S>
+// below.
 // Inputs are exact in the oracle (promoted), so only the library's own roundings count.
 // Each bound carries a +1% (or +0.01ε) slack for the second-order terms (n·u)² dropped.
-// "observed" is the largest error seen in `make properties-thorough` (10,000 cases, all
-// five scalar types), so the reader can see how tight each bound is.
+// To see how tight each bound is, run a suite with ROT_PROPERTY_STATS=1: it prints the
+// largest error seen per quantity and type (quick profile, double: typically 30–60% of the
+// bound, e.g. Hamilton product 0.64ε of 2.01ε, rotate_fast 2.9ε of 9ε, Shepperd round trip
+// 0.87ε of 6.6ε).
 #pragma once
+
+#include <type_traits>
+
+#include "scalars.hpp"
 
 namespace rot_props::tol {
 
@@ -62,8 +68,9 @@ inline constexpr double rotate_sandwich = 6.2;
 // The properties add these with the δ of each case measured in the oracle.
 inline constexpr double unit_defect_fast = 2.0;
 inline constexpr double unit_defect_sandwich = 1.0;
-// from_axis_angle_unit(n, θ): θ/2 exact, cos and sin (1ε each), ·n (u): 1.5ε per component.
-inline constexpr double from_axis_angle = 1.55;
+// from_axis_angle_unit(n, θ): θ/2 exact, cos and sin (trig budget of θ/2), ·n (u): the
+// budget plus 0.5ε per component (properties add trig<S>(θ/2)).
+inline constexpr double from_axis_angle = 0.55;
 
 // ---- conversions (convert.hpp, axis_angle.hpp) ----------------------------------------------
 // to_quaternion(to_matrix(q)) against ±q/|q| (Shepperd): the pivot t_k = 1 ± R_00 ± R_11 ± R_22
@@ -81,11 +88,17 @@ inline constexpr double matrix_round_trip = 30.0;
 namespace rot_props::tol {
 // ---- 2D rotations by unit complex numbers (complex2d.hpp) --------------------------------------
 // rotation2d(θ) = (cos θ, sin θ): one elementary function each, trig(θ) below.
-// The elementary functions: glibc's and x87's sin/cos are faithful (< 1 ulp); Boost's
-// cpp_bin_float sin/cos reduce the argument with π to a few guard digits only, leaving an
-// absolute error that grows with |x| (seen: 1.62ε for sin(−2π) in cpp_bin_float_50). The
-// budget for sin(x), cos(x) is therefore 1ε + ε|x|/2 absolute.
-inline double trig(double x) { return 1.0 + 0.5 * (x < 0 ? -x : x); }
+// The elementary functions: glibc's and x87's sin/cos are faithful (< 1 ulp = 1ε relative,
+// ≤ 1ε absolute for results ≤ 1). Boost's cpp_bin_float sin/cos are not: measured up to
+// 2.1ε at |x| < 1 (cos(−0.6848) in cpp_bin_float_50), and their argument reduction uses π to
+// a few guard digits only, leaving an absolute error growing with |x| (1.62ε for sin(−2π)).
+// MPFR's are correctly rounded. The budget for sin(x), cos(x), absolute, is therefore
+// 1ε + ε|x|/2 for the built-in types and MPFR, and 2.5ε + ε|x|/2 for cpp_bin_float.
+template <class S>
+double trig(double x) {
+  const double base = std::is_same_v<S, rot_props::bin_float_50> ? 2.5 : 1.0;
+  return base + 0.5 * (x < 0 ? -x : x);
+}
 // rotate2d(e^{iθ}, z) relative to |z|: the product's γ_2|z| (1ε) plus the entries' 1ε
 // through |x| + |y| ≤ √2|z|: (1 + √2)ε.
 inline constexpr double rotate2d = 2.45;
