@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -172,9 +173,16 @@ std::vector<double> matrix_metrics(const Mat3<Mp>& chain, const Mat3<Mp>& ref_ro
           static_cast<double>(verr)};
 }
 
-double elapsed_ns(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - since).count();
-}
+// Timings are CPU time of the calling thread, so that they stay meaningful on a loaded
+// machine (the shared 2-core machine of this project often runs many builds at once).
+struct CpuClock {
+  static double now_ns() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) * 1e9 + static_cast<double>(ts.tv_nsec);
+  }
+};
+double elapsed_ns(double since_ns) { return CpuClock::now_ns() - since_ns; }
 
 // Rough cost of one step in each pass (ns), to weigh the progress bar.
 std::uint64_t weight(bool reference, Representation r) {
@@ -242,7 +250,7 @@ FamilyResult run_family(const Config& c, const Family& f, Progress& progress) {
   std::vector<Mat3<Mp>> mref, mcheck;
   // 1. The reference (256 bits) and its self-check (320 bits) from the same inputs.
   {
-    auto t0 = std::chrono::steady_clock::now();
+    double t0 = CpuClock::now_ns();
     StepSource<S> src(c.generator, f.seed);
     if (is_matrix) {
       MpfrMatrixChain<S> chain(kReferenceBits);
@@ -256,7 +264,7 @@ FamilyResult run_family(const Config& c, const Family& f, Progress& progress) {
       qref = std::move(*r);
     }
     res.reference_ns = elapsed_ns(t0) / static_cast<double>(c.steps);
-    t0 = std::chrono::steady_clock::now();
+    t0 = CpuClock::now_ns();
     StepSource<S> src2(c.generator, f.seed);
     if (is_matrix) {
       MpfrMatrixChain<S> chain(kCheckBits);
@@ -287,7 +295,7 @@ FamilyResult run_family(const Config& c, const Family& f, Progress& progress) {
   const std::string prefix = fmt::format("drift,{},{},", to_string(f.scalar), to_string(f.rep));
   for (const Policy& p : c.policies) {
     if (!p.applies_to(f.rep)) continue;
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = CpuClock::now_ns();
     StepSource<S> src(c.generator, f.seed);
     std::vector<std::vector<double>> values;
     if (is_matrix) {

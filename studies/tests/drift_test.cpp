@@ -37,6 +37,7 @@ namespace {
 fs::path scratch(const std::string& name) {
   const fs::path p = fs::temp_directory_path() / ("rot_drift_test_" + std::to_string(::getpid())) / name;
   fs::remove_all(p);
+  fs::create_directories(p.parent_path());
   return p;
 }
 
