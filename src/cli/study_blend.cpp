@@ -40,6 +40,9 @@ void add_study_blend_command(CLI::App& study, Context& ctx) {
     for (const auto& w : s.worst_deviation)
       std::printf("study blend: %s weight %g: largest Euler deviation from SLERP %.3f deg at %s, frame %zu\n",
                   w.pair.c_str(), w.weight, w.value, w.joint.c_str(), w.frame);
+    for (const auto& w : s.worst_smooth)
+      std::printf("study blend: %s weight %g: among joints with smooth sources: %.3f deg at %s, frame %zu\n",
+                  w.pair.c_str(), w.weight, w.value, w.joint.c_str(), w.frame);
     std::printf("study blend: done in %s, written to %s\n", rot::studies::format_duration(s.seconds).c_str(),
                 c.out.string().c_str());
     ctx.exit_code = 0;

@@ -34,6 +34,7 @@ using Q = rot::Quaternion<double>;
 using V = rot::Vec3<double>;
 
 constexpr double kDeg = 180.0 / 3.14159265358979323846;
+constexpr double kGlitchDegPerS = 10800.0;  // 90° per frame at 120 fps
 
 // 7 significant digits: the quantities are angles in degrees and lengths in CMU units
 // measured from data given to 5–6 digits; 7 keeps the files small (< 20 MB) and loses nothing.
@@ -268,6 +269,14 @@ RunSummary run(const Config& c) {
       Worst wd{pair, sk.joints[by_dev[0]].name, w, argmax(m.deviation[by_dev[0]]), maxv(m.deviation[by_dev[0]])};
       Worst wg{pair, sk.joints[by_gap[0]].name, w, argmax(m.position_gap[by_gap[0]]), maxv(m.position_gap[by_gap[0]])};
       summary.worst_deviation.push_back(wd);
+      // The same among joints whose sources move smoothly: a source that turns a joint by more
+      // than 90° in one frame (10800 deg/s at 120 fps) is a capture glitch, not motion (the
+      // uncaptured thumbs of these clips jump by ~179° between frames, README of the data).
+      for (const std::size_t j : by_dev) {
+        if (std::max(maxv(m.angvel.at("source-a")[j]), maxv(m.angvel.at("source-b")[j])) > kGlitchDegPerS) continue;
+        summary.worst_smooth.push_back({pair, sk.joints[j].name, w, argmax(m.deviation[j]), maxv(m.deviation[j])});
+        break;
+      }
       summary.worst_gap.push_back(wg);
       if (w == 0.5 && wg.value > pose_choice.value) {
         pose_choice = wg;
@@ -345,6 +354,11 @@ RunSummary run(const Config& c) {
   for (const Worst& w : summary.worst_deviation)
     if (w.weight == 0.5) headline.push_back({{"pair", w.pair}, {"joint", w.joint}, {"frame", w.frame}, {"deviation_deg", w.value}});
   j["largest_euler_artefact_at_weight_0_5"] = headline;
+  json smooth = json::array();
+  for (const Worst& w : summary.worst_smooth)
+    if (w.weight == 0.5) smooth.push_back({{"pair", w.pair}, {"joint", w.joint}, {"frame", w.frame}, {"deviation_deg", w.value}});
+  j["largest_euler_artefact_at_weight_0_5_smooth_sources"] = smooth;
+  j["smooth_sources_rule"] = "joints whose two sources never turn faster than 10800 deg/s (90 deg per frame at 120 fps)";
   j["pose"] = {{"pair", pose_choice.pair}, {"weight", pose_choice.weight}, {"frame", pose_choice.frame},
                {"joint", pose_choice.joint}, {"position_gap", pose_choice.value}};
   j["acknowledgment"] = "The data used in this project was obtained from mocap.cs.cmu.edu. The database was created with "

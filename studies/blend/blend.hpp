@@ -49,6 +49,8 @@ struct RunSummary {
   double seconds = 0;
   std::vector<Worst> worst_deviation;  // per (pair, weight): the largest Euler deviation from SLERP
   std::vector<Worst> worst_gap;        // per (pair, weight): the largest position gap
+  std::vector<Worst> worst_smooth;     // per (pair, weight): the largest deviation at a joint whose
+                                       // sources never turn by more than 90° in one frame
   Worst pose;                          // the frame drawn in blend_pose.csv
 };
 

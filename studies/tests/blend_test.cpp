@@ -93,10 +93,14 @@ TEST(BlendStudy, measuresHaveTheirInvariants) {
     }
     // The Euler blend is never shorter than the geodesic (triangle inequality): the excess is
     // ≥ 0 up to the rounding of three distances (a few u·π rad ≈ 1e-13 deg; data at 7 digits).
-    if (k.find(",path_excess_max_deg") != std::string::npos) EXPECT_GE(v, -1e-9) << k;
+    if (k.find(",path_excess_max_deg") != std::string::npos) {
+      EXPECT_GE(v, -1e-9) << k;
+    }
     // NLERP lies on the same great circle as SLERP at a different parameter: at w = 0.5 the
     // two coincide by symmetry (up to rounding, ≤ 1e-6 deg at 7 printed digits).
-    if (k.rfind("nlerp,", 0) == 0 && k.find(",deviation_max_deg") != std::string::npos) EXPECT_LT(v, 1e-5) << k;
+    if (k.rfind("nlerp,", 0) == 0 && k.find(",deviation_max_deg") != std::string::npos) {
+      EXPECT_LT(v, 1e-5) << k;
+    }
   }
   EXPECT_EQ(joints, 31u);
   // The artefact is real on these clips: the hop's Hips angles pass ±180°, so some joint
