@@ -203,6 +203,7 @@ Result run(const Config& config) {
     std::sort(pts.begin(), pts.end(), [](const Point& x, const Point& y) { return x.b < y.b; });
     pts.erase(std::unique(pts.begin(), pts.end(), [](const Point& x, const Point& y) { return x.b == y.b; }), pts.end());
     double ratio_smallest = 0, sigma_at_lock = -1;
+    LD smallest = INFINITY;
     // The true singular values in MPFR: the long double middle angles near π or ±π/2 are off
     // the lock by their rounding too (|π − fl(π)| ≈ 5e-20), which the distance must include.
     const Mp half_pi = Mp(mp_pi() / Mp(2));
@@ -218,12 +219,14 @@ Result run(const Config& config) {
       r.gimbal.push_back({name, dbl(p.b), "sigma_max", sv[1]});
       r.gimbal.push_back({name, dbl(p.b), "lock_distance", dbl(p.distance)});
       if (p.b == lock[0]) sigma_at_lock = sv[0];  // the lock itself (exact for b = 0 and b = −π/2 rounded)
-      if (p.b == lock[0] + static_cast<LD>(config.gimbal_min_distance))
+      if (p.distance > 0 && p.distance < smallest) {  // the point nearest to a lock
+        smallest = p.distance;
         ratio_smallest = sv[0] / dbl(p.distance);
+      }
     }
     gimbal[name] = {{"sigma_min_at_lower_lock", sigma_at_lock},
                     {"sigma_min_over_distance_at_smallest_distance", ratio_smallest},
-                    {"smallest_distance", config.gimbal_min_distance}};
+                    {"smallest_distance", dbl(smallest)}};
   }
   r.summary = {{"c2_max_axis_separation_rad", dbl(max_separation)},
                {"c20_angular_speed", speeds},

@@ -97,6 +97,14 @@ TEST(LectureStudy, jacobianSigmaMinVanishesAtLockInProportionToTheDistance) {
   }
 }
 
+TEST(LectureStudy, summaryGivesTheRatioAtTheSmallestDistance) {
+  for (const char* seq : {"ZXZ", "ZYX"}) {
+    const auto& g = result().summary["c3_gimbal"][seq];
+    EXPECT_NEAR(g["sigma_min_over_distance_at_smallest_distance"].get<double>(), 1 / std::sqrt(2.0), 1e-9) << seq;
+    EXPECT_LT(g["smallest_distance"].get<double>(), 1.1e-12) << seq;
+  }
+}
+
 TEST(LectureStudy, jacobianDoesNotDependOnFirstAndThirdAngle) {
   const rot::EulerSequence seq = rot::parse_euler_sequence("ZYX");
   const auto a = lec::euler_jacobian_singular_values(seq, 0.3L, 0.7L, 0.2L);
