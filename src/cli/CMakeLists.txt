@@ -5,6 +5,8 @@ target_link_libraries(rotcheck PRIVATE rot::rot rot_project_options CLI11::CLI11
 target_sources(rotcheck PRIVATE report.cpp)
 target_link_libraries(rotcheck PRIVATE rot_reports)
 target_link_libraries(rotcheck PRIVATE rot_studies)
+# `rotcheck blend` and `rotcheck study blend` (studies/blend/README.md)
+target_sources(rotcheck PRIVATE blend.cpp study_blend.cpp)
 # `rotcheck study accuracy` (studies/accuracy/README.md)
 target_sources(rotcheck PRIVATE study_accuracy.cpp study_lecture.cpp)
 # CLI tests (label cli): run the built rotcheck binary.
