@@ -19,6 +19,11 @@ function(rot_add_test name)
     set(ARG_TIMEOUT 600)
   endif()
   add_executable(${name} ${ARG_SOURCES})
+  # Test executables are dominated by template instantiation (four scalar types, RapidCheck,
+  # Boost.Multiprecision); ROT_TEST_COMPILE_OPTIONS (the ci preset sets -O1 -g0) cuts their
+  # build time by about a third. Results are bit-identical: x86-64 SSE2 arithmetic without
+  # -ffast-math does not depend on the optimization level.
+  target_compile_options(${name} PRIVATE ${ROT_TEST_COMPILE_OPTIONS})
   target_link_libraries(${name} PRIVATE rot::rot rot_project_options GTest::gtest GTest::gtest_main ${ARG_LIBS})
   gtest_discover_tests(${name}
     PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
