@@ -9,5 +9,10 @@ target_link_libraries(rotcheck PRIVATE rot_studies)
 target_sources(rotcheck PRIVATE blend.cpp study_blend.cpp)
 # `rotcheck study accuracy` (studies/accuracy/README.md)
 target_sources(rotcheck PRIVATE study_accuracy.cpp study_lecture.cpp)
+# `rotcheck prove` (src/cli/prove.cpp): runs the built property executables as subprocesses.
+target_sources(rotcheck PRIVATE prove.cpp)
+# The properties' folder, on prove.cpp only (a target-wide definition would rebuild all of rotcheck).
+set_source_files_properties(prove.cpp PROPERTIES
+  COMPILE_DEFINITIONS "ROT_PROPERTIES_DIR=\"$<TARGET_FILE_DIR:rot_properties_algebra>\"")
 # CLI tests (label cli): run the built rotcheck binary.
 add_subdirectory(tests)

@@ -30,4 +30,5 @@ void add_study_merge_command(CLI::App& study, Context& ctx);  // study_drift.cpp
 void add_study_accuracy_command(CLI::App& study, Context& ctx);  // study_accuracy.cpp
 void add_study_lecture_command(CLI::App& study, Context& ctx);  // study_lecture.cpp
 void add_report_command(CLI::App& app, Context& ctx);
+void add_prove_command(CLI::App& app, Context& ctx);  // prove.cpp
 }  // namespace rotcheck::cli

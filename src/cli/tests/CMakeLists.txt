@@ -6,3 +6,11 @@ rot_add_test(rotcheck_cli_test
   LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(rotcheck_cli_test PRIVATE ROTCHECK_BINARY="$<TARGET_FILE:rotcheck>")
 add_dependencies(rotcheck_cli_test rotcheck)
+# `rotcheck prove`: runs the built property executables, so it depends on them.
+rot_add_test(rotcheck_prove_test
+  SOURCES prove_test.cpp
+  LABELS cli
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(rotcheck_prove_test PRIVATE ROTCHECK_BINARY="$<TARGET_FILE:rotcheck>")
+add_dependencies(rotcheck_prove_test rotcheck rot_properties_algebra rot_properties_rotation
+                 rot_properties_euler rot_properties_slerp rot_properties_regressions)
