@@ -149,7 +149,7 @@ const std::vector<Claim>& claims() {
        "rotcheck study accuracy --only slerp --out DIR"},
       {"C19", "Equivalently s(t) = (sin((1-t) theta) q + sin(t theta) r) / sin theta, cos theta = q.r.",
        "holds-with-qualification",
-       "Equal in exact arithmetic, but theta = acos(q.r) loses half the digits for nearby endpoints: up to 3.0e8 u in double (accuracy study), and 0/0 at theta = 0 (C21).",
+       "Equal in exact arithmetic, but theta = acos(q.r) has an absolute floor of ~sqrt(2u): when q.r rounds to 1 (rotations closer than ~2e-8 rad in double) the form returns q, a 100% error of the interpolated angle (worked instance); up to 3.0e8 u in double in the accuracy study; and 0/0 at theta = 0 (C21).",
        {"Slerp.powerAndSineFormsAgree"}, {}, {"Regressions.slerpOfNearlyEqualQuaternionsIsAccurate"},
        {{"studies/accuracy/README.md", "slerp sine-acos: 3.01e+08 u in double (near-identical), against 3.29u for the library's slerp"}},
        "rotcheck study accuracy --only slerp --out DIR"},
@@ -624,9 +624,13 @@ std::vector<std::string> worked(const std::string& id) {
     w.push_back(fmt::format("with r -> -r (the same rotation, q.r < 0) the literal (r q^-1)^t q at t = 1/2 is {}: a {:.1f} deg rotation, the long arc (shortest: 45 deg)",
                             fq(literal), rot::rotation_angle(literal) * 180 / kPi));
   } else if (id == "C19") {
-    const Q q = kQ0, r = rot::normalize(Q(q * about(kX, 1e-9)));
-    const double ds = rot::angular_distance(rot::slerp_sine(q, r, 0.5), rot::slerp(q, r, 0.5));
-    w.push_back(fmt::format("endpoints 1e-9 rad apart: the acos sine form's midpoint is {:.3g} rad from rot::slerp's, {:.2g} of the half angle", ds, ds / 0.5e-9));
+    // The acos form's trouble: q.r = cos(theta/2 of the rotation) rounds to 1 for rotations
+    // closer than ~2e-8 rad in double, so theta = acos(1) = 0 and the form returns q.
+    const Q r = about(kX, 1e-8);
+    const double truth = rot::angular_distance(Q::identity(), rot::slerp(Q::identity(), r, 0.5));
+    const double err = rot::angular_distance(rot::slerp_sine(Q::identity(), r, 0.5), rot::slerp(Q::identity(), r, 0.5));
+    w.push_back(fmt::format("q = 1, r = 1e-8 rad about x: q.r = {:.17g}, so acos gives theta = {:.3g}; the sine form at t = 1/2 is {:.3g} rad off (rot::slerp's midpoint is {:.3g} rad from q: {:.0f}% error)",
+                            rot::dot(Q::identity(), r), std::acos(rot::dot(Q::identity(), r)), err, truth, 100 * err / truth));
     const Q r2 = about(V{1, 2, 3}, 2.0);
     w.push_back(fmt::format("endpoints 2 rad apart: sine form vs power form at t = 0.3: {:.2g} rad", rot::angular_distance(rot::slerp_sine(Q::identity(), r2, 0.3),
                                                                                                               rot::slerp_power(Q::identity(), r2, 0.3))));
