@@ -110,4 +110,41 @@ TEST(Prove, allJsonHas29ClaimsEachWithAVerdict) {
   EXPECT_EQ(j[23].at("verdict"), "holds");          // C24, counted
 }
 
+// A stand-in property executable (a shell script) whose law fails: prove must report the
+// failure, print its output, give a verdict that is not the expected one, and exit 1.
+TEST(Prove, aFailingPropertyGivesAnUnexpectedVerdictAndExitStatus1) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / ("rotcheck_prove_fake_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path exe = dir / "rot_properties_algebra";
+  {
+    std::ofstream f(exe);
+    f << "#!/bin/sh\n"
+         "if [ \"$1\" = --gtest_list_tests ]; then\n"
+         "  printf 'QuaternionAlgebra/double.  # TypeParam = double\\n  hamiltonTableHolds\\n'; exit 0; fi\n"
+         "echo \"[ RUN      ] QuaternionAlgebra/double.hamiltonTableHolds\"\n"
+         "echo \"Falsifiable after 3 tests and 2 shrinks\"\n"
+         "echo \"ij = -k (a broken table)\"\n"
+         "echo \"[  FAILED  ] QuaternionAlgebra/double.hamiltonTableHolds, where TypeParam = double (1 ms)\"\n"
+         "exit 1\n";
+  }
+  std::filesystem::permissions(exe, std::filesystem::perms::owner_all);
+  ::setenv("ROT_PROPERTIES_DIR", dir.c_str(), 1);
+  const Result r = run({"prove", "C10"});
+  const Result json = run({"prove", "C10", "--json"});
+  ::setenv("ROT_PROPERTIES_DIR", (dir / "missing").c_str(), 1);
+  const Result missing = run({"prove", "C10"});
+  ::unsetenv("ROT_PROPERTIES_DIR");
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("verdict: does-not-hold  (NOT the verdict the suite expects)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("3 cases, FAILED for 1 of 1 scalar types"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("ij = -k (a broken table)"), std::string::npos) << r.out;
+  EXPECT_EQ(json.exit_code, 1);
+  const nlohmann::json j = nlohmann::json::parse(json.out);
+  EXPECT_EQ(j.at(0).at("verdict"), "does-not-hold");
+  EXPECT_FALSE(j.at(0).at("expected").get<bool>());
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.err.find("does not exist"), std::string::npos) << missing.err;
+}
+
 }  // namespace
