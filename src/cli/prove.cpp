@@ -16,6 +16,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <complex>
@@ -159,7 +160,7 @@ const std::vector<Claim>& claims() {
        "rotcheck study lecture --out DIR"},
       {"C21", "If q0 = q1 then theta = 0 and s(t) = q0 for every t (the formula divides by sin theta = 0).",
        "holds-with-qualification",
-       "The limit is q0 and rot's slerp, slerp_sine and slerp_power return q0 exactly (also for q1 = -q0); but nearly equal endpoints need care too: the acos sine form loses half the digits there (C19).",
+       "The limit is q0 and rot's slerp, slerp_sine and slerp_power return q0 exactly (also for q1 = -q0); but nearly equal endpoints need care too: the acos sine form returns q0 whenever q0.q1 rounds to 1 (rotations closer than ~2e-8 rad in double), a 100% error of the interpolated angle (C19).",
        {"Slerp.slerpHasExactEndpoints", "Slerp.slerpMatchesTheGeodesic"}, {},
        {"Regressions.slerpOfNearlyEqualQuaternionsIsAccurate", "Regressions.slerpOfAntipodalQuaternionsStaysPut"}, {}, ""},
       {"C22", "In pose blending, interpolating Euler angles makes visible artefacts (the right arm) that quaternion interpolation avoids.",
@@ -169,8 +170,8 @@ const std::vector<Claim>& claims() {
        {{"studies/blend/README.md", "weight 0.5: Hips up to 179.9-180.0 deg from SLERP, RightShoulder 26-40 deg, RightElbow 25-32 deg, RightWrist 20-33 deg; SLERP flips when the roots are ~180 deg apart"}},
        "rotcheck study blend --out DIR"},
       {"C23", "Memory: rotation matrix 9 numbers, quaternion 4, axis-angle 4, or 3 as axis x angle at the cost of renormalising before use.",
-       "holds-with-qualification",
-       "The sizes hold (sizeof printed below); the 3-number rotation vector keeps full relative accuracy from 1e-300 to pi, and its cost of use is a norm, divisions and sin/cos per conversion (measured below), not a renormalisation.",
+       "holds",
+       "Sizes measured with sizeof (rot's types hold exactly those numbers). The 3-number rotation vector keeps full relative accuracy from 1e-300 to pi; its cost of use is the norm |v| (a sqrt), the divisions of the renormalisation and sin/cos, per conversion (counted).",
        {"Conversions.rotationVectorRoundTripReturnsTheRotation"}, {}, {}, {}, "rotcheck opcount"},
       {"C24", "Composition cost: matrices 27 mul + 18 add (45); quaternions 16 mul + 12 add (28).", "holds", "",
        {}, {}, {}, {}, "rotcheck opcount"},
@@ -414,6 +415,13 @@ Evidence summarize(const Runner& r, const std::string& test, const std::string& 
       if (run->status == "OK" && (e.counterexample.empty() || type == "double")) e.counterexample = "[" + type + "] " + run->rc_report;
     }
   }
+  // Canonical order of scalar types: float, double, long double, then multiprecision.
+  const auto rank = [](const std::string& t) {
+    static const std::vector<std::string> order{"float", "double", "long_double", "cpp_bin_float_50", "mpfr_256"};
+    const auto it = std::find(order.begin(), order.end(), t);
+    return static_cast<int>(it - order.begin());
+  };
+  std::sort(types.begin(), types.end(), [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
   std::string list;
   for (const auto& t : types) list += (list.empty() ? "" : ", ") + t;
   if (r.missing.count(test)) {
@@ -434,7 +442,7 @@ Evidence summarize(const Runner& r, const std::string& test, const std::string& 
   } else {
     e.detail = fmt::format("passed in {}", list);
   }
-  if (skipped) e.detail += fmt::format(" ({} skipped: thorough profile only)", skipped);
+  if (skipped) e.detail += skipped == 1 ? std::string("; MPFR-256 runs in the thorough profile only") : fmt::format("; {} skipped", skipped);
   return e;
 }
 
