@@ -819,7 +819,7 @@ void add_prove_command(CLI::App& app, Context& ctx) {
   cmd->add_flag("--list", opt->list, "list C1-C29 with the properties or studies behind each");
   cmd->add_flag("--all", opt->all, "prove every claim");
   cmd->add_flag("--json", opt->json, "print the claims.json list (API.md) instead of text");
-  cmd->add_option("--cases", opt->cases, "RapidCheck cases per property and scalar type (RC_PARAMS max_success; default RapidCheck's 100)")
+  cmd->add_option("--cases", opt->cases, "RapidCheck cases per property and scalar type (RC_PARAMS max_success; default RapidCheck's 100; 10000 or more is the thorough profile, MPFR-256 included)")
       ->check(CLI::Range(1, 100000000));
   cmd->add_option("--seed", opt->seed, "RapidCheck seed (default 20261214, so that the output is reproducible)")->check(CLI::NonNegativeNumber);
   cmd->callback([opt, &ctx] {
