@@ -20,6 +20,11 @@ if "$R" opcount --help >/dev/null 2>&1; then
   "$R" opcount --json > "$W/studies/opcount.json.tmp" && mv "$W/studies/opcount.json.tmp" "$W/studies/opcount.json" ||
     { echo "FAIL: opcount --json"; exit 1; }
 fi
+if "$R" prove --help >/dev/null 2>&1; then
+  # The claim ledger; prove exits 1 when a verdict is unexpected, which the page then shows.
+  "$R" prove --all --json --cases 20 > "$W/studies/claims.json.tmp"
+  mv "$W/studies/claims.json.tmp" "$W/studies/claims.json" || { echo "FAIL: prove --all --json"; exit 1; }
+fi
 "$R" report --in "$W/studies" --out "$W/report" --check-baseline --baseline "$BASE"
 gate=$?
 ROT_REPORT_CHECK_DIR="$W/report" "$T" --gtest_filter=ReaderView.QuickStudiesReport || { echo "FAIL: the page, as Chromium shows it"; exit 1; }
