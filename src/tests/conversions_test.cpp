@@ -310,15 +310,7 @@ TYPED_TEST(Conversions, expLogPowKnownAnswers) {
 
 // ---- invalid input ---------------------------------------------------------------------
 
-template <class F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const rot::invalid_rotation& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
+using rot_test::message_of;
 
 TYPED_TEST(Conversions, invalidInputsThrowNamingTheProblem) {
   using S = TypeParam;

@@ -233,15 +233,7 @@ TYPED_TEST(Distance, nearestRotationAndGramSchmidtRestoreARotation) {
   EXPECT_EQ(rot::rotation_defect(rz), S(0));
 }
 
-template <class F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const rot::invalid_rotation& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
+using rot_test::message_of;
 
 TYPED_TEST(Distance, invalidInputsThrowNamingTheProblem) {
   using S = TypeParam;

@@ -6,6 +6,7 @@
 #include <rot/rot.hpp>
 
 #include <cmath>
+#include <string>
 #include <type_traits>
 
 #include "scalar_types.hpp"
@@ -104,6 +105,17 @@ inline void report_measured(const std::string& what, const std::string& scalar, 
 template <class S>
 std::string scalar_name() {
   return ScalarNames::GetName<S>(0);
+}
+
+// The message of the rot::invalid_rotation that f throws, or "(no exception)".
+template <class F>
+std::string message_of(F&& f) {
+  try {
+    f();
+  } catch (const rot::invalid_rotation& e) {
+    return e.what();
+  }
+  return "(no exception)";
 }
 
 }  // namespace rot_test

@@ -184,15 +184,7 @@ TYPED_TEST(Slerp, elementWiseMatrixBlendIsNotARotation) {
   EXPECT_EQ(rot::determinant(mid), S(0));
 }
 
-template <class F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const rot::invalid_rotation& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
+using rot_test::message_of;
 
 TYPED_TEST(Slerp, invalidInputsThrowNamingTheProblem) {
   using S = TypeParam;
