@@ -63,8 +63,13 @@ properties-thorough:
 
 bench: deps
 	cmake --preset release >/dev/null
-	cmake --build --preset release -j $(JOBS) --target rot_bench
-	build/release/studies/bench/rot_bench --benchmark_out=$(STUDY_DIR)/bench.json --benchmark_out_format=json
+	cmake --build --preset release -j $(JOBS) --target rot_bench rot_bench_native
+	@mkdir -p $(STUDY_DIR)
+	build/release/studies/bench/rot_bench --benchmark_out=$(STUDY_DIR)/bench.json.tmp --benchmark_out_format=json
+	@mv $(STUDY_DIR)/bench.json.tmp $(STUDY_DIR)/bench.json
+	build/release/studies/bench/rot_bench_native --benchmark_out=$(STUDY_DIR)/bench_native.json.tmp --benchmark_out_format=json
+	@mv $(STUDY_DIR)/bench_native.json.tmp $(STUDY_DIR)/bench_native.json
+	@echo "bench: wrote $(STUDY_DIR)/bench.json (-O2) and $(STUDY_DIR)/bench_native.json (-O3 -march=native)"
 
 clean:
 	rm -rf build $(REPORT_DIR)

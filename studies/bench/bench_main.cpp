@@ -1,0 +1,81 @@
+// The benchmark program's entry point: defaults for a `make bench` run (10 repetitions,
+// aggregates only, random interleaving), the custom context (compiler, flags, git revision,
+// CPU model), and the registration of the benchmarks (studies/bench/README.md).
+#include <benchmark/benchmark.h>
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "bench_common.hpp"
+
+#ifndef ROT_BENCH_COMPILER
+#define ROT_BENCH_COMPILER "unknown"
+#endif
+#ifndef ROT_BENCH_FLAGS
+#define ROT_BENCH_FLAGS "unknown"
+#endif
+#ifndef ROT_BENCH_GIT_REVISION
+#define ROT_BENCH_GIT_REVISION "unknown"
+#endif
+#ifndef ROT_BENCH_VARIANT
+#define ROT_BENCH_VARIANT "unknown"
+#endif
+
+namespace rot::bench {
+
+namespace {
+volatile double g_zero = 0.0;
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) {
+        std::string s = line.substr(colon + 1);
+        s.erase(0, s.find_first_not_of(" \t"));
+        return s;
+      }
+    }
+  }
+  return "unknown";
+}
+}  // namespace
+
+double opaque_zero() { return g_zero; }
+
+}  // namespace rot::bench
+
+int main(int argc, char** argv) {
+  // Defaults first, the user's arguments after them (a later flag overrides an earlier one).
+  std::vector<std::string> defaults = {"--benchmark_repetitions=10",
+                                       "--benchmark_report_aggregates_only=true",
+                                       "--benchmark_enable_random_interleaving=true",
+                                       "--benchmark_min_time=0.03"};
+  std::vector<char*> args;
+  args.push_back(argv[0]);
+  for (auto& d : defaults) args.push_back(d.data());
+  for (int i = 1; i < argc; ++i) args.push_back(argv[i]);
+  int n = static_cast<int>(args.size());
+  args.push_back(nullptr);
+  benchmark::Initialize(&n, args.data());
+  if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 1;
+
+  benchmark::AddCustomContext("compiler", ROT_BENCH_COMPILER);
+  benchmark::AddCustomContext("cxx_flags", ROT_BENCH_FLAGS);
+  benchmark::AddCustomContext("git_revision", ROT_BENCH_GIT_REVISION);
+  benchmark::AddCustomContext("variant", ROT_BENCH_VARIANT);
+  benchmark::AddCustomContext("cpu_model", rot::bench::cpu_model());
+  benchmark::AddCustomContext("pool_size", std::to_string(rot::bench::kPool));
+  benchmark::AddCustomContext("ns_per_op", "CPU ns per single operation (median aggregate)");
+
+  rot::bench::register_op_benchmarks();
+#ifdef ROT_BENCH_REFERENCE
+  rot::bench::register_reference_benchmarks();
+#endif
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
