@@ -57,6 +57,7 @@ include(GoogleTest)
 
 add_subdirectory(src/tests)
 add_subdirectory(properties)
+add_subdirectory(properties/peers)  # issue 8: the laws over Eigen, glm and a user's type
 add_subdirectory(studies)
 add_subdirectory(reports)
 add_subdirectory(src/cli)

@@ -1,0 +1,24 @@
+# peers: the adapter laws (../rot_check) over rot, Eigen and glm, the differential
+# comparison, and the test of the installed package by an example consumer (README.md).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(glm REQUIRED)
+
+set(ROT_PEERS_GIT_REVISION "unknown")
+find_program(ROT_PEERS_GIT git)
+if(ROT_PEERS_GIT)
+  execute_process(COMMAND ${ROT_PEERS_GIT} describe --always --dirty WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                  OUTPUT_VARIABLE ROT_PEERS_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+endif()
+
+# One TU per peer so that they compile in parallel; double and float only (the peers' types).
+rot_add_test(rot_peers
+  SOURCES peers_main.cpp peer_rot.cpp peer_eigen.cpp peer_glm.cpp differential.cpp differential_test.cpp
+  LABELS peers
+  LIBS rapidcheck rot_property_support Eigen3::Eigen glm::glm nlohmann_json::nlohmann_json)
+set_source_files_properties(peers_main.cpp PROPERTIES
+  COMPILE_DEFINITIONS "ROT_PEERS_GIT_REVISION=\"${ROT_PEERS_GIT_REVISION}\"")
+# Where the test profile trades run time for build time (ROT_TEST_COMPILE_OPTIONS, the ci
+# and asan presets), the peers build at -O0: 30% less compile time, the run stays ~2 s.
+if(ROT_TEST_COMPILE_OPTIONS)
+  target_compile_options(rot_peers PRIVATE -O0)
+endif()

@@ -1,0 +1,62 @@
+// glm's quaternions (glm::qua<T>: glm::quat, glm::dquat) under the adapter laws.
+//
+// Conventions of glm 0.9.9, translated here (not hidden in tolerances):
+// - Storage order x, y, z, w (q[0] is x) unless GLM_FORCE_QUAT_DATA_WXYZ; the constructor
+//   qua(w, x, y, z) is scalar first. to_wxyz reads the named members.
+// - q1 * q2 is the Hamilton product (q2 applied first); q * v rotates v actively.
+// - mat3_cast(q) is column-major: m[col][row]; to_matrix transposes the indexing to rot's
+//   m[row][col]. quat_cast(mat3) reads it the same way (Shepperd's largest-component pivot).
+// - slerp(x, y, a) (ext/quaternion_common.inl) takes the shortest path (negates y when
+//   x·y < 0) and falls back to component-wise mix for x·y > 1 − ε, without renormalising;
+//   glm::mix is the version without the shortest path (glm#901) and is not the one checked.
+// - eulerAngles(q) returns (pitch, yaw, roll) = rotations about (x, y, z) with
+//   R = R_z(roll) R_y(yaw) R_x(pitch) (the inverse of the quat(vec3) constructor): rot's
+//   intrinsic ZYX with (a, b, c) = (roll, yaw, pitch). Ranges: roll and pitch by atan2 in
+//   [−π, π], yaw by asin in [−π/2, π/2] (glm#569: the convention is undocumented).
+#pragma once
+
+#include <glm/gtc/quaternion.hpp>
+
+#include <string>
+
+#include "../rot_check/adapter.hpp"
+
+namespace rot_peers {
+inline std::string glm_version() {
+  return std::to_string(GLM_VERSION_MAJOR) + "." + std::to_string(GLM_VERSION_MINOR) + "." + std::to_string(GLM_VERSION_PATCH) + "." +
+         std::to_string(GLM_VERSION_REVISION);
+}
+}  // namespace rot_peers
+
+template <class S>
+struct rot::check::adapter<glm::qua<S, glm::defaultp>> {
+  using scalar = S;
+  using Q = glm::qua<S, glm::defaultp>;
+  static std::string name() { return std::is_same_v<S, float> ? "glm::quat" : "glm::dquat"; }
+  static Q from_wxyz(S w, S x, S y, S z) { return Q(w, x, y, z); }
+  static std::array<S, 4> to_wxyz(const Q& q) { return {q.w, q.x, q.y, q.z}; }
+  static Q compose(const Q& a, const Q& b) { return a * b; }
+  static std::array<S, 3> rotate(const Q& q, const std::array<S, 3>& v) {
+    const glm::vec<3, S, glm::defaultp> r = q * glm::vec<3, S, glm::defaultp>(v[0], v[1], v[2]);
+    return {r.x, r.y, r.z};
+  }
+  static Q inverse(const Q& q) { return glm::inverse(q); }
+  static std::array<std::array<S, 3>, 3> to_matrix(const Q& q) {
+    const glm::mat<3, 3, S, glm::defaultp> m = glm::mat3_cast(q);  // m[col][row]
+    return {{{m[0][0], m[1][0], m[2][0]}, {m[0][1], m[1][1], m[2][1]}, {m[0][2], m[1][2], m[2][2]}}};
+  }
+  static Q from_matrix(const std::array<std::array<S, 3>, 3>& a) {
+    glm::mat<3, 3, S, glm::defaultp> m;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) m[c][r] = a[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)];
+    return glm::quat_cast(m);
+  }
+  static Q slerp(const Q& a, const Q& b, S t) { return glm::slerp(a, b, t); }
+  static std::vector<rot::check::euler_convention> euler_conventions() {
+    return {{rot::parse_euler_sequence("ZYX"), {{{-1, 1}, {-0.5, 0.5}, {-1, 1}}}, "glm eulerAngles: (roll, yaw, pitch); atan2, asin, atan2"}};
+  }
+  static std::array<S, 3> to_euler(const Q& q, const rot::EulerSequence&) {
+    const glm::vec<3, S, glm::defaultp> e = glm::eulerAngles(q);  // (pitch x, yaw y, roll z)
+    return {e.z, e.y, e.x};
+  }
+};
