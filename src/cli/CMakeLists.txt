@@ -14,5 +14,8 @@ target_sources(rotcheck PRIVATE prove.cpp)
 # The properties' folder, on prove.cpp only (a target-wide definition would rebuild all of rotcheck).
 set_source_files_properties(prove.cpp PROPERTIES
   COMPILE_DEFINITIONS "ROT_PROPERTIES_DIR=\"$<TARGET_FILE_DIR:rot_properties_algebra>\"")
+# `rotcheck peers` (src/cli/peers.cpp): runs the built rot_peers executable as a subprocess.
+target_sources(rotcheck PRIVATE peers.cpp)
+set_source_files_properties(peers.cpp PROPERTIES COMPILE_DEFINITIONS "ROT_PEERS_EXE=\"$<TARGET_FILE:rot_peers>\"")
 # CLI tests (label cli): run the built rotcheck binary.
 add_subdirectory(tests)

@@ -31,4 +31,5 @@ void add_study_accuracy_command(CLI::App& study, Context& ctx);  // study_accura
 void add_study_lecture_command(CLI::App& study, Context& ctx);  // study_lecture.cpp
 void add_report_command(CLI::App& app, Context& ctx);
 void add_prove_command(CLI::App& app, Context& ctx);  // prove.cpp
+void add_peers_command(CLI::App& app, Context& ctx);  // peers.cpp
 }  // namespace rotcheck::cli

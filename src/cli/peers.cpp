@@ -1,0 +1,167 @@
+// rotcheck peers [--out DIR] [--json] [--cases N] [--seed S]
+//
+// The adapter laws (properties/rot_check) over the peers — rot itself, Eigen and glm, each
+// in double and float — and the differential comparison of the three on the same inputs.
+// Runs the built property executable rot_peers --json as a subprocess (so that rotcheck
+// never compiles RapidCheck, the MPFR oracle, Eigen or glm), prints for each peer which
+// laws hold and which fail, with the shrunk counterexample of each failure and the peer's
+// version, and with --out writes DIR/peers.json (API.md "peers.json (by peers)"), atomically.
+// A peer failing a law is a finding, not an error: the exit status is 0 unless the run
+// itself fails; it is 1 when a peer's verdict differs from what the project's tests assert
+// (the peer's behaviour changed).
+#include <fmt/format.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+
+#ifndef ROT_PEERS_EXE
+#define ROT_PEERS_EXE ""
+#endif
+
+namespace rotcheck::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string run_capture(const std::string& exe, const std::string& rc_params, int& status) {
+  int fd[2];
+  if (pipe(fd) != 0) throw std::runtime_error("peers: pipe failed");
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("peers: fork failed");
+  if (pid == 0) {
+    dup2(fd[1], 1);
+    close(fd[0]);
+    close(fd[1]);
+    setenv("RC_PARAMS", rc_params.c_str(), 1);
+    execl(exe.c_str(), exe.c_str(), "--json", static_cast<char*>(nullptr));
+    std::perror("exec");
+    _exit(127);
+  }
+  close(fd[1]);
+  std::string out;
+  char buf[65536];
+  for (ssize_t n; (n = read(fd[0], buf, sizeof buf)) > 0;) out.append(buf, static_cast<size_t>(n));
+  close(fd[0]);
+  waitpid(pid, &status, 0);
+  return out;
+}
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  char b[32];
+  std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return b;
+}
+
+void print_text(const nlohmann::json& j) {
+  for (const auto& p : j["peers"]) {
+    std::vector<std::string> holds;
+    fmt::print("{} {} ({} {})\n", p["peer"].get<std::string>(), p["version"].get<std::string>(), p["type"].get<std::string>(),
+               p["scalar"].get<std::string>());
+    for (const auto& r : p["properties"]) {
+      const std::string v = r["verdict"], name = r["property"];
+      if (v == "holds") {
+        holds.push_back(name);
+      } else if (v == "not-declared") {
+        fmt::print("  not declared: {}\n", name);
+      } else {
+        fmt::print("  FAILS  {}  (after {} cases{})\n    {}\n", name, r["cases"].get<int>(),
+                   r["expected"] == "fails" ? ", a known finding" : ", NOT expected", r["failure"].get<std::string>());
+        std::string ce = r["counterexample"];
+        while (!ce.empty() && ce.back() == '\n') ce.pop_back();
+        for (std::size_t a = 0, b; a < ce.size(); a = b + 1) {
+          b = ce.find('\n', a);
+          if (b == std::string::npos) b = ce.size();
+          fmt::print("    counterexample: {}\n", ce.substr(a, b - a));
+        }
+      }
+    }
+    fmt::print("  holds ({}):", holds.size());
+    for (const auto& h : holds) fmt::print(" {}", h);
+    fmt::print("\n");
+  }
+  fmt::print("\ndifferential (same inputs through rot and the peer; errors vs MPFR in units of eps)\n");
+  fmt::print("{:<14} {:<6} {:>6} {:>6} {:>6} {:>6} {:>6} {:>12} {:>12} {:>12}\n", "operation", "peer", "inputs", "agree", "cover",
+             "conv", "inacc", "peer closer", "rot max u", "peer max u");
+  for (const auto& r : j["differential"])
+    fmt::print("{:<14} {:<6} {:>6} {:>6} {:>6} {:>6} {:>6} {:>12} {:>12.3g} {:>12.3g}\n", r["operation"].get<std::string>(),
+               r["peer"].get<std::string>(), r["inputs"].get<long>(), r["agree"].get<long>(), r["double_cover"].get<long>(),
+               r["convention"].get<long>(), r["inaccuracy"].get<long>(), r["peer_closer"].get<long>(), r["rot_max_u"].get<double>(),
+               r["peer_max_u"].get<double>());
+}
+
+}  // namespace
+
+void add_peers_command(CLI::App& app, Context& ctx) {
+  struct Options {
+    std::string out;
+    bool json = false;
+    int cases = 0;
+    unsigned long long seed = 20260001ULL;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("peers", "Run the property suite against Eigen and glm (and rot): which laws hold, which fail, with shrunk counterexamples");
+  cmd->add_option("--out", opt->out, "write DIR/peers.json (the report's input folder)");
+  cmd->add_flag("--json", opt->json, "print peers.json instead of the text summary");
+  cmd->add_option("--cases", opt->cases, "RapidCheck cases per law (RC_PARAMS max_success; default 100)")->check(CLI::Range(1, 100000000));
+  cmd->add_option("--seed", opt->seed, "RapidCheck seed (default 20260001, the one the tests use)");
+  cmd->callback([opt, &ctx] {
+    std::string exe = ROT_PEERS_EXE;
+    if (const char* e = std::getenv("ROT_PEERS_EXE")) exe = e;
+    if (exe.empty() || access(exe.c_str(), X_OK) != 0)
+      throw std::runtime_error("peers: the peer property executable '" + exe +
+                               "' is not built: cmake --build BUILD --target rot_peers (or set ROT_PEERS_EXE)");
+    std::string rc = "seed=" + std::to_string(opt->seed);
+    if (opt->cases > 0) rc += " max_success=" + std::to_string(opt->cases);
+    const std::string start = utc_now();
+    const auto t0 = std::chrono::steady_clock::now();
+    int status = 0;
+    const std::string out = run_capture(exe, rc, status);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+      throw std::runtime_error("peers: '" + exe + " --json' failed (status " + std::to_string(status) + ")");
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(out);
+    } catch (const nlohmann::json::exception& e) {
+      throw std::runtime_error(std::string("peers: '") + exe + " --json' printed no valid JSON: " + e.what());
+    }
+    nlohmann::json doc{{"tool", "rotcheck peers"}, {"tool_version", "0.1.0"}, {"git", j.value("git", "unknown")},
+                       {"seed", opt->seed},      {"cases", opt->cases > 0 ? opt->cases : 100},
+                       {"start_time", start},
+                       {"run_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()},
+                       {"peers", j["peers"]},    {"differential", j["differential"]}};
+    bool changed = false;
+    for (const auto& p : doc["peers"])
+      for (const auto& r : p["properties"]) changed = changed || r["verdict"] != r["expected"];
+    if (!opt->out.empty()) {
+      fs::create_directories(opt->out);
+      const fs::path dst = fs::path(opt->out) / "peers.json", tmp = fs::path(opt->out) / "peers.json.tmp";
+      {
+        std::ofstream f(tmp);
+        f << doc.dump(1) << "\n";
+        if (!f) throw std::runtime_error("peers: cannot write " + tmp.string());
+      }
+      fs::rename(tmp, dst);
+    }
+    if (opt->json) fmt::print("{}\n", doc.dump(1));
+    else print_text(doc);
+    if (!opt->out.empty() && !opt->json) fmt::print("\nwritten: {}\n", (fs::path(opt->out) / "peers.json").string());
+    if (changed) {
+      std::fprintf(stderr, "rotcheck peers: a peer's verdict differs from what the tests assert (see 'expected' in peers.json)\n");
+      ctx.exit_code = 1;
+    }
+  });
+}
+
+}  // namespace rotcheck::cli
