@@ -30,6 +30,8 @@ target_include_directories(rot INTERFACE
   $<INSTALL_INTERFACE:include>)
 target_compile_features(rot INTERFACE cxx_std_20)
 
+include(RotInstall)  # cmake --install: rot::rot and rot::check for find_package(rot)
+
 if(NOT ROT_BUILD_TESTS)
   return()
 endif()

@@ -22,3 +22,11 @@ set_source_files_properties(peers_main.cpp PROPERTIES
 if(ROT_TEST_COMPILE_OPTIONS)
   target_compile_options(rot_peers PRIVATE -O0)
 endif()
+
+# The installed package in use (../../tests/consumer): cmake --install into the build tree,
+# the example project configured and built against it, its deliberate bug caught.
+add_test(NAME consumer.installedGateCatchesTheToyBug
+         COMMAND ${CMAKE_COMMAND} -DROT_BUILD=${CMAKE_BINARY_DIR} -DWORK=${CMAKE_BINARY_DIR}/consumer
+                 -DSRC=${CMAKE_SOURCE_DIR}/tests/consumer "-DGEN=${CMAKE_GENERATOR}" -DCXX=${CMAKE_CXX_COMPILER}
+                 -P ${CMAKE_SOURCE_DIR}/tests/consumer/run_consumer.cmake)
+set_tests_properties(consumer.installedGateCatchesTheToyBug PROPERTIES LABELS consumer TIMEOUT 900)
