@@ -11,6 +11,8 @@
 #include <thread>
 #include <vector>
 
+#include <mpfr.h>
+
 namespace rot::studies {
 
 template <class Job>
@@ -34,7 +36,14 @@ void parallel_for(std::size_t n, unsigned threads, Job&& job) {
   };
   const unsigned count = static_cast<unsigned>(std::min<std::size_t>(std::max(1u, threads), std::max<std::size_t>(n, 1)));
   std::vector<std::thread> pool;
-  for (unsigned t = 1; t < count; ++t) pool.emplace_back(worker);
+  // MPFR keeps per-thread caches (constants such as π, the Taylor tables of atan and cos);
+  // a worker frees its own before it exits, so that nothing is left allocated by a thread
+  // that is gone (LeakSanitizer reports those, and a long sweep would accumulate them).
+  for (unsigned t = 1; t < count; ++t)
+    pool.emplace_back([&worker] {
+      worker();
+      mpfr_free_cache2(MPFR_FREE_LOCAL_CACHE);
+    });
   worker();
   for (auto& t : pool) t.join();
   if (error) std::rethrow_exception(error);

@@ -191,6 +191,89 @@ TEST(AccuracyMetrics, geodesicAngleIsTheRotationAngleBetween) {
   EXPECT_NEAR(acc::angle_error(Mp(3), Mp(-3)), 2 * M_PI - 6, 1e-15);  // circular
 }
 
+// The reference's atan2 (mp.hpp: a double seed and one series correction) against MPFR's
+// correctly rounded mpfr_atan2 on the same 259-bit operands. Bound: the seed is within 2^-50
+// of θ, so the truncated series is exact to 2^-352; the remaining error is the rounding of
+// ~10 operations at 259 bits, each ≤ 2^-259 relative, i.e. ≤ 16·2^-259·|θ| (measured ≤ 8).
+// The cases: every quadrant, both operands of every relative size (the exponent difference
+// up to 1200, beyond double's range), operands that round up to a power of two in double
+// (the carry into the exponent that a first version got wrong: 0.1 rad errors at gimbal
+// lock), the branch cut near ±π, exact zeros of both signs, and infinities.
+TEST(AccuracyMetrics, referenceAtan2AgreesWithMpfrAtan2) {
+  using rot_study::Mp;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const Mp third = Mp(1) / Mp(3);
+  auto check = [](const Mp& y, const Mp& x) {
+    const Mp got = atan2(y, x);  // found by ADL: the overload in mp.hpp
+    Mp want;
+    mpfr_atan2(want.backend().data(), y.backend().data(), x.backend().data(), MPFR_RNDN);
+    if (want == Mp(0)) {
+      EXPECT_EQ(got, Mp(0));
+      EXPECT_EQ(mpfr_signbit(got.backend().data()), mpfr_signbit(want.backend().data()));
+      return;
+    }
+    const Mp bound = Mp(Mp(16) * abs(want) * Mp(ldexp(Mp(1), -259)));
+    EXPECT_LE(abs(Mp(got - want)), bound)
+        << "atan2(" << y.str(25) << ", " << x.str(25) << "): " << got.str(30) << " vs " << want.str(30);
+  };
+  for (int n = 0; n < 20000; ++n) {
+    Mp y = Mp(Mp(unit(rng)) * third), x = Mp(Mp(unit(rng)) + Mp(unit(rng)) * Mp(1e-30));
+    if (n % 5 == 0) y = Mp(ldexp(y, -static_cast<int>(rng() % 1200)));
+    if (n % 7 == 0) x = Mp(ldexp(x, -static_cast<int>(rng() % 1200)));
+    check(y, x);
+  }
+  const Mp tiny = ldexp(Mp(1), -70);
+  for (const double s : {1.0, -1.0}) {
+    for (const int k : {0, -1, -30, -57, 5}) {
+      const Mp below = ldexp(Mp(Mp(1) - tiny), k);  // rounds up to 2^k in double
+      check(Mp(s * below), Mp(ldexp(Mp(1), -28)));
+      check(Mp(ldexp(Mp(1), -28)), Mp(s * below));
+      check(Mp(s * below), Mp(-below));
+      check(Mp(s * tiny), Mp(-below));  // next to the cut at ±π
+    }
+  }
+  const Mp zero(0), inf = std::numeric_limits<Mp>::infinity();
+  for (const Mp& y : {zero, Mp(-zero), Mp(1), Mp(-1), inf})
+    for (const Mp& x : {zero, Mp(-zero), Mp(1), Mp(-1)}) check(y, x);
+}
+
+// The reference's sin and cos (mp.hpp: sin_cos with a one-entry cache) are bit-for-bit
+// MPFR's correctly rounded mpfr_sin and mpfr_cos, whatever the order of the calls.
+TEST(AccuracyMetrics, referenceSinCosAreMpfrsCorrectlyRoundedValues) {
+  using rot_study::Mp;
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> angle(-7.0, 7.0);
+  auto mpfr = [](int (*f)(mpfr_ptr, mpfr_srcptr, mpfr_rnd_t), const Mp& x) {
+    Mp r;
+    f(r.backend().data(), x.backend().data(), MPFR_RNDN);
+    return r;
+  };
+  for (int n = 0; n < 2000; ++n) {
+    const Mp a = Mp(Mp(angle(rng)) / Mp(3)), b = Mp(Mp(angle(rng)) / Mp(7));
+    switch (n % 4) {
+      case 0:  // the library's order: cos then sin of the same angle
+        EXPECT_EQ(cos(a), mpfr(mpfr_cos, a));
+        EXPECT_EQ(sin(a), mpfr(mpfr_sin, a));
+        break;
+      case 1:  // interleaved: the cached sine belongs to another angle
+        EXPECT_EQ(cos(a), mpfr(mpfr_cos, a));
+        EXPECT_EQ(sin(b), mpfr(mpfr_sin, b));
+        EXPECT_EQ(sin(a), mpfr(mpfr_sin, a));
+        break;
+      case 2:
+        EXPECT_EQ(sin(a), mpfr(mpfr_sin, a));
+        EXPECT_EQ(cos(a), mpfr(mpfr_cos, a));
+        break;
+      default: {  // −0 after +0: the cache must not answer sin(−0) = +0
+        EXPECT_EQ(cos(Mp(0)), Mp(1));
+        const Mp s = sin(Mp(-Mp(0)));
+        EXPECT_NE(mpfr_signbit(s.backend().data()), 0);
+      }
+    }
+  }
+}
+
 // The naive formulas are right away from their singularities (otherwise the comparison would
 // be against a wrong formula): round trip of random rotations in double.
 TEST(AccuracyNaive, naiveFormulasAreCorrectAwayFromSingularities) {
