@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> defaults = {"--benchmark_repetitions=10",
                                        "--benchmark_report_aggregates_only=true",
                                        "--benchmark_enable_random_interleaving=true",
-                                       "--benchmark_min_time=0.03"};
+                                       "--benchmark_min_time=0.02"};
   std::vector<char*> args;
   args.push_back(argv[0]);
   for (auto& d : defaults) args.push_back(d.data());

@@ -60,6 +60,13 @@ const Inputs& inputs() {
 }
 
 // ---- adapters ----------------------------------------------------------------------------
+// Makes every component of a chain's output observable (in a register, no memory round
+// trip): without it only the component that carries the chain would be computed.
+template <class... T>
+void keep(const T&... x) {
+  (benchmark::DoNotOptimize(x), ...);
+}
+
 template <class S>
 struct RotImpl {
   static constexpr const char* name = "rot";
@@ -98,6 +105,11 @@ struct RotImpl {
   static S first(const EulerAngles<S>& a) { return a.a; }
   static void nudge(Q& a, S s) { a.w += s; }
   static void nudge(M& a, S s) { a.m[0][0] += s; }
+  static void consume(const Q& a) { keep(a.w, a.x, a.y, a.z); }
+  static void consume(const M& a) {
+    for (int i = 0; i < 3; ++i) keep(a.m[i][0], a.m[i][1], a.m[i][2]);
+  }
+  static void consume(const EulerAngles<S>& a) { keep(a.a, a.b, a.c); }
 };
 
 template <class S>
@@ -138,6 +150,11 @@ struct EigenImpl {
   static S first(const V& a) { return a.x(); }
   static void nudge(Q& a, S s) { a.w() += s; }
   static void nudge(M& a, S s) { a(0, 0) += s; }
+  static void consume(const Q& a) { keep(a.w(), a.x(), a.y(), a.z()); }
+  static void consume(const M& a) {
+    for (int i = 0; i < 3; ++i) keep(a(i, 0), a(i, 1), a(i, 2));
+  }
+  static void consume(const V& a) { keep(a.x(), a.y(), a.z()); }
 };
 
 template <class S>
@@ -190,6 +207,11 @@ struct GlmImpl {
   static S first(const V& a) { return a.x; }
   static void nudge(Q& a, S s) { a.w += s; }
   static void nudge(M& a, S s) { a[0][0] += s; }
+  static void consume(const Q& a) { keep(a.w, a.x, a.y, a.z); }
+  static void consume(const M& a) {
+    for (int i = 0; i < 3; ++i) keep(a[i][0], a[i][1], a[i][2]);
+  }
+  static void consume(const V& a) { keep(a.x, a.y, a.z); }
 };
 
 // ---- the pools of one adapter --------------------------------------------------------------
@@ -258,6 +280,7 @@ void unary_chain(benchmark::State& state, const std::vector<In>& pool, F op) {
       In in = pool[i];
       I::nudge(in, S(I::first(out) * zero));
       out = op(in);
+      I::consume(out);
     }
     benchmark::DoNotOptimize(out);
   }
