@@ -325,7 +325,7 @@ std::ostream& operator<<(std::ostream& os, const EulerInput<S>& c) {
 // A rotation for the declared sequence number i: any rotation (every regime of gen_rotation),
 // or one built from Euler angles of that sequence with the middle angle exactly at, within
 // 1e-10 of, or 2^-4..2^-20 from gimbal lock (the oracle's product of the three elemental
-// quaternions, rounded to S).
+// quaternions, rounded to S, with either sign).
 template <class S>
 rc::Gen<EulerInput<S>> gen_euler_input(const std::vector<euler_convention>& conventions) {
   return rc::gen::exec([conventions] {
@@ -355,9 +355,13 @@ rc::Gen<EulerInput<S>> gen_euler_input(const std::vector<euler_convention>& conv
     const ref::O a = ref::O(ka) / 4096, c = ref::O(kc) / 4096;
     const ref::Q qa = ref::axis_quaternion(seq.axes[0], a), qb = ref::axis_quaternion(seq.axes[1], b), qc = ref::axis_quaternion(seq.axes[2], c);
     const ref::Q e = seq.intrinsic ? ref::mul(ref::mul(qa, qb), qc) : ref::mul(ref::mul(qc, qb), qa);
-    const rot::Quaternion<S> q{static_cast<S>(e.w), static_cast<S>(e.x), static_cast<S>(e.y), static_cast<S>(e.z)};
+    // Either sign of the quaternion (q and −q are the same rotation; an extraction must not
+    // depend on the sign).
+    const bool negate = *rc::gen::arbitrary<bool>();
+    rot::Quaternion<S> q{static_cast<S>(e.w), static_cast<S>(e.x), static_cast<S>(e.y), static_cast<S>(e.z)};
+    if (negate) q = -q;
     return EulerInput<S>{q, i, regime,
-                         rot::to_string(seq) + " a=" + std::to_string(ka) + "/4096 b=lock" + std::to_string(which) + (which == 0 ? "+" : "-") + offset +
+                         std::string(negate ? "-" : "") + rot::to_string(seq) + " a=" + std::to_string(ka) + "/4096 b=lock" + std::to_string(which) + (which == 0 ? "+" : "-") + offset +
                              " c=" + std::to_string(kc) + "/4096"};
   });
 }
