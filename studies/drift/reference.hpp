@@ -3,7 +3,8 @@
 //  * MpfrQuaternionChain / MpfrMatrixChain: MPFR's C interface with every temporary
 //    allocated once and the precision fixed once (issue 7: the cheapest way to a ≥ 256-bit
 //    step; no allocation per step): a quaternion step is 16 mul + 12 add, a matrix step
-//    27 mul + 18 add, each rounded to the working precision.
+//    27 mul + 18 add, the products exact in temporaries 64 bits wider than the state and
+//    each component rounded once to the working precision (see step()).
 //    The inputs are stored at their own precision (24, 53 or 64 bits), which keeps each
 //    multiplication a 4-limb × 1-limb product.
 //  * GenericChain<T>: the same product through rot::compose in a Boost.Multiprecision type —
@@ -60,7 +61,9 @@ class MpfrArray {
 template <class In>
 class MpfrQuaternionChain {
  public:
-  explicit MpfrQuaternionChain(mpfr_prec_t prec) : q_(prec), next_(prec), in_(input_precision<In>()), tmp_(prec) {}
+  static_assert(input_precision<In>() <= 64, "the wide temporaries hold prec + 64 bits");
+  explicit MpfrQuaternionChain(mpfr_prec_t prec)
+      : q_(prec), next_(prec), in_(input_precision<In>()), wide_(prec + 64) {}
 
   // R_1 = S_1 (exact: the input is representable).
   void start(const Quaternion<In>& s) {
@@ -80,29 +83,19 @@ class MpfrQuaternionChain {
     //   y = pw sy − px sz + py sw + pz sx      z = pw sz + px sy − py sx + pz sw
     const mpfr_srcptr pw = q_[0], px = q_[1], py = q_[2], pz = q_[3];
     const mpfr_srcptr sw = in_[0], sx = in_[1], sy = in_[2], sz = in_[3];
-    constexpr mpfr_rnd_t r = MPFR_RNDN;
     mpfr_ptr w = next_[0], x = next_[1], y = next_[2], z = next_[3];
-    // Each component: four products, each rounded to the working precision, summed left to
-    // right (16 mul + 12 add/sub). Measured on this machine faster than a running
-    // mpfr_fma sum (≈ 0.8–1.1 µs against 1.2–1.6 µs per step): MPFR's fma forms the exact
-    // product in a temporary first.
-    mpfr_ptr t = tmp_[0];
-    mpfr_mul(w, pw, sw, r);
-    mpfr_mul(t, px, sx, r); mpfr_sub(w, w, t, r);
-    mpfr_mul(t, py, sy, r); mpfr_sub(w, w, t, r);
-    mpfr_mul(t, pz, sz, r); mpfr_sub(w, w, t, r);
-    mpfr_mul(x, pw, sx, r);
-    mpfr_mul(t, px, sw, r); mpfr_add(x, x, t, r);
-    mpfr_mul(t, py, sz, r); mpfr_add(x, x, t, r);
-    mpfr_mul(t, pz, sy, r); mpfr_sub(x, x, t, r);
-    mpfr_mul(y, pw, sy, r);
-    mpfr_mul(t, px, sz, r); mpfr_sub(y, y, t, r);
-    mpfr_mul(t, py, sw, r); mpfr_add(y, y, t, r);
-    mpfr_mul(t, pz, sx, r); mpfr_add(y, y, t, r);
-    mpfr_mul(z, pw, sz, r);
-    mpfr_mul(t, px, sy, r); mpfr_add(z, z, t, r);
-    mpfr_mul(t, py, sx, r); mpfr_sub(z, z, t, r);
-    mpfr_mul(t, pz, sw, r); mpfr_add(z, z, t, r);
+    // Each component: the four products exact in the wide temporaries (prec + 64 bits holds
+    // a prec-bit × ≤64-bit product), summed there, the last sum rounded once to prec. Same
+    // number of calls as 16 mul + 12 add/sub at prec, but each call is cheaper (an exact
+    // product needs no rounding work; same-precision sums take MPFR's fast path) and a
+    // component carries 1 rounding at prec (plus 2 at prec + 64) instead of 7. Measured
+    // (studies/bench, ref_quat_step): ≈ 0.95 µs per step against ≈ 1.15 µs for the separate
+    // roundings (mpfr_c) and ≈ 1.0 µs for mpfr_fmma/mpfr_fmms pairs (which wrap the same
+    // exact products in an exponent-range save/restore per call).
+    component(w, pw, sw, -1, px, sx, -1, py, sy, -1, pz, sz);
+    component(x, pw, sx, +1, px, sw, +1, py, sz, -1, pz, sy);
+    component(y, pw, sy, -1, px, sz, +1, py, sw, +1, pz, sx);
+    component(z, pw, sz, +1, px, sy, -1, py, sx, +1, pz, sw);
     q_.swap(next_);
   }
 
@@ -113,15 +106,31 @@ class MpfrQuaternionChain {
   mpfr_srcptr component(int i) const { return q_[i]; }
 
  private:
+  // out = a·b ± c·d ± e·f ± g·h (signs ±1), see step().
+  void component(mpfr_ptr out, mpfr_srcptr a, mpfr_srcptr b, int s1, mpfr_srcptr c, mpfr_srcptr d,
+                 int s2, mpfr_srcptr e, mpfr_srcptr f, int s3, mpfr_srcptr g, mpfr_srcptr h) {
+    constexpr mpfr_rnd_t r = MPFR_RNDN;
+    mpfr_ptr p = wide_[0], sum = wide_[1];
+    mpfr_mul(sum, a, b, r);  // exact
+    mpfr_mul(p, c, d, r);    // exact
+    if (s1 > 0) mpfr_add(sum, sum, p, r); else mpfr_sub(sum, sum, p, r);
+    mpfr_mul(p, e, f, r);
+    if (s2 > 0) mpfr_add(sum, sum, p, r); else mpfr_sub(sum, sum, p, r);
+    mpfr_mul(p, g, h, r);
+    if (s3 > 0) mpfr_add(out, sum, p, r); else mpfr_sub(out, sum, p, r);  // the one rounding to prec
+  }
+
   MpfrArray<4> q_, next_, in_;
-  MpfrArray<1> tmp_;
+  MpfrArray<2> wide_;
 };
 
 // R ← R · M for matrices whose entries are inputs of type In.
 template <class In>
 class MpfrMatrixChain {
  public:
-  explicit MpfrMatrixChain(mpfr_prec_t prec) : m_(prec), next_(prec), in_(input_precision<In>()), tmp_(prec) {}
+  static_assert(input_precision<In>() <= 64, "the wide temporaries hold prec + 64 bits");
+  explicit MpfrMatrixChain(mpfr_prec_t prec)
+      : m_(prec), next_(prec), in_(input_precision<In>()), wide_(prec + 64) {}
 
   void start(const Mat3<In>& s) {
     for (int i = 0; i < 3; ++i)
@@ -131,16 +140,18 @@ class MpfrMatrixChain {
   void step(const Mat3<In>& s) {
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) mpfr_set_exact(in_[3 * i + j], s.m[i][j]);
+    // Each entry: the three products exact at prec + 64 bits, the first two summed there,
+    // the last sum rounded once to prec (as in the quaternion chain; measured ≈ 1.8 µs per
+    // step against ≈ 1.9–2.4 µs for 27 mul + 18 add each rounded to prec, same machine load).
     constexpr mpfr_rnd_t r = MPFR_RNDN;
+    mpfr_ptr p = wide_[0], sum = wide_[1];
     for (int i = 0; i < 3; ++i) {
       for (int j = 0; j < 3; ++j) {
-        mpfr_ptr e = next_[3 * i + j];
-        mpfr_ptr t = tmp_[0];
-        mpfr_mul(e, m_[3 * i + 0], in_[0 + j], r);
-        mpfr_mul(t, m_[3 * i + 1], in_[3 + j], r);
-        mpfr_add(e, e, t, r);
-        mpfr_mul(t, m_[3 * i + 2], in_[6 + j], r);
-        mpfr_add(e, e, t, r);
+        mpfr_mul(sum, m_[3 * i + 0], in_[0 + j], r);  // exact
+        mpfr_mul(p, m_[3 * i + 1], in_[3 + j], r);    // exact
+        mpfr_add(sum, sum, p, r);
+        mpfr_mul(p, m_[3 * i + 2], in_[6 + j], r);    // exact
+        mpfr_add(next_[3 * i + j], sum, p, r);        // the one rounding to prec
       }
     }
     m_.swap(next_);
@@ -150,7 +161,7 @@ class MpfrMatrixChain {
 
  private:
   MpfrArray<9> m_, next_, in_;
-  MpfrArray<1> tmp_;
+  MpfrArray<2> wide_;
 };
 
 // The same chain in any Boost.Multiprecision type T (cpp_bin_float fallback, test oracle).
