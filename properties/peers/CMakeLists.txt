@@ -30,3 +30,9 @@ add_test(NAME consumer.installedGateCatchesTheToyBug
                  -DSRC=${CMAKE_SOURCE_DIR}/tests/consumer "-DGEN=${CMAKE_GENERATOR}" -DCXX=${CMAKE_CXX_COMPILER}
                  -P ${CMAKE_SOURCE_DIR}/tests/consumer/run_consumer.cmake)
 set_tests_properties(consumer.installedGateCatchesTheToyBug PROPERTIES LABELS consumer TIMEOUT 900)
+
+# `rotcheck peers --out DIR` (src/cli/peers.cpp) writes peers.json as API.md describes.
+add_test(NAME peers.rotcheckPeersWritesPeersJson
+         COMMAND ${CMAKE_COMMAND} -DROTCHECK=$<TARGET_FILE:rotcheck> -DOUT=${CMAKE_BINARY_DIR}/peers-out
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_peers_json.cmake)
+set_tests_properties(peers.rotcheckPeersWritesPeersJson PROPERTIES LABELS "peers;cli" TIMEOUT 300)

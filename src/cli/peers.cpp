@@ -9,6 +9,7 @@
 // A peer failing a law is a finding, not an error: the exit status is 0 unless the run
 // itself fails; it is 1 when a peer's verdict differs from what the project's tests assert
 // (the peer's behaviour changed).
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -41,6 +42,9 @@ std::string run_capture(const std::string& exe, const std::string& rc_params, in
   if (pid < 0) throw std::runtime_error("peers: fork failed");
   if (pid == 0) {
     dup2(fd[1], 1);
+    // RapidCheck's own notes (configuration, reproduce strings) go to stderr; everything is
+    // in the JSON, so they are dropped.
+    if (const int devnull = open("/dev/null", O_WRONLY); devnull >= 0) dup2(devnull, 2);
     close(fd[0]);
     close(fd[1]);
     setenv("RC_PARAMS", rc_params.c_str(), 1);
