@@ -327,7 +327,31 @@ Dataset load_dataset(const std::filesystem::path& dir) {
     if (!b) add(d, Diagnostic::Level::error, "gimbal.csv", "not found: no gimbal-lock figure");
   }
 
-  for (const char* study : {"drift", "accuracy", "lecture"}) {
+  // blend (optional: the character-animation study of issue 9)
+  if (read_sidecar(d, "blend")) {
+    const bool a = read_csv(
+        d,
+        {"blend_summary.csv", "blend", {"study", "pair", "weight", "method", "joint", "metric", "value"}, {"weight", "value"}},
+        [&](const auto& f, const auto& n) { d.blend_summary.push_back({f[1], f[3], f[4], f[5], n[2], n[6]}); });
+    const bool b = read_csv(
+        d,
+        {"blend_artefact_pose.csv", "blend",
+         {"study", "pair", "weight", "frame", "artefact_joint", "pose", "joint", "parent", "x", "y", "z"},
+         {"weight", "frame", "x", "y", "z"}},
+        [&](const auto& f, const auto& n) {
+          d.blend_poses.push_back({f[1], f[4], f[5], f[6], f[7], n[2], n[3], n[8], n[9], n[10]});
+        });
+    if (!a && !b && !d.present["blend.json"])
+      add(d, Diagnostic::Level::warning, "blend.json",
+          "not found: the blend study did not run (rotcheck study blend --out DIR); no skeleton figure");
+    else if (!a)
+      add(d, Diagnostic::Level::error, "blend_summary.csv", "not found: no per-joint table of the blend study");
+    else if (!b)
+      add(d, Diagnostic::Level::error, "blend_artefact_pose.csv",
+          "not found: no skeleton figure (written by rotcheck study blend since it draws the artefact frame; rerun it)");
+  }
+
+  for (const char* study : {"drift", "accuracy", "lecture", "blend"}) {
     const std::string csv = std::string(study) + ".csv", sidecar = std::string(study) + ".json";
     if (d.present[csv] && !d.present[sidecar])
       add(d, Diagnostic::Level::warning, sidecar,
@@ -344,10 +368,17 @@ Dataset load_dataset(const std::filesystem::path& dir) {
     add(d, Diagnostic::Level::error, "claims.json", "is not a list of claims");
     d.claims.reset();
   }
-  d.bench = read_json(d, "bench.json", true);
-  if (d.bench && (!d.bench->is_object() || !d.bench->contains("benchmarks"))) {
-    add(d, Diagnostic::Level::error, "bench.json", "is not Google Benchmark JSON (no \"benchmarks\" list)");
-    d.bench.reset();
+  for (auto [file, slot] : {std::pair{"bench.json", &d.bench}, std::pair{"bench_native.json", &d.bench_native}}) {
+    *slot = read_json(d, file, true);
+    if (*slot && (!(*slot)->is_object() || !(*slot)->contains("benchmarks") || !(**slot)["benchmarks"].is_array())) {
+      add(d, Diagnostic::Level::error, file, "is not Google Benchmark JSON (no \"benchmarks\" list)");
+      slot->reset();
+    }
+  }
+  d.peers = read_json(d, "peers.json", true);
+  if (d.peers && (!d.peers->is_object() || !d.peers->contains("peers") || !(*d.peers)["peers"].is_array())) {
+    add(d, Diagnostic::Level::error, "peers.json", "is not the output of rotcheck peers (no \"peers\" list)");
+    d.peers.reset();
   }
   return d;
 }

@@ -4,10 +4,12 @@
 // recomputed: the only reductions are the median/min/max of the seeds at one checkpoint,
 // which pick values the study wrote.
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <ctime>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <unistd.h>
@@ -166,6 +168,17 @@ std::string show(const Json* v) {
   return out.size() > 240 ? out.substr(0, 240) + "…" : out;
 }
 
+// A sidecar's machine object {cpu, logical_cpus, memory_bytes} (studies/common/study_io.hpp)
+// as one line; anything else as show() gives it.
+std::string show_machine(const Json* v) {
+  if (!v || !v->is_object()) return show(v);
+  std::string out = v->contains("cpu") ? show(&(*v)["cpu"]) : "unknown CPU";
+  if (v->contains("logical_cpus")) out += ", " + show(&(*v)["logical_cpus"]) + " logical CPUs";
+  if (v->contains("memory_bytes") && (*v)["memory_bytes"].is_number())
+    out += fmt::format(", {:.1f} GiB memory", (*v)["memory_bytes"].get<double>() / 1073741824.0);  // unit conversion
+  return out;
+}
+
 // ---- claims --------------------------------------------------------------------------
 struct ClaimInfo {
   const char* id;
@@ -196,7 +209,7 @@ constexpr ClaimInfo kClaims[] = {
     {"C19", "Equivalently s(t) = (sin((1−t)θ) q + sin(tθ) r) / sin θ, cos θ = q·r.", ""},
     {"C20", "As t goes from 0 to 1, s(t) turns about a fixed axis at constant speed.", "interpolation"},
     {"C21", "If q0 = q1 then s(t) = q0 for every t (the formula divides by sin θ = 0).", ""},
-    {"C22", "In pose blending, Euler-angle interpolation shows artefacts that quaternion interpolation avoids.", "interpolation"},
+    {"C22", "In pose blending, Euler-angle interpolation shows artefacts that quaternion interpolation avoids.", "blend"},
     {"C23", "Memory: matrix 9 numbers, quaternion 4, axis-angle 4 (or 3 as axis×angle).", "cost"},
     {"C24", "Composition: matrices 27 mul + 18 add; quaternions 16 mul + 12 add.", "cost"},
     {"C25", "Rotating a vector: matrix 9+6; quaternion 21+18; axis-angle 23+16 + 2 sin/cos.", "cost"},
@@ -226,7 +239,7 @@ void header_section(Document& doc, const Dataset& d, const ReportOptions& opt) {
   Section s{"run", "What was run", {}};
   Table t{"run-table", "Provenance of the data, from the studies' sidecars", "", {"", }, {}};
   std::vector<std::string> studies;
-  for (const char* st : {"drift", "accuracy", "lecture"})
+  for (const char* st : {"drift", "accuracy", "lecture", "blend"})
     if (d.sidecars.count(st)) studies.push_back(st);
   for (const auto& st : studies) t.head.push_back(st);
   struct Field {
@@ -243,13 +256,16 @@ void header_section(Document& doc, const Dataset& d, const ReportOptions& opt) {
       {"seeds", {"seed_list", "seeds", "seed"}},
       {"reference precision (bits)", {"reference.precision_bits", "reference_precision_bits", "reference_bits", "reference_precision"}},
       {"reference self-check", {"reference.self_check.passed", "reference_self_check", "self_check"}},
-      {"machine", {"machine", "hostname", "host", "run.host"}},
+      {"machine", {"machine", "build.machine", "hostname", "host", "run.host"}},
       {"started (UTC)", {"start_time", "run.started_utc", "started", "date"}},
       {"run time (s)", {"run_time_seconds", "run.seconds", "run_time_s", "run_time", "elapsed_s"}},
   };
   for (const Field& f : fields) {
     std::vector<Cell> row{{f.label, "rowhead"}};
-    for (const auto& st : studies) row.push_back({show(find_key(d.sidecars.at(st), f.keys))});
+    for (const auto& st : studies) {
+      const Json* v = find_key(d.sidecars.at(st), f.keys);
+      row.push_back({f.label == std::string("machine") ? show_machine(v) : show(v)});
+    }
     t.rows.push_back(std::move(row));
   }
   char host[256] = "unknown";
@@ -269,6 +285,8 @@ void header_section(Document& doc, const Dataset& d, const ReportOptions& opt) {
     doc.table(s, std::move(t));
   doc.sections.push_back(std::move(s));
 }
+
+std::string data_evidence(const Dataset& d, const std::string& id);
 
 void ledger_section(Document& doc, const Dataset& d) {
   Section s{"ledger", "The claim ledger (C1–C29)", {}};
@@ -308,6 +326,8 @@ void ledger_section(Document& doc, const Dataset& d) {
             item += ": " + e["detail"].get<std::string>();
           evidence += (evidence.empty() ? "" : "; ") + item;
         }
+      const std::string ours = data_evidence(d, info.id);
+      if (!ours.empty()) evidence += (evidence.empty() ? "" : "; ") + std::string("in this report: ") + ours;
       row.push_back({evidence.empty() ? "—" : evidence});
       row.push_back({c.value("command", std::string("—")), "code"});
       ++tally[verdict_label(verdict)];
@@ -719,6 +739,298 @@ void gimbal_section(Document& doc, const Dataset& d) {
   doc.sections.push_back(std::move(s));
 }
 
+// ---- memory (C23), speed (C27): opcount.json's memory entries and the benchmark files ----
+const Json* opcount_entry(const Json* ops, const std::string& operation, const std::string& representation) {
+  if (!ops || !ops->is_array()) return nullptr;
+  for (const auto& o : *ops)
+    if (o.is_object() && o.value("operation", std::string()) == operation &&
+        o.value("representation", std::string()) == representation)
+      return &o;
+  return nullptr;
+}
+
+std::string json_number(const Json& o, const char* k) {
+  if (!o.is_object() || !o.contains(k) || o[k].is_null()) return "—";
+  return o[k].is_number() ? o[k].dump() : show(&o[k]);
+}
+
+void memory_tables(Document& doc, Section& s, const Dataset& d, const Json* ops) {
+  // Memory entries: operation "memory" with bytes (rotcheck opcount --json), or any entry with
+  // bytes/sizeof in the list or in a "memory" list of an object-form opcount.json.
+  std::vector<const Json*> mem;
+  if (d.opcount && d.opcount->is_object() && d.opcount->contains("memory") && (*d.opcount)["memory"].is_array())
+    for (const auto& m : (*d.opcount)["memory"]) mem.push_back(&m);
+  if (ops && ops->is_array())
+    for (const auto& o : *ops)
+      if (o.is_object() && (o.contains("bytes") || o.contains("sizeof"))) mem.push_back(&o);
+  const char* lecture_rows[][3] = {{"matrix", "rotation matrix", "9"},
+                                   {"quaternion", "quaternion", "4"},
+                                   {"axis-angle", "axis-angle", "4"},
+                                   {"rotvec", "rotation vector (axis × angle)", "3"}};
+  if (mem.empty()) {
+    Table t{"memory-lecture", "Memory per representation — the lecture's numbers (C23), not measured",
+            d.opcount ? "opcount.json has no memory entries: rerun rotcheck opcount --json (it measures sizeof)"
+                      : "opcount.json is missing: run rotcheck opcount --json",
+            {"representation", "numbers (lecture)", "measured"}, {}};
+    for (const auto& r : lecture_rows) t.rows.push_back({{r[1], "rowhead"}, {r[2], "num"}, {"not measured", "bad"}});
+    doc.table(s, std::move(t));
+    return;
+  }
+  // One row per representation, the bytes of each scalar type side by side.
+  std::vector<std::string> reps, scalars;
+  std::map<std::pair<std::string, std::string>, const Json*> by;
+  for (const Json* m : mem) {
+    if (!m->is_object()) continue;
+    const std::string rep = m->value("representation", m->value("type", std::string("?")));
+    const std::string sc = m->value("scalar", std::string("—"));
+    if (std::find(reps.begin(), reps.end(), rep) == reps.end()) reps.push_back(rep);
+    if (std::find(scalars.begin(), scalars.end(), sc) == scalars.end()) scalars.push_back(sc);
+    by[{rep, sc}] = m;
+  }
+  std::stable_sort(scalars.begin(), scalars.end(), [](const auto& a, const auto& b) {
+    return rank(a, kScalarOrder) < rank(b, kScalarOrder);
+  });
+  Table t{"memory", "Memory per representation (C23): measured with sizeof on rot's types (opcount.json), beside the lecture's numbers",
+          "numbers stored: scalars of the type measured from its layout (sizeof / sizeof(scalar), or the offset of the "
+          "first non-angle member for Euler angles); other bytes: the Euler sequence, the gimbal-lock flag and padding.",
+          {"representation", "numbers (lecture)", "numbers stored (measured)", "as the lecture?"}, {}};
+  for (const auto& sc : scalars) t.head.push_back("bytes, " + sc);
+  t.head.push_back("other bytes");
+  for (const auto& rep : reps) {
+    const Json* first = nullptr;
+    for (const auto& sc : scalars)
+      if (by.count({rep, sc}) && !first) first = by.at({rep, sc});
+    std::string label = rep;
+    for (const auto& r : lecture_rows)
+      if (rep == r[0]) label = r[1];
+    if (rep == "euler") label = "Euler angles";
+    const Json lecture = first && first->contains("lecture") ? (*first)["lecture"] : Json();
+    const std::string lect = lecture.is_object() ? json_number(lecture, "numbers") : "—";
+    const std::string stored = first ? show(find_key(*first, {"scalars", "numbers", "count"})) : "—";
+    std::vector<Cell> row{{label, "rowhead"}, {lect, "num"}, {stored, "num"}};
+    if (lect == "—") row.push_back({"—"});
+    else row.push_back(lect == stored ? Cell{"same", "good"} : Cell{"differs", "over"});
+    std::string other;
+    for (const auto& sc : scalars) {
+      const auto it = by.find({rep, sc});
+      if (it == by.end()) {
+        row.push_back({"—", "num"});
+        continue;
+      }
+      row.push_back({show(find_key(*it->second, {"bytes", "sizeof"})), "num"});
+      if (it->second->contains("other_bytes")) other += (other.empty() ? "" : " / ") + show(&(*it->second)["other_bytes"]);
+    }
+    row.push_back({other.empty() ? "—" : other, "num"});
+    t.rows.push_back(std::move(row));
+  }
+  doc.table(s, std::move(t));
+}
+
+struct BenchEntry {
+  std::string op, impl, scalar, mode;
+  double ns = std::nan(""), cv = std::nan(""), items_per_second = std::nan("");
+};
+struct BenchData {
+  std::vector<BenchEntry> entries;  // one per run_name, from its median aggregate
+  int unnamed = 0, without_counter = 0;
+};
+// The median aggregate of each benchmark, its ns_per_op counter, and the cv aggregate's
+// ns_per_op (the relative noise), as API.md "bench.json (by bench)" defines them.
+BenchData read_bench(const Json& b) {
+  BenchData out;
+  std::map<std::string, std::size_t> index;
+  auto fields = [](const std::string& name) {
+    std::vector<std::string> f;
+    std::size_t a = 0;
+    for (std::size_t i = 0; i <= name.size(); ++i)
+      if (i == name.size() || name[i] == '/') {
+        f.push_back(name.substr(a, i - a));
+        a = i + 1;
+      }
+    return f;
+  };
+  for (const char* which : {"median", "cv"})
+    for (const auto& e : b["benchmarks"]) {
+      if (!e.is_object() || e.value("aggregate_name", std::string()) != which) continue;
+      const std::string name = e.value("run_name", e.value("name", std::string()));
+      const auto f = fields(name);
+      if (f.size() != 4) {
+        out.unnamed += which == std::string("median");
+        continue;
+      }
+      const bool has = e.contains("ns_per_op") && e["ns_per_op"].is_number();
+      if (which == std::string("median")) {
+        if (!has) {
+          ++out.without_counter;
+          continue;
+        }
+        BenchEntry be{f[0], f[1], f[2], f[3], e["ns_per_op"].get<double>(), std::nan(""), std::nan("")};
+        if (e.contains("items_per_second") && e["items_per_second"].is_number())
+          be.items_per_second = e["items_per_second"].get<double>();
+        index[name] = out.entries.size();
+        out.entries.push_back(be);
+      } else if (has && index.count(name)) {
+        out.entries[index[name]].cv = e["ns_per_op"].get<double>();
+      }
+    }
+  return out;
+}
+
+// The operation counts (opcount.json) of rot's code behind a benchmarked operation.
+std::pair<std::string, std::string> opcount_key_of(const std::string& op) {
+  static const std::map<std::string, std::pair<std::string, std::string>> m = {
+      {"quat_mul", {"compose", "quaternion"}},
+      {"mat_mul", {"compose", "matrix"}},
+      {"mat_vec", {"rotate", "matrix"}},
+      {"quat_rotate_sandwich", {"rotate", "quaternion-sandwich"}},
+      {"quat_rotate_fast", {"rotate", "quaternion-fast"}},
+      {"axis_angle_rotate", {"rotate", "axis-angle"}},
+      {"quat_to_mat", {"convert", "quaternion-to-matrix"}},
+      {"mat_to_quat", {"convert", "matrix-to-quaternion"}},
+      {"slerp", {"slerp", "quaternion"}},
+      {"normalize", {"normalize", "quaternion"}},
+      {"euler_from_quat", {"convert", "quaternion-to-euler:ZYX"}},
+      {"euler_from_mat", {"convert", "matrix-to-euler:ZYX"}},
+  };
+  const auto it = m.find(op);
+  return it == m.end() ? std::pair<std::string, std::string>{} : it->second;
+}
+
+std::string counts_cell(const Json* o) {
+  if (!o) return "—";
+  std::string s = json_number(*o, "mul") + " mul + " + json_number(*o, "add") + " add";
+  for (const char* k : {"div", "sqrt", "trig"})
+    if (o->contains(k) && (*o)[k].is_number() && (*o)[k].get<double>() != 0) s += " + " + json_number(*o, k) + " " + k;
+  return s;
+}
+
+std::string context_text(const Json& b) {
+  const Json c = b.contains("context") && b["context"].is_object() ? b["context"] : Json::object();
+  auto get = [&](const char* k) { return c.contains(k) ? show(&c[k]) : std::string("?"); };
+  return fmt::format("Machine: {} ({} CPUs at {} MHz, host {}); compiler {}, flags {}, variant {}; rot at {}; "
+                     "Google Benchmark library built as {}; run {}.",
+                     get("cpu_model"), get("num_cpus"), get("mhz_per_cpu"), get("host_name"), get("compiler"),
+                     get("cxx_flags"), get("variant"), get("git_revision"), get("library_build_type"), get("date"));
+}
+
+void bench_table(Document& doc, Section& s, const Json& b, const std::string& file, const Json* ops) {
+  const BenchData bd = read_bench(b);
+  std::map<std::tuple<std::string, std::string, std::string>, std::map<std::string, const BenchEntry*>> by;
+  std::vector<const BenchEntry*> reference;
+  for (const auto& e : bd.entries) {
+    if (e.op.rfind("ref_", 0) == 0) reference.push_back(&e);
+    else by[{e.op, e.scalar, e.mode}][e.impl] = &e;
+  }
+  std::string note = context_text(b) +
+                     " ns/op: the median over the repetitions of the ns_per_op counter (CPU time per single "
+                     "operation); noise: the cv aggregate of rot's entry. ratio: rot / the faster of Eigen and glm, same "
+                     "operation, scalar and mode, same file; marked above the 1.10 target (issue 7).";
+  if (bd.unnamed) note += fmt::format(" {} entries whose names are not op/impl/scalar/mode are not shown.", bd.unnamed);
+  if (bd.without_counter) note += fmt::format(" {} median entries without an ns_per_op counter are not shown.", bd.without_counter);
+  Table t{"bench-" + file.substr(0, file.find('.')), "Measured speed, ns per operation (" + file + ")", note,
+          {"operation", "scalar", "mode", "rot's op count (opcount.json)", "rot", "Eigen", "glm", "rot / fastest peer", "noise (rot)"}, {}};
+  std::vector<std::tuple<std::string, std::string, std::string>> keys;
+  for (const auto& [k, v] : by) keys.push_back(k);
+  static const std::vector<std::string> op_order = {"quat_mul", "mat_mul", "mat_vec", "quat_rotate_sandwich", "quat_rotate_fast",
+                                                    "axis_angle_rotate", "quat_to_mat", "mat_to_quat", "slerp", "normalize",
+                                                    "euler_from_quat", "euler_from_mat"};
+  auto op_rank = [&](const std::string& op) {
+    return static_cast<int>(std::find(op_order.begin(), op_order.end(), op) - op_order.begin());
+  };
+  std::stable_sort(keys.begin(), keys.end(), [&](const auto& a, const auto& c) {
+    return std::tuple(op_rank(std::get<0>(a)), std::get<0>(a), rank(std::get<1>(a), kScalarOrder), std::get<2>(a)) <
+           std::tuple(op_rank(std::get<0>(c)), std::get<0>(c), rank(std::get<1>(c), kScalarOrder), std::get<2>(c));
+  });
+  for (const auto& key : keys) {
+    const auto& impls = by.at(key);
+    const auto [operation, representation] = opcount_key_of(std::get<0>(key));
+    std::string counts = operation.empty() ? "—" : counts_cell(opcount_entry(ops, operation, representation));
+    if (std::get<0>(key) == "euler_from_mat" && counts != "—") counts += " (ZYX; the benchmark extracts XYZ)";
+    auto ns = [&](const char* impl) -> const BenchEntry* {
+      const auto it = impls.find(impl);
+      return it == impls.end() ? nullptr : it->second;
+    };
+    const BenchEntry* r = ns("rot");
+    const BenchEntry* e = ns("eigen");
+    const BenchEntry* g = ns("glm");
+    std::vector<Cell> row{{std::get<0>(key), "rowhead"}, {std::get<1>(key)}, {std::get<2>(key)}, {counts}};
+    for (const BenchEntry* x : {r, e, g}) row.push_back({x ? g3(x->ns) : "—", "num"});
+    const double fastest = std::min(e ? e->ns : std::numeric_limits<double>::infinity(), g ? g->ns : std::numeric_limits<double>::infinity());
+    if (r && std::isfinite(fastest)) {
+      const double ratio = r->ns / fastest;
+      row.push_back({f2(ratio), ratio > 1.10 ? "num over" : "num"});
+    } else {
+      row.push_back({"—", "num"});
+    }
+    row.push_back({r && std::isfinite(r->cv) ? fmt::format("{:.1f} %", 100 * r->cv) : "—", "num"});
+    t.rows.push_back(std::move(row));
+  }
+  if (t.rows.empty()) {
+    doc.paragraph(s, file + " has no rot/Eigen/glm entries with an ns_per_op median: nothing to show.");
+  } else {
+    doc.table(s, std::move(t));
+  }
+  if (!reference.empty()) {
+    Table r{"bench-reference-" + file.substr(0, file.find('.')),
+            "Cost of one step of the high-precision reference chains (" + file + ")",
+            "One composition step of a dependent chain in each high-precision type (issue 7); `study` is the drift "
+            "study's own reference. ns/op: median of ns_per_op; steps/s: items_per_second as the benchmark reports it.",
+            {"step", "type", "bits", "ns/op", "steps/s", "noise"}, {}};
+    for (const BenchEntry* x : reference)
+      r.rows.push_back({{x->op, "rowhead"}, {x->impl, "code"}, {x->scalar, "num"}, {g3(x->ns), "num"},
+                        {std::isfinite(x->items_per_second) ? g3(x->items_per_second) : "—", "num"},
+                        {std::isfinite(x->cv) ? fmt::format("{:.1f} %", 100 * x->cv) : "—", "num"}});
+    doc.table(s, std::move(r));
+  }
+}
+
+void bench_tables(Document& doc, Section& s, const Dataset& d, const Json* ops) {
+  if (!d.bench && !d.bench_native) {
+    doc.paragraph(s, "Speed (C27): not measured: run make bench (it writes bench.json and bench_native.json into the "
+                     "study folder).");
+    return;
+  }
+  if (d.bench) bench_table(doc, s, *d.bench, "bench.json", ops);
+  else doc.paragraph(s, "bench.json (-O2, the default a user gets) is missing: run make bench.");
+  if (d.bench_native) bench_table(doc, s, *d.bench_native, "bench_native.json", ops);
+}
+
+// What the report's own data say about a claim whose verdict points to a study (shown beside
+// claims.json's evidence; the verdict stays claims.json's). Selected numbers, none computed.
+std::string data_evidence(const Dataset& d, const std::string& id) {
+  if (id == "C22" && d.sidecars.count("blend")) {
+    const Json& b = d.sidecars.at("blend");
+    std::string out;
+    if (b.contains("artefact_poses") && b["artefact_poses"].is_array())
+      for (const auto& a : b["artefact_poses"])
+        if (a.is_object() && a.value("weight", -1.0) == 0.5)
+          out += fmt::format("{}{}: {} frame {}, {:.1f}° from SLERP", out.empty() ? "" : "; ", a.value("pair", std::string("?")),
+                             a.value("joint", std::string("?")), a.value("frame", -1), a.value("deviation_deg", std::nan("")));
+    if (!out.empty()) return "blend study (blend.json), largest Euler-blend deviation at weight 0.5, smooth sources: " + out;
+  }
+  if (id == "C23" && d.opcount && d.opcount->is_array()) {
+    std::string out;
+    for (const auto& o : *d.opcount)
+      if (o.is_object() && o.value("operation", std::string()) == "memory" && o.value("scalar", std::string()) == "double")
+        out += fmt::format("{}{} {} B = {} numbers", out.empty() ? "" : ", ", o.value("representation", std::string("?")),
+                           json_number(o, "bytes"), json_number(o, "scalars"));
+    if (!out.empty()) return "opcount.json, sizeof in double: " + out;
+  }
+  if (id == "C27" && d.bench) {
+    const BenchData bd = read_bench(*d.bench);
+    auto find = [&](const char* op) -> std::string {
+      for (const auto& e : bd.entries)
+        if (e.op == op && e.impl == "rot" && e.scalar == "double" && e.mode == "throughput") return g3(e.ns) + " ns";
+      return "—";
+    };
+    return fmt::format("bench.json (rot, double, throughput, median ns/op): compose quaternion {} vs matrix {}; rotate a "
+                       "vector: matrix {} vs quaternion fast form {}, sandwich {} (see Cost)",
+                       find("quat_mul"), find("mat_mul"), find("mat_vec"), find("quat_rotate_fast"),
+                       find("quat_rotate_sandwich"));
+  }
+  return "";
+}
+
 void cost_section(Document& doc, const Dataset& d) {
   Section s{"cost", "Cost: operation counts, memory, speed (C23, C24, C25, C27)", {}};
   // opcount: a list of objects, or {"operations": [...], "memory": [...]}
@@ -768,88 +1080,272 @@ void cost_section(Document& doc, const Dataset& d) {
       t.rows.push_back({{r[0], "rowhead"}, {r[1]}, {r[2], "num"}, {r[3], "num"}, {r[4], "num"}, {"not measured", "bad"}});
     doc.table(s, std::move(t));
   }
-  // memory: entries with bytes/sizeof either in "memory" or in the list itself
-  std::vector<const Json*> mem;
-  if (memory && memory->is_array())
-    for (const auto& m : *memory) mem.push_back(&m);
-  if (ops && ops->is_array())
-    for (const auto& o : *ops)
-      if (o.is_object() && (o.contains("bytes") || o.contains("sizeof"))) mem.push_back(&o);
-  if (!mem.empty()) {
-    Table t{"memory", "Memory per representation (measured: sizeof of the rot types)", "",
-            {"representation", "scalar", "numbers", "bytes"}, {}};
-    for (const Json* m : mem)
-      t.rows.push_back({{m->contains("representation") ? show(&(*m)["representation"]) : show(find_key(*m, {"operation", "type"})), "rowhead"},
-                        {m->contains("scalar") ? show(&(*m)["scalar"]) : "—"},
-                        {show(find_key(*m, {"numbers", "scalars", "count"})), "num"},
-                        {show(find_key(*m, {"bytes", "sizeof"})), "num"}});
-    doc.table(s, std::move(t));
-  } else {
-    Table t{"memory-lecture", "Memory per representation — the lecture's numbers (C23), not measured",
-            "no memory figures in opcount.json", {"representation", "numbers (lecture)", "measured"}, {}};
-    const char* rows[][2] = {{"rotation matrix", "9"}, {"quaternion", "4"}, {"axis-angle", "4"}, {"rotation vector (axis × angle)", "3"}};
-    for (const auto& r : rows) t.rows.push_back({{r[0], "rowhead"}, {r[1], "num"}, {"not measured", "bad"}});
+  memory_tables(doc, s, d, ops);
+  bench_tables(doc, s, d, ops);
+  doc.sections.push_back(std::move(s));
+}
+
+// ---- character animation (issue 9, C22): the blend study ---------------------------------
+// The side of a joint for the stick figure's colours, from the CMU names (LeftHip, LThumb,
+// lhand ...; RightElbow, RThumb, rhand ...): 0 centre, 1 left, 2 right.
+int body_side(const std::string& joint) {
+  auto starts = [&](const char* p) { return joint.rfind(p, 0) == 0; };
+  const bool cap2 = joint.size() > 1 && std::isupper(static_cast<unsigned char>(joint[1]));
+  if (starts("Left") || starts("lhand") || (joint[0] == 'L' && cap2)) return 1;
+  if (starts("Right") || starts("rhand") || (joint[0] == 'R' && cap2)) return 2;
+  return 0;
+}
+
+std::string deg(double v) { return std::isfinite(v) ? fmt::format("{:.1f}°", v) : g3(v); }
+
+void blend_section(Document& doc, const Dataset& d) {
+  Section s{"blend", "Character animation: blending two motion-capture clips, Euler angles vs SLERP (C22)", {}};
+  const Json* side = d.sidecars.count("blend") ? &d.sidecars.at("blend") : nullptr;
+  if (!side && d.blend_summary.empty()) {
+    doc.paragraph(s, "The blend study did not run (blend.json, blend_summary.csv and blend_artefact_pose.csv are "
+                     "missing): run rotcheck study blend --out DIR.");
+    doc.sections.push_back(std::move(s));
+    return;
+  }
+  if (side) {
+    std::string clips;
+    if (const Json* c = json_path(*side, "configuration.clips"); c && c->is_array())
+      for (const auto& f : *c)
+        if (f.is_object())
+          clips += fmt::format("{}{} ({} frames, {} joints)", clips.empty() ? "" : ", ",
+                               std::filesystem::path(f.value("file", std::string("?"))).stem().string(),
+                               f.contains("frames") ? f["frames"].dump() : "?", f.contains("joints") ? f["joints"].dump() : "?");
+    doc.paragraph(s, "Two clips of one character blended frame by frame (time-aligned by normalized time) by "
+                     "interpolating each joint's Euler angles as the file stores them, and by SLERP on the shortest path. "
+                     "Deviation: the geodesic angle between the Euler blend and the SLERP blend of a joint; path excess: "
+                     "d(q_a, e) + d(e, q_b) − d(q_a, q_b), how far the Euler blend leaves the shortest path between the two "
+                     "source orientations (0 on it). Clips: " + (clips.empty() ? std::string("—") : clips) + ". " +
+                     (side->contains("acknowledgment") ? show(&(*side)["acknowledgment"]) : std::string()));
+  }
+  // The verdict, as the ledger has it (claims.json), with the study's numbers.
+  if (d.claims)
+    for (const auto& c : *d.claims)
+      if (c.is_object() && c.value("claim", std::string()) == "C22")
+        doc.paragraph(s, "C22 in the ledger (claims.json): " + verdict_label(c.value("verdict", std::string("?"))) +
+                             (c.contains("qualification") && c["qualification"].is_string() ? " — " + c["qualification"].get<std::string>() : "") +
+                             " From this study's data: " + data_evidence(d, "C22") + ".");
+
+  // Largest artefact per pair and weight (blend.json).
+  if (side && side->contains("artefact_poses") && (*side)["artefact_poses"].is_array()) {
+    std::map<std::pair<std::string, double>, const Json*> all_joints;
+    if (side->contains("results") && (*side)["results"].is_array())
+      for (const auto& r : (*side)["results"])
+        if (r.is_object() && r.contains("worst_deviation") && r["worst_deviation"].is_array() && !r["worst_deviation"].empty())
+          all_joints[{r.value("pair", std::string()), r.value("weight", -1.0)}] = &r["worst_deviation"][0];
+    Table t{"blend-worst", "Largest Euler-blend artefact per pair and weight (blend.json)",
+            "“smooth sources”: among joints whose two sources never turn by more than 90° in one frame (the uncaptured "
+            "thumbs jump by ~179° between frames: a glitch of the data that every method inherits). Position gap: the "
+            "largest distance between a joint in the Euler and in the SLERP blend at that frame, CMU units (× 0.056444 m).",
+            {"pair", "weight", "joint (smooth sources)", "frame", "deviation from SLERP", "path excess", "position gap at the frame",
+             "worst of all joints"}, {}};
+    for (const auto& a : (*side)["artefact_poses"]) {
+      if (!a.is_object()) continue;
+      const std::string pair = a.value("pair", std::string("?"));
+      const double w = a.value("weight", std::nan(""));
+      std::string worst = "—";
+      if (const auto it = all_joints.find({pair, w}); it != all_joints.end())
+        worst = fmt::format("{}, frame {}: {}", it->second->value("joint", std::string("?")), it->second->value("frame", -1),
+                            deg(it->second->value("deviation_deg", std::nan(""))));
+      t.rows.push_back({{pair, "rowhead"}, {g3(w), "num"}, {a.value("joint", std::string("?"))},
+                        {std::to_string(a.value("frame", -1)), "num"}, {deg(a.value("deviation_deg", std::nan(""))), "num"},
+                        {deg(a.value("path_excess_deg", std::nan(""))), "num"},
+                        {f2(a.value("position_gap_max_at_frame", std::nan(""))), "num"}, {worst}});
+    }
     doc.table(s, std::move(t));
   }
-  // benchmarks
-  if (d.bench) {
-    const Json& b = *d.bench;
-    struct Entry { std::string name, group, peer; double ns; };
-    std::vector<Entry> entries;
-    bool have_median = false;
-    for (const auto& e : b["benchmarks"])
-      if (e.is_object() && e.value("aggregate_name", std::string()) == "median") have_median = true;
-    for (const auto& e : b["benchmarks"]) {
-      if (!e.is_object() || !e.contains("name") || !e.contains("real_time")) continue;
-      const bool aggregate = e.value("run_type", std::string("iteration")) == "aggregate";
-      if (have_median ? !(aggregate && e.value("aggregate_name", std::string()) == "median") : aggregate) continue;
-      std::string name = e.value("run_name", e.value("name", std::string()));
-      const std::string unit = e.value("time_unit", std::string("ns"));
-      const double scale = unit == "s" ? 1e9 : unit == "ms" ? 1e6 : unit == "us" ? 1e3 : 1.0;  // unit conversion
-      // The peer is a '/'- or '_'-separated token rot, eigen or glm; the group is the rest.
-      std::string group, peer;
-      for (char sep : {'/', '_'}) {
-        std::vector<std::string> tok;
-        std::size_t a = 0;
-        for (std::size_t i = 0; i <= name.size(); ++i)
-          if (i == name.size() || name[i] == sep) {
-            tok.push_back(name.substr(a, i - a));
-            a = i + 1;
-          }
-        for (std::size_t i = 0; i < tok.size() && peer.empty(); ++i) {
-          std::string low = tok[i];
-          std::transform(low.begin(), low.end(), low.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-          if (low == "rot" || low == "eigen" || low == "glm") {
-            peer = low;
-            for (std::size_t k = 0; k < tok.size(); ++k)
-              if (k != i) group += (group.empty() ? "" : std::string(1, sep)) + tok[k];
-          }
-        }
-        if (!peer.empty()) break;
-      }
-      entries.push_back({e.value("name", name), group.empty() ? name : group, peer.empty() ? "—" : peer,
-                         e["real_time"].get<double>() * scale});
+
+  // The skeleton at the artefact frame: one figure per pair, at weight 0.5 when the study ran it.
+  std::map<std::pair<std::string, double>, std::vector<const BlendPoseRow*>> sets;
+  for (const auto& r : d.blend_poses) sets[{r.pair, r.weight}].push_back(&r);
+  std::set<double> weights;
+  for (const auto& [k, v] : sets) weights.insert(k.second);
+  const double shown_w = weights.count(0.5) || weights.empty() ? 0.5 : *weights.begin();
+  std::vector<std::string> pairs;
+  for (const auto& [k, v] : sets)
+    if (k.second == shown_w) pairs.push_back(k.first);
+  std::map<std::string, std::string> summary_of;  // "pair|joint|metric" at the shown weight
+  std::map<std::string, std::map<std::string, std::map<std::string, double>>> S;  // pair -> joint -> "method/metric" -> v
+  for (const auto& r : d.blend_summary)
+    if (r.weight == shown_w) S[r.pair][r.joint][r.method + "/" + r.metric] = r.value;
+  for (const auto& pair : pairs) {
+    const auto& rows = sets.at({pair, shown_w});
+    const std::string art_joint = rows.front()->artefact_joint;
+    const double frame = rows.front()->frame;
+    double art_deg = std::nan("");
+    if (S.count(pair) && S[pair].count(art_joint) && S[pair][art_joint].count("euler/deviation_max_deg"))
+      art_deg = S[pair][art_joint]["euler/deviation_max_deg"];
+    // One view for all four panels: the same ranges, equal aspect (formatting, not data).
+    const double inf = std::numeric_limits<double>::infinity();
+    double x0 = inf, x1 = -inf, y0 = inf, y1 = -inf;
+    for (const BlendPoseRow* r : rows) {
+      x0 = std::min(x0, r->x), x1 = std::max(x1, r->x), y0 = std::min(y0, r->y), y1 = std::max(y1, r->y);
     }
-    std::map<std::string, double> fastest;
-    for (const auto& e : entries)
-      if (!fastest.count(e.group) || e.ns < fastest[e.group]) fastest[e.group] = e.ns;
-    Table t{"bench", "Measured speed (bench.json, Google Benchmark)",
-            fmt::format("{} time per operation; ratio: to the fastest entry of the same operation in this run. Machine: {} CPUs at {} MHz, "
-                        "library built as {}, run {}.",
-                        have_median ? "median" : "real", b.contains("context") ? num(b["context"], "num_cpus") : "?",
-                        b.contains("context") ? num(b["context"], "mhz_per_cpu") : "?",
-                        b.contains("context") ? num(b["context"], "library_build_type") : "?",
-                        b.contains("context") ? num(b["context"], "date") : "?"),
-            {"benchmark", "operation", "peer", "ns/op", "ratio to fastest"}, {}};
-    std::stable_sort(entries.begin(), entries.end(), [](const auto& a, const auto& b2) { return a.group < b2.group; });
-    for (const auto& e : entries) {
-      const double ratio = e.ns / fastest[e.group];
-      t.rows.push_back({{e.name, "code"}, {e.group}, {e.peer}, {g3(e.ns), "num"},
-                        {f2(ratio), ratio > 1.10 && e.peer == "rot" ? "num over" : "num"}});
+    std::string clip_a = pair.substr(0, pair.find('+')), clip_b = pair.substr(pair.find('+') + 1);
+    Figure f{"blend-skeleton-" + pair, "", "", {}, 4, 1200, 560, "", "", "", "", ""};
+    for (char& c : f.id) if (c == '+' || c == '.' || c == ' ') c = '_';
+    f.title = fmt::format("The skeleton at output frame {} of {} (weight {}), seen from the front: the largest Euler artefact, "
+                          "{} {} from SLERP", count(frame), pair, g3(shown_w), art_joint, deg(art_deg));
+    const std::pair<const char*, std::string> poses[] = {{"euler", "Euler-angle blend"},
+                                                         {"slerp", "SLERP blend"},
+                                                         {"source-a", "source a: " + clip_a},
+                                                         {"source-b", "source b: " + clip_b}};
+    const double pad = 1.5;
+    for (const auto& [pose, label] : poses) {
+      // One legend for the four panels in a row under them, as coloured labels drawn by the
+      // first panel (gnuplot fits a key into one panel's width, which stacks it); the same
+      // bottom margin everywhere keeps the four plot areas the same size.
+      std::string key = "unset key\n";
+      if (f.panels.empty()) {
+        const std::pair<std::string, const char*> entries[] = {
+            {"━━ spine and head", "#000000"},
+            {"━━ left limbs", "#0072B2"},
+            {"━━ right limbs (the lecture's arm)", "#D55E00"},
+            {"● " + art_joint + " (largest artefact)", "#882255"},
+            {"- - - ground (y = 0)", "#555555"}};
+        const double at[] = {0.11, 0.27, 0.48, 0.71, 0.89};
+        for (std::size_t k = 0; k < std::size(entries); ++k)
+          key += fmt::format("set label {} \"{}\" at screen {},0.04 center tc rgb \"{}\" noenhanced\n", 100 + k,
+                             entries[k].first, at[k], entries[k].second);
+      }
+      Panel p{label, "x (CMU units)", "height y (CMU units)", false, false, {}, {},
+              fmt::format("set size ratio -1\nset xrange [{:.4g}:{:.4g}]\nset yrange [{:.4g}:{:.4g}]\n{}"
+                          "set bmargin 5\nset title offset 0,-0.3\n",
+                          x0 - pad, x1 + pad, std::min(y0, 0.0) - pad, y1 + pad, key)};
+      std::map<std::string, const BlendPoseRow*> by_joint;
+      for (const BlendPoseRow* r : rows)
+        if (r->pose == pose) by_joint[r->joint] = r;
+      Series side_series[3] = {{"spine and head", {}, {}, {}, {}, "lines", 6, 1},
+                               {"left limbs", {}, {}, {}, {}, "lines", 0, 1},
+                               {"right limbs (the lecture's arm)", {}, {}, {}, {}, "lines", 1, 1}};
+      for (const BlendPoseRow* r : rows) {
+        if (r->pose != pose || r->parent.empty() || !by_joint.count(r->parent)) continue;
+        const BlendPoseRow* q = by_joint.at(r->parent);
+        Series& ser = side_series[body_side(r->joint)];
+        for (const auto& [x, y] : {std::pair{q->x, q->y}, std::pair{r->x, r->y}, std::pair{std::nan(""), std::nan("")}}) {
+          ser.x.push_back(x);
+          ser.y.push_back(y);
+        }
+      }
+      for (auto& ser : side_series)
+        if (!ser.x.empty()) p.series.push_back(std::move(ser));
+      if (by_joint.count(art_joint)) {
+        Series mark{art_joint + " (largest artefact)", {by_joint.at(art_joint)->x}, {by_joint.at(art_joint)->y}, {}, {},
+                    "points pt 7 ps 1.6", 7, 1};
+        p.series.push_back(std::move(mark));
+      }
+      p.guides = {{"0", "ground (y = 0)"}};
+      f.panels.push_back(std::move(p));
+    }
+    f.caption = fmt::format(
+        "What to look at: the Euler blend (first panel) against the SLERP blend (second) of the same two source poses "
+        "(third, fourth) at the same instant. The four poses share one view: x and z relative to each pose's root, turned "
+        "about the vertical so that the SLERP root faces the viewer; the character's left is on the right of each panel. "
+        "Where the Euler blend's {} is {} off, the whole body above it turns with it. Positions from forward kinematics "
+        "in the study's file blend_artefact_pose.csv (pair {}, weight {}).",
+        art_joint, deg(art_deg), pair, g3(shown_w));
+    const std::string table_id = "blend-joints-" + f.id.substr(std::string("blend-skeleton-").size());
+    doc.figure(s, std::move(f));
+
+    // Per-joint excess: the worst joints of this pair, at the shown weight.
+    if (S.count(pair)) {
+      std::vector<std::pair<double, std::string>> ranked;
+      for (const auto& [joint, m] : S.at(pair))
+        if (m.count("euler/deviation_rank")) ranked.push_back({m.at("euler/deviation_rank"), joint});
+      std::sort(ranked.begin(), ranked.end());
+      Table t{table_id, fmt::format("Per-joint Euler artefact — {}, weight {} (blend_summary.csv), worst 12 joints", pair, g3(shown_w)),
+              "deviation: the Euler blend's geodesic distance from SLERP, maximum over the frames and the frame where it "
+              "occurs; path excess: the maximum of d(q_a, e) + d(e, q_b) − d(q_a, q_b) over the frames and its frame; "
+              "NLERP: its largest deviation from SLERP; smooth: whether both sources turn the joint by less than 90° per "
+              "frame.",
+              {"rank", "joint", "max deviation", "at frame", "max path excess", "at frame", "mean deviation", "frames > 1°",
+               "NLERP max dev.", "smooth sources"}, {}};
+      for (std::size_t i = 0; i < ranked.size() && i < 12; ++i) {
+        const auto& m = S.at(pair).at(ranked[i].second);
+        auto get = [&](const char* k) { return m.count(k) ? m.at(k) : std::nan(""); };
+        const double smooth = get("source/smooth_sources");
+        t.rows.push_back({{count(ranked[i].first), "num"}, {ranked[i].second, "rowhead"}, {deg(get("euler/deviation_max_deg")), "num"},
+                          {count(get("euler/deviation_argmax_frame")), "num"}, {deg(get("euler/path_excess_max_deg")), "num"},
+                          {count(get("euler/path_excess_argmax_frame")), "num"}, {deg(get("euler/deviation_mean_deg")), "num"},
+                          {count(get("euler/deviation_frames_over_1deg")), "num"},
+                          {g3(get("nlerp/deviation_max_deg")) + "°", "num"},
+                          std::isnan(smooth) ? Cell{"—"} : smooth != 0 ? Cell{"yes"} : Cell{"no: glitch in a source", "over"}});
+      }
+      if (!t.rows.empty()) doc.table(s, std::move(t));
+    }
+  }
+  if (pairs.empty() && !d.blend_summary.empty())
+    doc.paragraph(s, "No skeleton figure: blend_artefact_pose.csv is missing or empty (see the problems at the top).");
+  doc.sections.push_back(std::move(s));
+}
+
+// ---- peers (issue 8): rotcheck peers --------------------------------------------------
+void peers_section(Document& doc, const Dataset& d) {
+  Section s{"peers", "Other people's code: the properties run against Eigen and glm (peers.json)", {}};
+  if (!d.peers) {
+    doc.paragraph(s, d.present.count("peers.json") && d.present.at("peers.json")
+                         ? "peers.json could not be read (see the problems at the top)."
+                         : "Not run: peers.json is missing (rotcheck peers --out DIR writes it).");
+    doc.sections.push_back(std::move(s));
+    return;
+  }
+  const Json& P = *d.peers;
+  auto str = [](const Json& o, const char* k) {
+    return o.is_object() && o.contains(k) && !o[k].is_null() ? show(&o[k]) : std::string("—");
+  };
+  doc.paragraph(s, fmt::format("{} {} ({}), seed {}, {} cases per property, started {}, {} s. A failure in a peer is a "
+                               "finding about the peer, not a failure of this project: “expected” is what the project's "
+                               "tests assert each peer does, so a change in a peer's behaviour is noticed.",
+                               str(P, "tool"), str(P, "tool_version"), str(P, "git"), str(P, "seed"), str(P, "cases"),
+                               str(P, "start_time"), str(P, "run_seconds")));
+  Table sum{"peers-summary", "Properties per peer: how many hold and fail", "", {"peer", "version", "type", "scalar", "hold", "fail", "not declared", "as expected?", "conventions"}, {}};
+  Table fails{"peers-failures", "Every property a peer fails, with RapidCheck's shrunk counterexample", "",
+              {"peer", "type", "property", "expected", "cases before", "failure", "counterexample", "replay"}, {}};
+  for (const auto& p : P["peers"]) {
+    if (!p.is_object()) continue;
+    int hold = 0, fail = 0, undeclared = 0, unexpected = 0;
+    if (p.contains("properties") && p["properties"].is_array())
+      for (const auto& q : p["properties"]) {
+        const std::string v = str(q, "verdict");
+        hold += v == "holds";
+        fail += v == "fails";
+        undeclared += v == "not-declared";
+        if (q.contains("expected") && str(q, "expected") != v) ++unexpected;
+        if (v == "fails")
+          fails.rows.push_back({{str(p, "peer"), "rowhead"}, {str(p, "type"), "code"}, {str(q, "property"), "code"},
+                                {str(q, "expected"), str(q, "expected") == "fails" ? "" : "bad"}, {str(q, "cases"), "num"},
+                                {str(q, "failure")}, {str(q, "counterexample"), "code pre"}, {str(q, "replay"), "code"}});
+      }
+    std::string conventions;
+    if (p.contains("conventions") && p["conventions"].is_array())
+      for (const auto& c : p["conventions"]) conventions += (conventions.empty() ? "" : "; ") + (c.is_string() ? c.get<std::string>() : c.dump());
+    sum.rows.push_back({{str(p, "peer"), "rowhead"}, {str(p, "version")}, {str(p, "type"), "code"}, {str(p, "scalar")},
+                        {std::to_string(hold), "num"}, {std::to_string(fail), fail ? "num bad" : "num"},
+                        {std::to_string(undeclared), "num"},
+                        unexpected ? Cell{fmt::format("{} unexpected", unexpected), "bad"} : Cell{"yes", "good"},
+                        {conventions.empty() ? "—" : conventions}});
+  }
+  doc.table(s, std::move(sum));
+  if (fails.rows.empty()) doc.paragraph(s, "No peer fails any property.");
+  else doc.table(s, std::move(fails));
+  if (P.contains("differential") && P["differential"].is_array() && !P["differential"].empty()) {
+    Table t{"peers-differential", "Differential tests: the same inputs through rot and each peer",
+            "a disagreement beyond rot's bound is classified: double cover (q vs −q), a stated convention, or an inaccuracy — "
+            "then measured against MPFR: who was closer, and each side's largest error in units of ε.",
+            {"operation", "peer", "scalar", "inputs", "agree", "double cover", "convention", "inaccuracy", "peer closer",
+             "rot closer", "rot max (ε)", "peer max (ε)", "worst input"}, {}};
+    for (const auto& r : P["differential"]) {
+      if (!r.is_object()) continue;
+      t.rows.push_back({{str(r, "operation"), "rowhead"}, {str(r, "peer")}, {str(r, "scalar")}, {str(r, "inputs"), "num"},
+                        {str(r, "agree"), "num"}, {str(r, "double_cover"), "num"}, {str(r, "convention"), "num"},
+                        {str(r, "inaccuracy"), "num"}, {str(r, "peer_closer"), "num"}, {str(r, "rot_closer"), "num"},
+                        {str(r, "rot_max_u"), "num"}, {str(r, "peer_max_u"), "num"}, {str(r, "worst"), "code"}});
     }
     doc.table(s, std::move(t));
-  } else {
-    doc.paragraph(s, "No benchmark results (bench.json): run `make bench` to measure speed (C27).");
   }
   doc.sections.push_back(std::move(s));
 }
@@ -878,13 +1374,13 @@ constexpr const char* kCss = R"css(
 body { font: 15px/1.45 "DejaVu Sans", "Helvetica Neue", Arial, sans-serif; color: var(--ink); margin: 0 auto; max-width: 1100px; padding: 1.5em 2em 4em; background: #fff; }
 h1 { font-size: 1.7em; margin: 0 0 .2em; } h2 { font-size: 1.3em; margin-top: 2.2em; border-bottom: 2px solid var(--rule); padding-bottom: .2em; }
 p.lead { color: var(--muted); margin-top: 0; }
-nav ol { columns: 2; padding-left: 1.4em; } nav a { color: #0b4f8a; }
+nav ol { columns: 2; column-gap: 3em; padding-left: 1.4em; } nav li { break-inside: avoid; } nav a { color: #0b4f8a; }
 table { border-collapse: collapse; margin: .6em 0 1.4em; font-size: 13px; width: 100%; }
 caption { text-align: left; font-weight: bold; padding: .3em 0; caption-side: top; }
 th, td { border: 1px solid var(--rule); padding: .25em .45em; vertical-align: top; text-align: left; }
 th { background: #f2f2f2; } td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
 td.rowhead { font-weight: bold; white-space: nowrap; } td.code { font-family: "DejaVu Sans Mono", monospace; font-size: 12px; }
-td.over { background: #fff1d6; } td.bad { color: var(--bad); font-weight: bold; } td.good { color: var(--good); }
+td.over { background: #fff1d6; } td.pre { white-space: pre-wrap; } td.bad { color: var(--bad); font-weight: bold; } td.good { color: var(--good); }
 td.verdict { font-weight: bold; white-space: nowrap; } td.holds { color: var(--good); } td.qualified { color: var(--warn); }
 td.fails { color: var(--bad); } td.study { color: #0b4f8a; } td.none { color: var(--muted); font-style: italic; font-weight: normal; }
 p.note { color: var(--muted); font-size: 13px; margin: -.8em 0 1.2em; }
@@ -1009,8 +1505,10 @@ ReportResult render_report(const Dataset& data, const ReportOptions& options) {
   drift_section(doc, data);
   accuracy_section(doc, data);
   interpolation_section(doc, data);
+  blend_section(doc, data);
   gimbal_section(doc, data);
   cost_section(doc, data);
+  peers_section(doc, data);
   if (options.baseline) gate_section(doc, *options.baseline);
 
   ReportResult result;

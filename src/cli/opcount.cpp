@@ -1,6 +1,7 @@
 // rotcheck opcount [--json]: the cost of every operation of rot, measured by running the
 // library's own code on the counting scalar Counted<double> (rot/counted.hpp), side by side
-// with the lecture's table (C24, C25). Nothing here is a count written by hand: the only
+// with the lecture's table (C24, C25), and the memory of each representation measured with
+// sizeof for float, double and long double (C23). Nothing here is a count written by hand: the only
 // numbers in this file are the lecture's own figures and the inputs.
 //
 // Inputs are generic (no zero component, no special angle, far from every singular branch):
@@ -8,8 +9,10 @@
 // (angle exactly 0, a zero vector part) are cheaper and are not what the lecture counts.
 #include <fmt/format.h>
 
+#include <cstddef>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <type_traits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -219,6 +222,60 @@ void add_interpolation_and_distance(std::vector<Row>& rows) {
                   "geodesic angle between two matrices"});
 }
 
+// ---- memory per representation (C23) ---------------------------------------------------
+// Measured with sizeof on rot's types for each IEEE scalar. The number of scalars stored is
+// measured from the layout too: for the types made only of S (static_asserted below: the
+// ratio sizeof(T<S>) / sizeof(S) is the same integer for float, double and long double, so no
+// padding hides in it) it is that ratio; EulerAngles keeps its three angles first and then the
+// sequence and the lock flag, so its scalars are offsetof(seq) / sizeof(S) and the rest is
+// reported as other bytes.
+struct MemoryRow {
+  std::string representation, type, scalar;
+  std::size_t bytes = 0, scalar_bytes = 0, scalars = 0, other_bytes = 0;
+  std::optional<int> lecture;  // the lecture's count of numbers (C23), where it gives one
+};
+
+template <template <class> class T>
+constexpr std::size_t pure_scalars() {
+  constexpr std::size_t f = sizeof(T<float>) / sizeof(float), d = sizeof(T<double>) / sizeof(double),
+                        l = sizeof(T<long double>) / sizeof(long double);
+  static_assert(sizeof(T<float>) % sizeof(float) == 0 && sizeof(T<double>) % sizeof(double) == 0 &&
+                    sizeof(T<long double>) % sizeof(long double) == 0 && f == d && d == l,
+                "a type expected to hold only scalars has padding or other members");
+  return d;
+}
+
+template <class S>
+const char* scalar_name() {
+  if constexpr (std::is_same_v<S, float>) return "float";
+  else if constexpr (std::is_same_v<S, double>) return "double";
+  else return "long-double";
+}
+
+template <class S>
+void add_memory_rows(std::vector<MemoryRow>& rows) {
+  const std::string sc = scalar_name<S>();
+  auto pure = [&](const char* rep, const char* type, std::size_t bytes, std::size_t n, std::optional<int> lecture) {
+    rows.push_back({rep, fmt::format("rot::{}<{}>", type, sc == "long-double" ? "long double" : sc), sc, bytes,
+                    sizeof(S), n, bytes - n * sizeof(S), lecture});
+  };
+  pure("matrix", "Mat3", sizeof(rot::Mat3<S>), pure_scalars<rot::Mat3>(), 9);
+  pure("quaternion", "Quaternion", sizeof(rot::Quaternion<S>), pure_scalars<rot::Quaternion>(), 4);
+  pure("axis-angle", "AxisAngle", sizeof(rot::AxisAngle<S>), pure_scalars<rot::AxisAngle>(), 4);
+  pure("rotvec", "RotationVector", sizeof(rot::RotationVector<S>), pure_scalars<rot::RotationVector>(), 3);
+  static_assert(std::is_standard_layout_v<rot::EulerAngles<S>>, "offsetof needs a standard-layout type");
+  const std::size_t angles = offsetof(rot::EulerAngles<S>, seq) / sizeof(S);
+  pure("euler", "EulerAngles", sizeof(rot::EulerAngles<S>), angles, std::nullopt);
+}
+
+std::vector<MemoryRow> measure_memory() {
+  std::vector<MemoryRow> rows;
+  add_memory_rows<float>(rows);
+  add_memory_rows<double>(rows);
+  add_memory_rows<long double>(rows);
+  return rows;
+}
+
 std::vector<Row> measure_all() {
   std::vector<Row> rows;
   add_compose_and_rotate(rows);
@@ -255,7 +312,7 @@ std::string difference_text(const Row& r) {
   return s;
 }
 
-void print_text(const std::vector<Row>& rows) {
+void print_text(const std::vector<Row>& rows, const std::vector<MemoryRow>& memory) {
   std::string out;
   out += "Operation counts measured by running rot's code on Counted<double> (rot/counted.hpp),\n"
          "on generic inputs; additions and subtractions both count as add, an fma as 1 mul + 1 add,\n"
@@ -286,10 +343,16 @@ void print_text(const std::vector<Row>& rows) {
   for (const Row& r : rows)
     if (r.lecture == std::nullopt || matches(r))
       out += fmt::format("  {} {}: {}.\n", r.operation, r.representation, r.why);
+  out += "\nMemory per representation (C23), measured with sizeof; scalars: the numbers stored, other: the "
+         "bytes of everything else (the Euler sequence, the lock flag, padding):\n";
+  out += fmt::format("{:<12} {:<32} {:>6} {:>8} {:>6} {:>8}\n", "rep", "type", "bytes", "scalars", "other", "lecture");
+  for (const MemoryRow& m : memory)
+    out += fmt::format("{:<12} {:<32} {:>6} {:>8} {:>6} {:>8}\n", m.representation, m.type, m.bytes, m.scalars,
+                       m.other_bytes, m.lecture ? std::to_string(*m.lecture) : "-");
   std::fwrite(out.data(), 1, out.size(), stdout);
 }
 
-void print_json(const std::vector<Row>& rows) {
+void print_json(const std::vector<Row>& rows, const std::vector<MemoryRow>& memory) {
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const Row& r : rows) {
     nlohmann::ordered_json o;
@@ -311,6 +374,21 @@ void print_json(const std::vector<Row>& rows) {
     }
     list.push_back(o);
   }
+  // Memory entries (C23): told apart from the counts by operation "memory" and their "bytes".
+  for (const MemoryRow& m : memory) {
+    nlohmann::ordered_json o;
+    o["operation"] = "memory";
+    o["representation"] = m.representation;
+    o["type"] = m.type;
+    o["scalar"] = m.scalar;
+    o["bytes"] = m.bytes;
+    o["scalar_bytes"] = m.scalar_bytes;
+    o["scalars"] = m.scalars;
+    o["other_bytes"] = m.other_bytes;
+    if (m.lecture) o["lecture"] = {{"numbers", *m.lecture}};
+    else o["lecture"] = nullptr;
+    list.push_back(o);
+  }
   const std::string s = list.dump(2) + "\n";
   std::fwrite(s.data(), 1, s.size(), stdout);
 }
@@ -322,13 +400,16 @@ void add_opcount_command(CLI::App& app, Context& ctx) {
       "opcount", "Count the arithmetic of every operation by running rot on a counting scalar, beside the lecture's table");
   auto json = std::make_shared<bool>(false);
   cmd->add_flag("--json", *json,
-                "Print a JSON list of {operation, representation, mul, add, div, sqrt, trig, lecture} objects");
+                "Print a JSON list of {operation, representation, mul, add, div, sqrt, trig, lecture} objects, then "
+                "the memory entries {operation: memory, representation, type, scalar, bytes, scalar_bytes, scalars, "
+                "other_bytes, lecture}");
   cmd->callback([json, &ctx] {
     const std::vector<Row> rows = measure_all();
+    const std::vector<MemoryRow> memory = measure_memory();
     if (*json) {
-      print_json(rows);
+      print_json(rows, memory);
     } else {
-      print_text(rows);
+      print_text(rows, memory);
     }
     ctx.exit_code = 0;
   });

@@ -47,6 +47,26 @@ double dist_deg(const Q& a, const Q& b) { return rot::angular_distance(a, b) * k
 
 double gap(const V& a, const V& b) { return std::hypot(a.x - b.x, a.y - b.y, a.z - b.z); }
 
+// Joint positions seen from the front of the character: relative to each pose's root
+// horizontally (x, z), y up as in the file, turned about the vertical by the heading of the
+// SLERP blend's root (the direction its local +z, the skeleton's forward at rest, points to in
+// the ground plane) so that this heading is +z in every pose of the set. The front view is
+// then the x-y plane, the character's left (+x) on the viewer's right. One rotation for the
+// whole set, so a root the Euler blend turned the wrong way shows turned.
+std::vector<V> front_view(const std::vector<V>& pos, const Q& slerp_root) {
+  const V forward = rot::rotate(slerp_root, V{0, 0, 1});
+  const double h = std::hypot(forward.x, forward.z);
+  // A root pointing straight up or down has no heading: keep the file's axes.
+  const double c = h > 1e-9 ? forward.z / h : 1.0, s = h > 1e-9 ? forward.x / h : 0.0;
+  std::vector<V> out(pos.size());
+  const V root = pos.empty() ? V{0, 0, 0} : pos[0];
+  for (std::size_t j = 0; j < pos.size(); ++j) {
+    const double x = pos[j].x - root.x, z = pos[j].z - root.z;
+    out[j] = {x * c - z * s, pos[j].y, x * s + z * c};
+  }
+  return out;
+}
+
 // Everything measured for one (pair, weight).
 struct Measured {
   std::size_t frames = 0;
@@ -57,6 +77,8 @@ struct Measured {
   std::map<std::string, std::vector<std::vector<double>>> angvel;
   // poses for blend_pose.csv: method → [frame] positions
   std::map<std::string, std::vector<std::vector<V>>> positions;
+  // [frame] the SLERP blend's root rotation: its heading orients the front view of the poses
+  std::vector<Q> slerp_root;
 };
 
 const std::vector<std::string> kVelocityMethods = {"euler", "nlerp", "slerp", "source-a", "source-b"};
@@ -75,6 +97,7 @@ Measured measure(const rot::Clip& a, const rot::Clip& b, double w) {
   for (const auto& k : kVelocityMethods) m.angvel[k] = grid(n > 0 ? n - 1 : 0);
   std::map<std::string, std::vector<Q>> previous;
   for (const char* k : {"source-a", "source-b", "euler", "slerp"}) m.positions[k].resize(n);
+  m.slerp_root.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const rot::ClipSample sa = rot::sample_clip(a, {i, 0.0});
     const rot::ClipSample sb = rot::sample_clip(b, rot::sample_point(i, n, b.frame_count));
@@ -87,6 +110,7 @@ Measured measure(const rot::Clip& a, const rot::Clip& b, double w) {
     m.positions["source-b"][i] = rot::forward_kinematics<double>(sk, sb.rotation, sb.translation).position;
     m.positions["euler"][i] = pe.position;
     m.positions["slerp"][i] = ps.position;
+    m.slerp_root[i] = s.rotation[0];
     const std::map<std::string, const std::vector<Q>*> now = {
         {"euler", &e.rotation}, {"nlerp", &nl.rotation}, {"slerp", &s.rotation},
         {"source-a", &sa.rotation}, {"source-b", &sb.rotation}};
@@ -187,6 +211,10 @@ RunSummary run(const Config& c) {
 
   std::string frames_csv = csv_line({"study", "pair", "weight", "method", "joint", "frame", "metric", "value"});
   std::string summary_csv = csv_line({"study", "pair", "weight", "method", "joint", "metric", "value"});
+  // The four poses at the frame of the largest artefact of each (pair, weight), front view.
+  std::string artefact_csv =
+      csv_line({"study", "pair", "weight", "frame", "artefact_joint", "pose", "joint", "parent", "x", "y", "z"});
+  json artefact_poses = json::array();
   json results = json::array();
   Worst pose_choice;
   pose_choice.value = -1;
@@ -228,6 +256,7 @@ RunSummary run(const Config& c) {
         srow("euler", name, "deviation_argmax_frame", static_cast<double>(argmax(m.deviation[j])));
         srow("euler", name, "deviation_frames_over_1deg", static_cast<double>(over1));
         srow("euler", name, "path_excess_max_deg", maxv(m.excess[j]));
+        srow("euler", name, "path_excess_argmax_frame", static_cast<double>(argmax(m.excess[j])));
         srow("euler", name, "path_excess_mean_deg", mean(m.excess[j]));
         srow("nlerp", name, "deviation_max_deg", maxv(m.nlerp_deviation[j]));
         double source_max = 0;
@@ -242,6 +271,9 @@ RunSummary run(const Config& c) {
             srow(k, name, "angvel_steps_over_source_max", static_cast<double>(faster));
           }
         }
+        // 1 when both sources move this joint smoothly (the rule of worst_smooth below), 0 when
+        // a source turns it by more than 90° in one frame (a capture glitch).
+        srow("source", name, "smooth_sources", source_max > kGlitchDegPerS ? 0.0 : 1.0);
       }
       for (const std::size_t j : all) {
         srow("euler", sk.joints[j].name, "position_gap_max", maxv(m.position_gap[j]));
@@ -278,6 +310,38 @@ RunSummary run(const Config& c) {
         break;
       }
       summary.worst_gap.push_back(wg);
+      // The skeleton at the frame of the largest artefact among joints with smooth sources
+      // (all joints if none is smooth): the two sources, the Euler blend and the SLERP blend.
+      {
+        const Worst art = summary.worst_smooth.empty() || summary.worst_smooth.back().pair != pair ||
+                                  summary.worst_smooth.back().weight != w
+                              ? wd
+                              : summary.worst_smooth.back();
+        std::size_t j_art = 0;
+        while (j_art < sk.joints.size() && sk.joints[j_art].name != art.joint) ++j_art;
+        for (const char* k : {"source-a", "source-b", "euler", "slerp"}) {
+          const std::vector<V> pos = front_view(m.positions.at(k)[art.frame], m.slerp_root[art.frame]);
+          for (std::size_t j = 0; j < sk.joints.size(); ++j) {
+            const auto& jt = sk.joints[j];
+            const std::string parent = jt.parent < 0 ? "" : sk.joints[static_cast<std::size_t>(jt.parent)].name;
+            artefact_csv += csv_line({"blend", pair, wt, std::to_string(art.frame), art.joint, k, jt.name, parent,
+                                      num(pos[j].x), num(pos[j].y), num(pos[j].z)});
+          }
+        }
+        artefact_poses.push_back({{"pair", pair},
+                                  {"weight", w},
+                                  {"frame", art.frame},
+                                  {"joint", art.joint},
+                                  {"deviation_deg", m.deviation[j_art][art.frame]},
+                                  {"path_excess_deg", m.excess[j_art][art.frame]},
+                                  {"position_gap_max_at_frame",
+                                   [&] {
+                                     double g = 0;
+                                     for (std::size_t j = 0; j < sk.joints.size(); ++j)
+                                       g = std::max(g, m.position_gap[j][art.frame]);
+                                     return g;
+                                   }()}});
+      }
       if (w == 0.5 && wg.value > pose_choice.value) {
         pose_choice = wg;
         pose_skeleton = &sk;
@@ -359,6 +423,12 @@ RunSummary run(const Config& c) {
     if (w.weight == 0.5) smooth.push_back({{"pair", w.pair}, {"joint", w.joint}, {"frame", w.frame}, {"deviation_deg", w.value}});
   j["largest_euler_artefact_at_weight_0_5_smooth_sources"] = smooth;
   j["smooth_sources_rule"] = "joints whose two sources never turn faster than 10800 deg/s (90 deg per frame at 120 fps)";
+  j["artefact_poses"] = artefact_poses;
+  j["artefact_poses_rule"] =
+      "blend_artefact_pose.csv: per (pair, weight), the frame of the largest Euler deviation from SLERP among joints "
+      "with smooth sources (all joints if none); poses source-a, source-b, euler, slerp; front view: x and z relative "
+      "to each pose's root, turned about the vertical so that the SLERP root's heading (its local +z in the ground "
+      "plane) is +z; the x-y plane is the view from the front, the character's left (+x) on the viewer's right";
   j["pose"] = {{"pair", pose_choice.pair}, {"weight", pose_choice.weight}, {"frame", pose_choice.frame},
                {"joint", pose_choice.joint}, {"position_gap", pose_choice.value}};
   j["acknowledgment"] = "The data used in this project was obtained from mocap.cs.cmu.edu. The database was created with "
@@ -369,6 +439,7 @@ RunSummary run(const Config& c) {
   write_file_atomically(c.out / "blend.csv", frames_csv);
   write_file_atomically(c.out / "blend_summary.csv", summary_csv);
   write_file_atomically(c.out / "blend_pose.csv", pose_csv);
+  write_file_atomically(c.out / "blend_artefact_pose.csv", artefact_csv);
   write_file_atomically(c.out / "blend.json", j.dump(2) + "\n");
   return summary;
 }

@@ -54,7 +54,8 @@ struct RunSummary {
   Worst pose;                          // the frame drawn in blend_pose.csv
 };
 
-// Writes blend.csv, blend_summary.csv, blend_pose.csv and blend.json into c.out.
+// Writes blend.csv, blend_summary.csv, blend_pose.csv, blend_artefact_pose.csv and blend.json
+// into c.out.
 RunSummary run(const Config& c);
 
 }  // namespace rot::studies::blend

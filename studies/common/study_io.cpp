@@ -3,6 +3,7 @@
 #include <charconv>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <fstream>
 #include <sstream>
@@ -121,7 +122,42 @@ nlohmann::ordered_json build_info_json() {
   j["compiler"] = ROT_STUDY_COMPILER;
   j["build_type"] = ROT_STUDY_BUILD_TYPE;
   j["flags"] = ROT_STUDY_CXX_FLAGS;
+  j["machine"] = machine_info_json();
   return j;
+}
+
+nlohmann::ordered_json machine_info_json() {
+  // Linux's /proc: the first "model name" of /proc/cpuinfo, its count of "processor" lines
+  // (logical CPUs online), and MemTotal of /proc/meminfo (kB there, bytes here). Fields that
+  // cannot be read are "unknown". Constant for one machine, so a sidecar stays the same bytes
+  // from run to run; it is provenance, not part of any CSV.
+  std::string cpu = "unknown";
+  long long cpus = 0, mem_kib = -1;
+  std::ifstream info("/proc/cpuinfo");
+  for (std::string line; std::getline(info, line);) {
+    const auto colon = line.find(':');
+    if (colon == std::string::npos) continue;
+    std::string key = line.substr(0, colon);
+    while (!key.empty() && (key.back() == ' ' || key.back() == '\t')) key.pop_back();
+    if (key == "processor") ++cpus;
+    if (key == "model name" && cpu == "unknown") {
+      const auto start = line.find_first_not_of(' ', colon + 1);
+      if (start != std::string::npos) cpu = line.substr(start);
+    }
+  }
+  std::ifstream mem("/proc/meminfo");
+  for (std::string line; std::getline(mem, line);)
+    if (line.rfind("MemTotal:", 0) == 0) {
+      mem_kib = std::strtoll(line.c_str() + 9, nullptr, 10);
+      break;
+    }
+  nlohmann::ordered_json m;
+  m["cpu"] = cpu;
+  if (cpus > 0) m["logical_cpus"] = cpus;
+  else m["logical_cpus"] = "unknown";
+  if (mem_kib > 0) m["memory_bytes"] = mem_kib * 1024;
+  else m["memory_bytes"] = "unknown";
+  return m;
 }
 
 std::string utc_now_iso8601() {

@@ -36,8 +36,13 @@ std::string format_value(double v);
 double parse_value(std::string_view text);
 
 // Provenance shared by every sidecar: tool, version, git revision (configure time), compiler
-// and flags. Deterministic for one build.
+// and flags, and the machine (machine_info_json). Deterministic for one build on one machine.
 nlohmann::ordered_json build_info_json();
+
+// The machine the study ran on: {"cpu": model name, "logical_cpus": N, "memory_bytes": N}
+// from /proc/cpuinfo and /proc/meminfo ("unknown" where unreadable). Provenance only: no
+// CSV carries it, so the same seed still gives the same CSV bytes on any machine.
+nlohmann::ordered_json machine_info_json();
 
 // The current UTC time as 2026-01-31T12:34:56Z (only for a sidecar's `run` object).
 std::string utc_now_iso8601();

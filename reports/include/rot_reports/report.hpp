@@ -58,6 +58,18 @@ struct GimbalRow {
   double middle_angle = 0, value = 0;
 };
 
+// blend_summary.csv (study blend): per (pair, weight, method, joint) summaries.
+struct BlendSummaryRow {
+  std::string pair, method, joint, metric;
+  double weight = 0, value = 0;
+};
+// blend_artefact_pose.csv (study blend): joint positions, front view, of the poses source-a,
+// source-b, euler, slerp at the frame of the largest artefact of each (pair, weight).
+struct BlendPoseRow {
+  std::string pair, artefact_joint, pose, joint, parent;
+  double weight = 0, frame = 0, x = 0, y = 0, z = 0;
+};
+
 struct Dataset {
   std::filesystem::path dir;
   std::vector<DriftRow> drift;
@@ -66,11 +78,15 @@ struct Dataset {
   std::vector<SweepRow> accuracy_sweep;
   std::vector<LectureRow> lecture;
   std::vector<GimbalRow> gimbal;
+  std::vector<BlendSummaryRow> blend_summary;
+  std::vector<BlendPoseRow> blend_poses;
   // Which inputs were found and read (file name -> true), for the "what was run" header.
   std::map<std::string, bool> present;
-  // Sidecars by study name ("drift", "accuracy", "lecture"), when readable.
+  // Sidecars by study name ("drift", "accuracy", "lecture", "blend"), when readable.
   std::map<std::string, nlohmann::json> sidecars;
-  std::optional<nlohmann::json> opcount, claims, bench;
+  // bench.json (-O2) and bench_native.json (-O3 -march=native): Google Benchmark JSON, both
+  // optional; peers.json: `rotcheck peers` (API.md), optional.
+  std::optional<nlohmann::json> opcount, claims, bench, bench_native, peers;
   std::vector<Diagnostic> diagnostics;
 };
 

@@ -466,12 +466,34 @@ TEST(Opcount, jsonReproducesTheLectureFiguresFromTheCountedCode) {
     return nlohmann::json::object();
   };
   for (const auto& o : list) {
-    // Exactly the documented keys, in order.
+    // Exactly the documented keys: operation counts, or memory entries (C23).
     std::vector<std::string> keys;
     for (auto it = o.begin(); it != o.end(); ++it) keys.push_back(it.key());
     std::sort(keys.begin(), keys.end());
-    EXPECT_EQ(keys, (std::vector<std::string>{"add", "div", "lecture", "mul", "operation", "representation", "sqrt", "trig"}));
+    if (o["operation"] == "memory")
+      EXPECT_EQ(keys, (std::vector<std::string>{"bytes", "lecture", "operation", "other_bytes", "representation", "scalar",
+                                                "scalar_bytes", "scalars", "type"}));
+    else
+      EXPECT_EQ(keys, (std::vector<std::string>{"add", "div", "lecture", "mul", "operation", "representation", "sqrt", "trig"}));
   }
+  // Memory (C23), measured with sizeof: the lecture's numbers of scalars, in every IEEE scalar.
+  const auto memory = [&](const std::string& rep, const std::string& scalar) -> nlohmann::json {
+    for (const auto& o : list)
+      if (o["operation"] == "memory" && o["representation"] == rep && o["scalar"] == scalar) return o;
+    ADD_FAILURE() << "no memory entry " << rep << " " << scalar;
+    return nlohmann::json::object();
+  };
+  for (const char* scalar : {"float", "double", "long-double"}) {
+    EXPECT_EQ(memory("matrix", scalar)["scalars"], 9) << scalar;
+    EXPECT_EQ(memory("quaternion", scalar)["scalars"], 4) << scalar;
+    EXPECT_EQ(memory("axis-angle", scalar)["scalars"], 4) << scalar;
+    EXPECT_EQ(memory("rotvec", scalar)["scalars"], 3) << scalar;
+    EXPECT_EQ(memory("euler", scalar)["scalars"], 3) << scalar;
+    EXPECT_EQ(memory("matrix", scalar)["lecture"]["numbers"], 9) << scalar;
+    EXPECT_EQ(memory("quaternion", scalar)["other_bytes"], 0) << scalar;
+  }
+  EXPECT_EQ(memory("quaternion", "double")["bytes"], 4 * sizeof(double));
+  EXPECT_EQ(memory("matrix", "float")["bytes"], 9 * sizeof(float));
   const auto expect_counts = [&](const std::string& op, const std::string& rep, int mul, int add) {
     const nlohmann::json o = find(op, rep);
     EXPECT_EQ(o["mul"], mul) << op << " " << rep;
