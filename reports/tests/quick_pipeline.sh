@@ -16,14 +16,26 @@ rm -rf "$W" && mkdir -p "$W/studies" || exit 1
 if "$R" study lecture --help >/dev/null 2>&1; then
   "$R" study lecture --out "$W/studies" || { echo "FAIL: study lecture"; exit 1; }
 fi
+if "$R" study blend --help >/dev/null 2>&1; then
+  # The character-animation study (one pair, one weight: ~1 s); it needs the CMU clips, and
+  # the page says so when they are absent.
+  "$R" study blend --pairs 131_01+131_02 --weights 0.5 --out "$W/studies" >/dev/null ||
+    echo "NOTE: study blend did not run (are the CMU clips in ../shared/data/mocap?)"
+fi
 if "$R" opcount --help >/dev/null 2>&1; then
   "$R" opcount --json > "$W/studies/opcount.json.tmp" && mv "$W/studies/opcount.json.tmp" "$W/studies/opcount.json" ||
     { echo "FAIL: opcount --json"; exit 1; }
 fi
 if "$R" prove --help >/dev/null 2>&1; then
   # The claim ledger; prove exits 1 when a verdict is unexpected, which the page then shows.
+  # An empty output (no property executables built) is not installed: the page then says
+  # claims.json is missing rather than invalid.
   "$R" prove --all --json --cases 20 > "$W/studies/claims.json.tmp"
-  mv "$W/studies/claims.json.tmp" "$W/studies/claims.json" || { echo "FAIL: prove --all --json"; exit 1; }
+  if [ -s "$W/studies/claims.json.tmp" ]; then
+    mv "$W/studies/claims.json.tmp" "$W/studies/claims.json" || { echo "FAIL: prove --all --json"; exit 1; }
+  else
+    rm -f "$W/studies/claims.json.tmp"; echo "NOTE: rotcheck prove wrote nothing (are the property executables built?)"
+  fi
 fi
 "$R" report --in "$W/studies" --out "$W/report" --check-baseline --baseline "$BASE"
 gate=$?
