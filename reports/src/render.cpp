@@ -654,7 +654,7 @@ void interpolation_section(Document& doc, const Dataset& d) {
     Figure f{"c5-matrix-lerp", "C5: element-wise interpolation of two rotation matrices", "", {}, 2, 1000, 460, "", "", "", "", ""};
     for (const char* metric : {"ortho_defect", "det"}) {
       Panel p{metric == std::string("det") ? "det M(t)" : "orthogonality defect ‖MᵀM − I‖_F", "t",
-              metric == std::string("det") ? "det" : "‖MᵀM − I‖_F", false, false, {}, {}, "set key outside below center horizontal spacing 1.0\nset bmargin 6\n"};
+              metric == std::string("det") ? "det" : "‖MᵀM − I‖_F", false, false, {}, {}, "set key outside below center horizontal spacing 1.0\nset bmargin 8\n"};
       int k = 0;
       for (const auto& [method, metrics] : L["c5-matrix-lerp"]) {
         if (!metrics.count(metric)) continue;
@@ -719,7 +719,9 @@ void gimbal_section(Document& doc, const Dataset& d) {
   for (const auto& metric : order) {
     const auto& seqs = G.at(metric);
     const std::string label = metric == "sigma_min" ? "σ_min" : metric == "sigma_max" ? "σ_max" : metric;
-    Panel p{label + " of ∂(rotation)/∂(angles)", "middle angle (rad)", label, false, false, {}, {},
+    const bool singular_value = metric == "sigma_min" || metric == "sigma_max";
+    Panel p{singular_value ? label + " of ∂(rotation)/∂(angles)" : label + " vs the middle angle", "middle angle (rad)", label,
+            false, false, {}, {},
             std::string(kPiTics) + "set key outside below center horizontal spacing 1.0\nset bmargin 6\n"};
     int k = 0;
     for (const auto& [seq, pts] : seqs) {
