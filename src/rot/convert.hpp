@@ -21,7 +21,7 @@ namespace rot {
 // conversions and errors", 2017). The diagonal keeps the full form (w² + x² − y² − z²)/|q|²
 // rather than 1 − 2(y² + z²): Reynolds measured it 3–4× more accurate and more conformal.
 template <Scalar S>
-Mat3<S> to_matrix(const Quaternion<S>& q) {
+inline Mat3<S> to_matrix(const Quaternion<S>& q) {
   const S ww = q.w * q.w, xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
   const S n = ww + xx + yy + zz;
   const S s = S(2) / n;
@@ -38,7 +38,7 @@ Mat3<S> to_matrix(const Quaternion<S>& q) {
 // is ≥ 1, and divide only by it. The plain trace formula w = √(1 + tr R)/2 loses every digit
 // near the half turn (tr R → −1), where w → 0.
 template <Scalar S>
-Quaternion<S> to_quaternion(const Mat3<S>& r) {
+inline Quaternion<S> to_quaternion(const Mat3<S>& r) {
   using std::sqrt;
   const S m00 = r.m[0][0], m11 = r.m[1][1], m22 = r.m[2][2];
   const S t[4] = {S(S(1) + m00 + m11 + m22), S(S(1) + m00 - m11 - m22), S(S(1) - m00 + m11 - m22),
@@ -49,28 +49,24 @@ Quaternion<S> to_quaternion(const Mat3<S>& r) {
   const S root = sqrt(t[k]);    // 2|q_k|, ≥ 1 for a rotation
   const S half = S(1) / S(2);
   const S inv = half / root;  // 1 / (4|q_k|)
-  Quaternion<S> q;
-  switch (k) {
-    case 0:
-      q = {S(half * root), S((r.m[2][1] - r.m[1][2]) * inv), S((r.m[0][2] - r.m[2][0]) * inv),
-           S((r.m[1][0] - r.m[0][1]) * inv)};
-      break;
-    case 1:
-      q = {S((r.m[2][1] - r.m[1][2]) * inv), S(half * root), S((r.m[0][1] + r.m[1][0]) * inv),
-           S((r.m[0][2] + r.m[2][0]) * inv)};
-      break;
-    case 2:
-      q = {S((r.m[0][2] - r.m[2][0]) * inv), S((r.m[0][1] + r.m[1][0]) * inv), S(half * root),
-           S((r.m[1][2] + r.m[2][1]) * inv)};
-      break;
-    default:
-      q = {S((r.m[1][0] - r.m[0][1]) * inv), S((r.m[0][2] + r.m[2][0]) * inv),
-           S((r.m[1][2] + r.m[2][1]) * inv), S(half * root)};
-      break;
+  if (k == 0) {
+    return {S(half * root), S((r.m[2][1] - r.m[1][2]) * inv), S((r.m[0][2] - r.m[2][0]) * inv),
+            S((r.m[1][0] - r.m[0][1]) * inv)};
   }
-  // Canonical sign: w ≥ 0 (q and −q are the same rotation).
-  if (q.w < S(0)) q = -q;
-  return q;
+  // Pivot on the vector component i = k − 1, with (i, j, l) a cyclic permutation of
+  // (0, 1, 2): q_i = |q_i|, w = (R_lj − R_jl)/(4|q_i|), q_j = (R_ij + R_ji)/(4|q_i|),
+  // q_l = (R_il + R_li)/(4|q_i|). Indexed rather than a switch over the three cases: the
+  // pivot is data-dependent, and a mispredicted jump per call made this 2.5× slower than
+  // Eigen's indexed form (studies/bench, mat_to_quat); the arithmetic is the same.
+  const int i = k - 1, j = (i + 1) % 3, l = (j + 1) % 3;
+  S v[3];
+  v[i] = S(half * root);
+  v[j] = S((r.m[i][j] + r.m[j][i]) * inv);
+  v[l] = S((r.m[i][l] + r.m[l][i]) * inv);
+  const S w = S((r.m[l][j] - r.m[j][l]) * inv);
+  // Canonical sign: w ≥ 0 (q and −q are the same rotation; for k = 0, w > 0 already).
+  if (w < S(0)) return {S(-w), S(-v[0]), S(-v[1]), S(-v[2])};
+  return {w, v[0], v[1], v[2]};
 }
 
 // ---- axis-angle and rotation vector ------------------------------------------------
@@ -89,13 +85,13 @@ Quaternion<S> to_quaternion(const Mat3<S>& r) {
 namespace detail {
 
 template <Scalar S>
-void require_finite(const Vec3<S>& v, const char* where, const char* what) {
+inline void require_finite(const Vec3<S>& v, const char* where, const char* what) {
   if (!is_finite(v.x) || !is_finite(v.y) || !is_finite(v.z))
     throw invalid_rotation(std::string(where) + ": " + what + " has a non-finite component");
 }
 
 template <Scalar S>
-void require_finite(const Mat3<S>& r, const char* where) {
+inline void require_finite(const Mat3<S>& r, const char* where) {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       if (!is_finite(r.m[i][j]))
@@ -107,7 +103,7 @@ void require_finite(const Mat3<S>& r, const char* where) {
 // A zero axis has no direction: allowed only with the angle 0 (the identity), for which the
 // axis (1, 0, 0) is returned.
 template <Scalar S>
-Vec3<S> unit_axis(const AxisAngle<S>& a, const char* where) {
+inline Vec3<S> unit_axis(const AxisAngle<S>& a, const char* where) {
   require_finite(a.axis, where, "axis");
   if (!is_finite(a.angle)) throw invalid_rotation(std::string(where) + ": angle is not finite");
   const S n = norm(a.axis);
@@ -120,7 +116,7 @@ Vec3<S> unit_axis(const AxisAngle<S>& a, const char* where) {
 
 // ½ (sin(x/2)/(x/2))² = (1 − cos x)/x² = 2 sin²(x/2)/x², for x ≥ 0; ½ at x = 0.
 template <Scalar S>
-S one_minus_cos_over_sq(const S& x) {
+inline S one_minus_cos_over_sq(const S& x) {
   using std::sin;
   const S h = x / S(2);
   if (h == S(0)) return S(1) / S(2);  // the 0/0 limit (also x = denorm_min, whose half is 0)
@@ -131,7 +127,7 @@ S one_minus_cos_over_sq(const S& x) {
 // The Rodrigues matrix I + a K + b K² for K the cross-product matrix of u (K v = u × v),
 // written out: K² = u uᵀ − |u|² I.
 template <Scalar S>
-Mat3<S> rodrigues(const Vec3<S>& u, const S& a, const S& b) {
+inline Mat3<S> rodrigues(const Vec3<S>& u, const S& a, const S& b) {
   const S xx = u.x * u.x, yy = u.y * u.y, zz = u.z * u.z;
   const S xy = u.x * u.y, xz = u.x * u.z, yz = u.y * u.z;
   const S ax = a * u.x, ay = a * u.y, az = a * u.z;
@@ -145,7 +141,7 @@ Mat3<S> rodrigues(const Vec3<S>& u, const S& a, const S& b) {
 // Axis-angle → unit quaternion (C16): (cos(θ/2), sin(θ/2) n), n the normalized axis.
 // Throws invalid_rotation for a non-finite input or a zero axis with a non-zero angle.
 template <Scalar S>
-Quaternion<S> to_quaternion(const AxisAngle<S>& a) {
+inline Quaternion<S> to_quaternion(const AxisAngle<S>& a) {
   const Vec3<S> n = detail::unit_axis(a, "to_quaternion(AxisAngle)");
   return from_axis_angle_unit(n, a.angle);
 }
@@ -155,7 +151,7 @@ Quaternion<S> to_quaternion(const AxisAngle<S>& a) {
 // angle = 2·atan2(|V|, w) ∈ [0, π], axis = V/|V|. Exact for quarter and half turns.
 // Throws invalid_rotation for a zero or non-finite q.
 template <Scalar S>
-AxisAngle<S> to_axis_angle(const Quaternion<S>& q) {
+inline AxisAngle<S> to_axis_angle(const Quaternion<S>& q) {
   using std::atan2;
   detail::require_finite_nonzero(q, "to_axis_angle(Quaternion)");
   const Quaternion<S> p = q.w < S(0) ? -q : q;  // the representative with w ≥ 0: angle ≤ π
@@ -169,7 +165,7 @@ AxisAngle<S> to_axis_angle(const Quaternion<S>& q) {
 // The factor 2·atan2(|V|, w)/|V| → 2/w as |V| → 0 with full relative accuracy, so a rotation
 // vector of 1e-300 comes out with all its digits. Throws for a zero or non-finite q.
 template <Scalar S>
-RotationVector<S> to_rotation_vector(const Quaternion<S>& q) {
+inline RotationVector<S> to_rotation_vector(const Quaternion<S>& q) {
   using std::atan2;
   detail::require_finite_nonzero(q, "to_rotation_vector(Quaternion)");
   const Quaternion<S> p = q.w < S(0) ? -q : q;  // w ≥ 0: the shorter of the two angles
@@ -183,7 +179,7 @@ RotationVector<S> to_rotation_vector(const Quaternion<S>& q) {
 // Rotation vector → unit quaternion: (cos(θ/2), (sin(θ/2)/θ) v), θ = |v|.
 // Throws invalid_rotation for a non-finite v.
 template <Scalar S>
-Quaternion<S> to_quaternion(const RotationVector<S>& r) {
+inline Quaternion<S> to_quaternion(const RotationVector<S>& r) {
   using std::cos;
   using std::sin;
   detail::require_finite(r.v, "to_quaternion(RotationVector)", "rotation vector");
@@ -202,7 +198,7 @@ Quaternion<S> to_quaternion(const RotationVector<S>& r) {
 // over 20000 axes and angles (a quarter of them within 1e-8 of π, a quarter below 1e-8)
 // this form's worst entry is 11.8u against 4.0u through the quaternion.
 template <Scalar S>
-Mat3<S> to_matrix_rodrigues(const AxisAngle<S>& a) {
+inline Mat3<S> to_matrix_rodrigues(const AxisAngle<S>& a) {
   using std::sin;
   const Vec3<S> n = detail::unit_axis(a, "to_matrix_rodrigues(AxisAngle)");
   const S sh = sin(S(a.angle / S(2)));
@@ -213,7 +209,7 @@ Mat3<S> to_matrix_rodrigues(const AxisAngle<S>& a) {
 // Reynolds' full-diagonal quaternion → matrix form (to_matrix(Quaternion) above), the same
 // rotation as Rodrigues' formula with a smaller error (4.0u against 11.8u, see above).
 template <Scalar S>
-Mat3<S> to_matrix(const AxisAngle<S>& a) {
+inline Mat3<S> to_matrix(const AxisAngle<S>& a) {
   const Vec3<S> n = detail::unit_axis(a, "to_matrix(AxisAngle)");
   return to_matrix(from_axis_angle_unit(n, a.angle));
 }
@@ -223,7 +219,7 @@ Mat3<S> to_matrix(const AxisAngle<S>& a) {
 // Both factors have finite limits (1 and ½) taken at θ = 0. As for the axis-angle, the
 // library's to_matrix(RotationVector) goes through the quaternion instead (more accurate).
 template <Scalar S>
-Mat3<S> to_matrix_rodrigues(const RotationVector<S>& r) {
+inline Mat3<S> to_matrix_rodrigues(const RotationVector<S>& r) {
   detail::require_finite(r.v, "to_matrix_rodrigues(RotationVector)", "rotation vector");
   const S theta = norm(r.v);
   return detail::rodrigues(r.v, detail::sinc(theta), detail::one_minus_cos_over_sq(theta));
@@ -231,7 +227,7 @@ Mat3<S> to_matrix_rodrigues(const RotationVector<S>& r) {
 
 // Rotation vector → rotation matrix through the quaternion (cos(θ/2), (sin(θ/2)/θ) v).
 template <Scalar S>
-Mat3<S> to_matrix(const RotationVector<S>& r) {
+inline Mat3<S> to_matrix(const RotationVector<S>& r) {
   detail::require_finite(r.v, "to_matrix(RotationVector)", "rotation vector");
   return to_matrix(to_quaternion(r));
 }
@@ -240,14 +236,14 @@ Mat3<S> to_matrix(const RotationVector<S>& r) {
 // quaternion's axis-angle. The matrix is assumed to be a rotation (check it with
 // require_rotation, orthonormalize.hpp); entries must be finite.
 template <Scalar S>
-AxisAngle<S> to_axis_angle(const Mat3<S>& r) {
+inline AxisAngle<S> to_axis_angle(const Mat3<S>& r) {
   detail::require_finite(r, "to_axis_angle(Mat3)");
   return to_axis_angle(to_quaternion(r));
 }
 
 // Matrix → rotation vector, through Shepperd's quaternion as above.
 template <Scalar S>
-RotationVector<S> to_rotation_vector(const Mat3<S>& r) {
+inline RotationVector<S> to_rotation_vector(const Mat3<S>& r) {
   detail::require_finite(r, "to_rotation_vector(Mat3)");
   return to_rotation_vector(to_quaternion(r));
 }
@@ -256,7 +252,7 @@ RotationVector<S> to_rotation_vector(const Mat3<S>& r) {
 // rotation as a shorter one about the opposite axis; it is reduced through the quaternion
 // so that the angle is in [0, π] as for every conversion. v = 0 gives axis (1, 0, 0).
 template <Scalar S>
-AxisAngle<S> to_axis_angle(const RotationVector<S>& r) {
+inline AxisAngle<S> to_axis_angle(const RotationVector<S>& r) {
   detail::require_finite(r.v, "to_axis_angle(RotationVector)", "rotation vector");
   const S theta = norm(r.v);
   if (theta == S(0)) return {{S(1), S(0), S(0)}, S(0)};  // the identity, arbitrary axis
@@ -267,7 +263,7 @@ AxisAngle<S> to_axis_angle(const RotationVector<S>& r) {
 // Axis-angle → rotation vector: angle · n (n the normalized axis). Angles outside [−π, π]
 // are reduced through the quaternion so that |v| ≤ π.
 template <Scalar S>
-RotationVector<S> to_rotation_vector(const AxisAngle<S>& a) {
+inline RotationVector<S> to_rotation_vector(const AxisAngle<S>& a) {
   using std::abs;
   const Vec3<S> n = detail::unit_axis(a, "to_rotation_vector(AxisAngle)");
   if (abs(a.angle) > pi<S>()) return to_rotation_vector(from_axis_angle_unit(n, a.angle));
@@ -277,7 +273,7 @@ RotationVector<S> to_rotation_vector(const AxisAngle<S>& a) {
 // Rotate v by an axis-angle with Rodrigues' formula, using n × (n × v) = n (n·v) − v:
 //   v' = v cos θ + (n × v) sin θ + n (n·v)(1 − cos θ) = v + sin θ (n × v) + 2 sin²(θ/2) n × (n × v).
 template <Scalar S>
-Vec3<S> rotate(const AxisAngle<S>& a, const Vec3<S>& v) {
+inline Vec3<S> rotate(const AxisAngle<S>& a, const Vec3<S>& v) {
   using std::sin;
   const Vec3<S> n = detail::unit_axis(a, "rotate(AxisAngle)");
   const S sh = sin(S(a.angle / S(2)));
@@ -287,7 +283,7 @@ Vec3<S> rotate(const AxisAngle<S>& a, const Vec3<S>& v) {
 
 // Rotate v by a rotation vector (through its axis-angle).
 template <Scalar S>
-Vec3<S> rotate(const RotationVector<S>& r, const Vec3<S>& v) {
+inline Vec3<S> rotate(const RotationVector<S>& r, const Vec3<S>& v) {
   return rotate(to_axis_angle(r), v);
 }
 
@@ -295,23 +291,23 @@ Vec3<S> rotate(const RotationVector<S>& r, const Vec3<S>& v) {
 // closed form; the product is taken in quaternions (exact algebra, 16 mul + 12 add) and
 // converted back (angle in [0, π]).
 template <Scalar S>
-AxisAngle<S> compose(const AxisAngle<S>& a, const AxisAngle<S>& b) {
+inline AxisAngle<S> compose(const AxisAngle<S>& a, const AxisAngle<S>& b) {
   return to_axis_angle(Quaternion<S>(to_quaternion(a) * to_quaternion(b)));
 }
 
 template <Scalar S>
-RotationVector<S> compose(const RotationVector<S>& a, const RotationVector<S>& b) {
+inline RotationVector<S> compose(const RotationVector<S>& a, const RotationVector<S>& b) {
   return to_rotation_vector(Quaternion<S>(to_quaternion(a) * to_quaternion(b)));
 }
 
 // The inverse rotation: the same angle about the opposite axis (keeps the angle in [0, π]).
 template <Scalar S>
-AxisAngle<S> inverse(const AxisAngle<S>& a) {
+inline AxisAngle<S> inverse(const AxisAngle<S>& a) {
   return {-a.axis, a.angle};
 }
 
 template <Scalar S>
-RotationVector<S> inverse(const RotationVector<S>& r) {
+inline RotationVector<S> inverse(const RotationVector<S>& r) {
   return {-r.v};
 }
 

@@ -104,7 +104,7 @@ inline void require_valid_sequence(const EulerSequence& seq, const char* where) 
 // The middle angles at which the sequence is in gimbal lock (first and third axes aligned,
 // C3): {0, π} for proper Euler sequences, {−π/2, π/2} for Tait–Bryan sequences.
 template <Scalar S>
-std::array<S, 2> euler_middle_singular(const EulerSequence& seq) {
+inline std::array<S, 2> euler_middle_singular(const EulerSequence& seq) {
   detail::require_valid_sequence(seq, "euler_middle_singular");
   if (is_proper(seq)) return {S(0), pi<S>()};
   const S half_pi = pi<S>() / S(2);
@@ -136,7 +136,7 @@ namespace detail {
 // (±1, ±1) and *root_half is set: the caller multiplies by √½ once at the end, so that two
 // quarter turns give exactly ½ (√½·√½ rounds to 0.5000000000000001 in double).
 template <Scalar S>
-void half_angle_cos_sin(const S& angle, S& c, S& s, bool* root_half = nullptr) {
+inline void half_angle_cos_sin(const S& angle, S& c, S& s, bool* root_half = nullptr) {
   using std::cos;
   using std::sin;
   using std::sqrt;
@@ -167,7 +167,7 @@ void half_angle_cos_sin(const S& angle, S& c, S& s, bool* root_half = nullptr) {
 // each component is a difference of two products, evaluated with Kahan's FMA algorithm
 // (relative error ≤ 2u, see diff_of_products) instead of the plain Hamilton product.
 template <Scalar S>
-Quaternion<S> times_elemental(const Quaternion<S>& r, int k, const S& c, const S& s) {
+inline Quaternion<S> times_elemental(const Quaternion<S>& r, int k, const S& c, const S& s) {
   S v[3] = {r.x, r.y, r.z};
   const int j = (k + 1) % 3, l = (k + 2) % 3;
   const S w = diff_of_products(r.w, c, s, v[k]);
@@ -182,7 +182,7 @@ Quaternion<S> times_elemental(const Quaternion<S>& r, int k, const S& c, const S
 
 // The elemental rotation matrix R_k(angle) (active, right-handed).
 template <Scalar S>
-Mat3<S> elemental_matrix(int k, const S& angle) {
+inline Mat3<S> elemental_matrix(int k, const S& angle) {
   // cos and sin of the full angle, exact at quarter turns as in half_angle_cos_sin.
   S c, s;
   half_angle_cos_sin(S(angle * S(2)), c, s);
@@ -203,7 +203,7 @@ inline std::array<int, 3> applied_axes(const EulerSequence& seq) {
 // atan2 with ±0 arguments made +0, so that the result is in (−π, π] as the ranges require
 // (atan2(−0, x < 0) would be −π) and atan2(0, 0) = 0.
 template <Scalar S>
-S angle_of(S y, S x) {
+inline S angle_of(S y, S x) {
   using std::atan2;
   if (y == S(0)) y = S(0);
   if (x == S(0)) x = S(0);
@@ -218,7 +218,7 @@ S angle_of(S y, S x) {
 // two elementals has one rounding per component; the second uses Kahan's accurate difference
 // of products. Quarter turns give exact components (see detail::half_angle_cos_sin).
 template <Scalar S>
-Quaternion<S> to_quaternion(const EulerAngles<S>& e) {
+inline Quaternion<S> to_quaternion(const EulerAngles<S>& e) {
   detail::require_valid_sequence(e.seq, "to_quaternion(EulerAngles)");
   if (!is_finite(e.a) || !is_finite(e.b) || !is_finite(e.c))
     throw invalid_rotation("to_quaternion(EulerAngles): an angle is not finite");
@@ -257,7 +257,7 @@ Quaternion<S> to_quaternion(const EulerAngles<S>& e) {
 // rounding per entry, the second a 3-term dot product of which at most 2 terms are non-zero,
 // evaluated with Kahan's accurate difference of products.
 template <Scalar S>
-Mat3<S> to_matrix(const EulerAngles<S>& e) {
+inline Mat3<S> to_matrix(const EulerAngles<S>& e) {
   detail::require_valid_sequence(e.seq, "to_matrix(EulerAngles)");
   if (!is_finite(e.a) || !is_finite(e.b) || !is_finite(e.c))
     throw invalid_rotation("to_matrix(EulerAngles): an angle is not finite");
@@ -329,7 +329,7 @@ Mat3<S> to_matrix(const EulerAngles<S>& e) {
 // neglected middle-angle distance, ≤ 2 atan(u) ≈ 2u: for β ≈ 0 that combination is α + γ,
 // for β ≈ π it is α − γ (extrinsic) — see the branches below.
 template <Scalar S>
-EulerAngles<S> to_euler(const Quaternion<S>& q_in, const EulerSequence& seq) {
+inline EulerAngles<S> to_euler(const Quaternion<S>& q_in, const EulerSequence& seq) {
   using std::atan2;
   using std::frexp;
   using std::hypot;
@@ -339,10 +339,15 @@ EulerAngles<S> to_euler(const Quaternion<S>& q_in, const EulerSequence& seq) {
 
   // Scale by a power of two (exact) so that the largest component is in [1/2, 1): the
   // products below can then neither overflow nor lose digits to underflow.
+  // For a unit quaternion the largest component is already in [1/2, 1) (exponent 0, the
+  // scaling is the identity): skip the five libm calls (frexp, ldexp) — same bits.
+  const S m = detail::max_abs(q_in);
   int exponent = 0;
-  frexp(detail::max_abs(q_in), &exponent);
-  const Quaternion<S> q{S(ldexp(q_in.w, -exponent)), S(ldexp(q_in.x, -exponent)),
-                        S(ldexp(q_in.y, -exponent)), S(ldexp(q_in.z, -exponent))};
+  if (!(m >= S(1) / S(2) && m < S(1))) frexp(m, &exponent);
+  const Quaternion<S> q = exponent == 0
+                              ? q_in
+                              : Quaternion<S>{S(ldexp(q_in.w, -exponent)), S(ldexp(q_in.x, -exponent)),
+                                              S(ldexp(q_in.y, -exponent)), S(ldexp(q_in.z, -exponent))};
   const S v[3] = {q.x, q.y, q.z};
 
   const std::array<int, 3> ax = detail::applied_axes(seq);
@@ -442,7 +447,7 @@ EulerAngles<S> to_euler(const Quaternion<S>& q_in, const EulerSequence& seq) {
 // Rotation matrix → Euler angles through Shepperd's quaternion (convert.hpp) and the direct
 // quaternion method above.
 template <Scalar S>
-EulerAngles<S> to_euler(const Mat3<S>& r, const EulerSequence& seq) {
+inline EulerAngles<S> to_euler(const Mat3<S>& r, const EulerSequence& seq) {
   detail::require_valid_sequence(seq, "to_euler");
   return to_euler(to_quaternion(r), seq);
 }
@@ -451,7 +456,7 @@ EulerAngles<S> to_euler(const Mat3<S>& r, const EulerSequence& seq) {
 // counter-example (C2) — the path is not the geodesic and its speed is not constant. Exact
 // at t = 0 and t = 1. Both ends must use the same sequence (invalid_rotation otherwise).
 template <Scalar S>
-EulerAngles<S> lerp_euler(const EulerAngles<S>& e0, const EulerAngles<S>& e1, const S& t) {
+inline EulerAngles<S> lerp_euler(const EulerAngles<S>& e0, const EulerAngles<S>& e1, const S& t) {
   if (!(e0.seq == e1.seq))
     throw invalid_rotation("lerp_euler: the two ends use different Euler sequences (\"" +
                            to_string(e0.seq) + "\" and \"" + to_string(e1.seq) + "\")");

@@ -38,7 +38,7 @@ template <Scalar S>
 using RotationMatrix = Mat3<S>;
 
 template <Scalar S>
-Mat3<S> operator+(const Mat3<S>& a, const Mat3<S>& b) {
+inline Mat3<S> operator+(const Mat3<S>& a, const Mat3<S>& b) {
   Mat3<S> r;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) r.m[i][j] = a.m[i][j] + b.m[i][j];
@@ -46,7 +46,7 @@ Mat3<S> operator+(const Mat3<S>& a, const Mat3<S>& b) {
 }
 
 template <Scalar S>
-Mat3<S> operator-(const Mat3<S>& a, const Mat3<S>& b) {
+inline Mat3<S> operator-(const Mat3<S>& a, const Mat3<S>& b) {
   Mat3<S> r;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) r.m[i][j] = a.m[i][j] - b.m[i][j];
@@ -54,7 +54,7 @@ Mat3<S> operator-(const Mat3<S>& a, const Mat3<S>& b) {
 }
 
 template <Scalar S>
-Mat3<S> operator*(const S& s, const Mat3<S>& a) {
+inline Mat3<S> operator*(const S& s, const Mat3<S>& a) {
   Mat3<S> r;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) r.m[i][j] = s * a.m[i][j];
@@ -62,21 +62,27 @@ Mat3<S> operator*(const S& s, const Mat3<S>& a) {
 }
 
 // Matrix product, written out: each of the 9 entries is a 3-term dot product, 27
-// multiplications and 18 additions in all (C24).
+// multiplications and 18 additions in all (C24). Unrolled by hand, not as a loop: at -O2 GCC
+// does not fully unroll the double loop, and the loop form measured 2× slower than glm
+// (studies/bench, mat_mul). Each entry is summed left to right, as in the loop form.
 template <Scalar S>
-Mat3<S> operator*(const Mat3<S>& a, const Mat3<S>& b) {
-  Mat3<S> r;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) {
-      r.m[i][j] = a.m[i][0] * b.m[0][j] + a.m[i][1] * b.m[1][j] + a.m[i][2] * b.m[2][j];
-    }
-  }
-  return r;
+inline Mat3<S> operator*(const Mat3<S>& a, const Mat3<S>& b) {
+  const auto& A = a.m;
+  const auto& B = b.m;
+  return {{{S(A[0][0] * B[0][0] + A[0][1] * B[1][0] + A[0][2] * B[2][0]),
+            S(A[0][0] * B[0][1] + A[0][1] * B[1][1] + A[0][2] * B[2][1]),
+            S(A[0][0] * B[0][2] + A[0][1] * B[1][2] + A[0][2] * B[2][2])},
+           {S(A[1][0] * B[0][0] + A[1][1] * B[1][0] + A[1][2] * B[2][0]),
+            S(A[1][0] * B[0][1] + A[1][1] * B[1][1] + A[1][2] * B[2][1]),
+            S(A[1][0] * B[0][2] + A[1][1] * B[1][2] + A[1][2] * B[2][2])},
+           {S(A[2][0] * B[0][0] + A[2][1] * B[1][0] + A[2][2] * B[2][0]),
+            S(A[2][0] * B[0][1] + A[2][1] * B[1][1] + A[2][2] * B[2][1]),
+            S(A[2][0] * B[0][2] + A[2][1] * B[1][2] + A[2][2] * B[2][2])}}};
 }
 
 // R v: 9 multiplications and 6 additions (C25).
 template <Scalar S>
-Vec3<S> operator*(const Mat3<S>& a, const Vec3<S>& v) {
+inline Vec3<S> operator*(const Mat3<S>& a, const Vec3<S>& v) {
   return {a.m[0][0] * v.x + a.m[0][1] * v.y + a.m[0][2] * v.z,
           a.m[1][0] * v.x + a.m[1][1] * v.y + a.m[1][2] * v.z,
           a.m[2][0] * v.x + a.m[2][1] * v.y + a.m[2][2] * v.z};
@@ -84,17 +90,17 @@ Vec3<S> operator*(const Mat3<S>& a, const Vec3<S>& v) {
 
 // compose(a, b): b first, then a (C17) — the product a·b.
 template <Scalar S>
-Mat3<S> compose(const Mat3<S>& a, const Mat3<S>& b) {
+inline Mat3<S> compose(const Mat3<S>& a, const Mat3<S>& b) {
   return a * b;
 }
 
 template <Scalar S>
-Vec3<S> rotate(const Mat3<S>& r, const Vec3<S>& v) {
+inline Vec3<S> rotate(const Mat3<S>& r, const Vec3<S>& v) {
   return r * v;
 }
 
 template <Scalar S>
-Mat3<S> transpose(const Mat3<S>& a) {
+inline Mat3<S> transpose(const Mat3<S>& a) {
   Mat3<S> r;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) r.m[i][j] = a.m[j][i];
@@ -103,23 +109,23 @@ Mat3<S> transpose(const Mat3<S>& a) {
 
 // The inverse of a rotation matrix is its transpose (exact, no rounding).
 template <Scalar S>
-Mat3<S> inverse(const Mat3<S>& r) {
+inline Mat3<S> inverse(const Mat3<S>& r) {
   return transpose(r);
 }
 
 template <Scalar S>
-S determinant(const Mat3<S>& a) {
+inline S determinant(const Mat3<S>& a) {
   return S(dot(a.row(0), cross(a.row(1), a.row(2))));
 }
 
 template <Scalar S>
-S trace(const Mat3<S>& a) {
+inline S trace(const Mat3<S>& a) {
   return S(a.m[0][0] + a.m[1][1] + a.m[2][2]);
 }
 
 // ‖A‖_F.
 template <Scalar S>
-S frobenius_norm(const Mat3<S>& a) {
+inline S frobenius_norm(const Mat3<S>& a) {
   using std::sqrt;
   S s(0);
   for (int i = 0; i < 3; ++i)
@@ -129,7 +135,7 @@ S frobenius_norm(const Mat3<S>& a) {
 
 // ‖AᵀA − I‖_F: how far A is from orthonormal.
 template <Scalar S>
-S orthogonality_defect(const Mat3<S>& a) {
+inline S orthogonality_defect(const Mat3<S>& a) {
   return frobenius_norm(Mat3<S>(transpose(a) * a - Mat3<S>::identity()));
 }
 

@@ -28,7 +28,7 @@ namespace detail {
 // and x (exact) is accurate to ~2u for every x, tiny ones included (sin x rounds to x there),
 // so no series is needed; only x = 0 is a 0/0.
 template <Scalar S>
-S sinc(const S& x) {
+inline S sinc(const S& x) {
   using std::sin;
   if (x == S(0)) return S(1);  // the 0/0 limit
   return S(S(sin(x)) / x);
@@ -37,7 +37,7 @@ S sinc(const S& x) {
 
 // exp(q) = e^w (cos|V|, sin|V| · V/|V|). Throws invalid_rotation for a non-finite q.
 template <Scalar S>
-Quaternion<S> exp(const Quaternion<S>& q) {
+inline Quaternion<S> exp(const Quaternion<S>& q) {
   using std::cos;
   using std::exp;
   if (!is_finite(q.w) || !is_finite(q.x) || !is_finite(q.y) || !is_finite(q.z))
@@ -55,7 +55,7 @@ Quaternion<S> exp(const Quaternion<S>& q) {
 // return the one with N = i = (1, 0, 0), the convention of conversions for an arbitrary
 // axis (axis_angle.hpp).
 template <Scalar S>
-Quaternion<S> log(const Quaternion<S>& q) {
+inline Quaternion<S> log(const Quaternion<S>& q) {
   using std::atan2;
   using std::log;
   detail::require_finite_nonzero(q, "log");
@@ -76,7 +76,7 @@ Quaternion<S> log(const Quaternion<S>& q) {
 // Throws invalid_rotation for a zero or non-finite q, or a non-finite t.
 // For a real negative q the axis i is used, as in log.
 template <Scalar S>
-Quaternion<S> pow(const Quaternion<S>& q, const S& t) {
+inline Quaternion<S> pow(const Quaternion<S>& q, const S& t) {
   using std::atan2;
   using std::cos;
   using std::pow;

@@ -40,12 +40,12 @@ struct constants {
 };
 
 template <class S>
-S pi() {
+inline S pi() {
   return constants<S>::pi();
 }
 
 template <class S>
-S epsilon() {
+inline S epsilon() {
   return std::numeric_limits<S>::epsilon();
 }
 
@@ -61,7 +61,7 @@ concept HasAdlFma = requires(S a) {
 // Fused multiply-add a·b + c with one rounding where the type has it (IEEE built-ins,
 // MPFR, cpp_bin_float); otherwise two roundings (only types that are not under test).
 template <class S>
-S fused_mul_add(const S& a, const S& b, const S& c) {
+inline S fused_mul_add(const S& a, const S& b, const S& c) {
   if constexpr (std::is_floating_point_v<S>) {
     return std::fma(a, b, c);
   } else if constexpr (detail::HasAdlFma<S>) {
@@ -76,7 +76,7 @@ S fused_mul_add(const S& a, const S& b, const S& c) {
 // 2×2 determinants", Math. Comp. 2013). The plain form cancels catastrophically when
 // a·b ≈ c·d, which is exactly the cross product of nearly parallel vectors.
 template <class S>
-S diff_of_products(const S& a, const S& b, const S& c, const S& d) {
+inline S diff_of_products(const S& a, const S& b, const S& c, const S& d) {
   const S cd = c * d;
   const S err = fused_mul_add(-c, d, cd);  // exact: cd − c·d
   const S dop = fused_mul_add(a, b, -cd);
@@ -84,7 +84,7 @@ S diff_of_products(const S& a, const S& b, const S& c, const S& d) {
 }
 
 template <class S>
-bool is_finite(const S& s) {
+inline bool is_finite(const S& s) {
   using std::isfinite;
   if constexpr (std::is_floating_point_v<S>) {
     return std::isfinite(s);

@@ -20,12 +20,12 @@ namespace rot {
 namespace detail {
 // q1 or −q1, whichever is closer to q0 on S³ (q0·q1 ≥ 0 after the choice).
 template <Scalar S>
-Quaternion<S> shortest_path_end(const Quaternion<S>& q0, const Quaternion<S>& q1) {
+inline Quaternion<S> shortest_path_end(const Quaternion<S>& q0, const Quaternion<S>& q1) {
   return dot(q0, q1) < S(0) ? Quaternion<S>(-q1) : q1;
 }
 
 template <Scalar S>
-void require_finite_t(const S& t, const char* where) {
+inline void require_finite_t(const S& t, const char* where) {
   if (!is_finite(t)) throw invalid_rotation(std::string(where) + ": parameter t is not finite");
 }
 }  // namespace detail
@@ -42,7 +42,7 @@ void require_finite_t(const S& t, const char* where) {
 // extrapolates along the same great circle. Throws invalid_rotation for a non-finite t or a
 // zero or non-finite quaternion.
 template <Scalar S>
-Quaternion<S> slerp(const Quaternion<S>& q0, const Quaternion<S>& q1, const S& t) {
+inline Quaternion<S> slerp(const Quaternion<S>& q0, const Quaternion<S>& q1, const S& t) {
   using std::atan2;
   detail::require_finite_nonzero(q0, "slerp");
   detail::require_finite_nonzero(q1, "slerp");
@@ -67,7 +67,7 @@ Quaternion<S> slerp(const Quaternion<S>& q0, const Quaternion<S>& q1, const S& t
 // endpoints (s(1) is r q⁻¹ q, rounded): kept to measure the lecture's formula against the
 // library's slerp.
 template <Scalar S>
-Quaternion<S> slerp_power(const Quaternion<S>& q0, const Quaternion<S>& q1, const S& t) {
+inline Quaternion<S> slerp_power(const Quaternion<S>& q0, const Quaternion<S>& q1, const S& t) {
   detail::require_finite_nonzero(q0, "slerp_power");
   detail::require_finite_nonzero(q1, "slerp_power");
   detail::require_finite_t(t, "slerp_power");
@@ -84,7 +84,7 @@ Quaternion<S> slerp_power(const Quaternion<S>& q0, const Quaternion<S>& q1, cons
 // s(t) = q0 is returned exactly; when sin θ is 0 otherwise (q·r rounds to 1) the formula is
 // 0/0 and its limit q0 is returned too.
 template <Scalar S>
-Quaternion<S> slerp_sine(const Quaternion<S>& q0, const Quaternion<S>& q1, const S& t) {
+inline Quaternion<S> slerp_sine(const Quaternion<S>& q0, const Quaternion<S>& q1, const S& t) {
   using std::acos;
   using std::sin;
   detail::require_finite_nonzero(q0, "slerp_sine");
@@ -108,7 +108,7 @@ Quaternion<S> slerp_sine(const Quaternion<S>& q0, const Quaternion<S>& q1, const
 // exact endpoints are returned as is (normalizing a unit quaternion would round it).
 // Throws invalid_rotation if the blend is zero (only possible extrapolating, t ∉ [0, 1]).
 template <Scalar S>
-Quaternion<S> nlerp(const Quaternion<S>& q0, const Quaternion<S>& q1, const S& t) {
+inline Quaternion<S> nlerp(const Quaternion<S>& q0, const Quaternion<S>& q1, const S& t) {
   detail::require_finite_nonzero(q0, "nlerp");
   detail::require_finite_nonzero(q1, "nlerp");
   detail::require_finite_t(t, "nlerp");
@@ -124,7 +124,7 @@ Quaternion<S> nlerp(const Quaternion<S>& q0, const Quaternion<S>& q1, const S& t
 // (C5) — the result is in general neither orthonormal nor of determinant 1 (the half-way
 // blend of a half turn and the identity is singular). Kept to demonstrate it, not to use.
 template <Scalar S>
-Mat3<S> lerp_matrix(const Mat3<S>& m0, const Mat3<S>& m1, const S& t) {
+inline Mat3<S> lerp_matrix(const Mat3<S>& m0, const Mat3<S>& m1, const S& t) {
   const S u = S(S(1) - t);
   Mat3<S> r;
   for (int i = 0; i < 3; ++i)

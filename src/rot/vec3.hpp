@@ -14,20 +14,20 @@ struct Vec3 {
   friend bool operator==(const Vec3&, const Vec3&) = default;
 };
 
-template <Scalar S> Vec3<S> operator+(const Vec3<S>& a, const Vec3<S>& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-template <Scalar S> Vec3<S> operator-(const Vec3<S>& a, const Vec3<S>& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-template <Scalar S> Vec3<S> operator-(const Vec3<S>& a) { return {-a.x, -a.y, -a.z}; }
-template <Scalar S> Vec3<S> operator*(const S& s, const Vec3<S>& a) { return {s * a.x, s * a.y, s * a.z}; }
-template <Scalar S> Vec3<S> operator*(const Vec3<S>& a, const S& s) { return {a.x * s, a.y * s, a.z * s}; }
-template <Scalar S> Vec3<S> operator/(const Vec3<S>& a, const S& s) { return {a.x / s, a.y / s, a.z / s}; }
+template <Scalar S> inline Vec3<S> operator+(const Vec3<S>& a, const Vec3<S>& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+template <Scalar S> inline Vec3<S> operator-(const Vec3<S>& a, const Vec3<S>& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+template <Scalar S> inline Vec3<S> operator-(const Vec3<S>& a) { return {-a.x, -a.y, -a.z}; }
+template <Scalar S> inline Vec3<S> operator*(const S& s, const Vec3<S>& a) { return {s * a.x, s * a.y, s * a.z}; }
+template <Scalar S> inline Vec3<S> operator*(const Vec3<S>& a, const S& s) { return {a.x * s, a.y * s, a.z * s}; }
+template <Scalar S> inline Vec3<S> operator/(const Vec3<S>& a, const S& s) { return {a.x / s, a.y / s, a.z / s}; }
 
 template <Scalar S>
-S dot(const Vec3<S>& a, const Vec3<S>& b) {
+inline S dot(const Vec3<S>& a, const Vec3<S>& b) {
   return S(a.x * b.x + a.y * b.y + a.z * b.z);
 }
 
 template <Scalar S>
-Vec3<S> cross(const Vec3<S>& a, const Vec3<S>& b) {
+inline Vec3<S> cross(const Vec3<S>& a, const Vec3<S>& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 
@@ -35,20 +35,20 @@ Vec3<S> cross(const Vec3<S>& a, const Vec3<S>& b) {
 // vectors (each component is a 2×2 determinant computed by Kahan's FMA algorithm,
 // scalar.hpp). Used where the cancellation matters: distances between close rotations.
 template <Scalar S>
-Vec3<S> accurate_cross(const Vec3<S>& a, const Vec3<S>& b) {
+inline Vec3<S> accurate_cross(const Vec3<S>& a, const Vec3<S>& b) {
   return {diff_of_products(a.y, b.z, a.z, b.y), diff_of_products(a.z, b.x, a.x, b.z),
           diff_of_products(a.x, b.y, a.y, b.x)};
 }
 
 template <Scalar S>
-S squared_norm(const Vec3<S>& a) {
+inline S squared_norm(const Vec3<S>& a) {
   return dot(a, a);
 }
 
 // Euclidean norm, scaled by the largest component so that it neither overflows nor
 // underflows for any finite input (a plain sqrt(x²+y²+z²) overflows above ~1e154 in double).
 template <Scalar S>
-S norm(const Vec3<S>& a) {
+inline S norm(const Vec3<S>& a) {
   using std::abs;
   using std::sqrt;
   S m = abs(a.x);
