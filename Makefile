@@ -6,6 +6,8 @@
 #   make asan      the whole test suite under AddressSanitizer + UBSan
 #   make bench     the benchmarks, release preset, results into the report's input folder
 #   make properties-thorough   every property with at least 10,000 cases
+#   make accuracy-full         the accuracy study at 10^6 inputs per operation and scalar
+#                              (~1 h on 2 cores), then the report again
 #
 # PRESET selects the CMake preset for test/report (default: ci, warnings as errors).
 # SKIP_DEPS=1 skips the package check (for non-Debian systems with the packages installed).
@@ -17,12 +19,12 @@ ROTCHECK = $(BUILD_DIR)/src/cli/rotcheck
 STUDY_DIR ?= build/studies
 REPORT_DIR ?= reports/latest
 
-.PHONY: all deps configure build test report asan bench properties-thorough clean help
+.PHONY: all deps configure build test report asan bench properties-thorough accuracy-full clean help
 
 all: build
 
 help:
-	@sed -n '1,14p' Makefile
+	@sed -n '1,13p' Makefile
 
 deps:
 ifeq ($(SKIP_DEPS),1)
@@ -51,6 +53,8 @@ report: build
 	  mv $(STUDY_DIR)/opcount.json.tmp $(STUDY_DIR)/opcount.json; else echo "report: rotcheck has no 'opcount' yet"; fi
 	@if $(ROTCHECK) prove --help >/dev/null 2>&1; then $(ROTCHECK) prove --all --json > $(STUDY_DIR)/claims.json.tmp; \
 	  mv $(STUDY_DIR)/claims.json.tmp $(STUDY_DIR)/claims.json; else echo "report: rotcheck has no 'prove' yet"; fi
+	$(ROTCHECK) study blend --out $(STUDY_DIR)
+	$(ROTCHECK) peers --out $(STUDY_DIR)
 	$(ROTCHECK) report --in $(STUDY_DIR) --out $(REPORT_DIR)
 	@echo "report written to $(REPORT_DIR)/index.html and $(REPORT_DIR)/summary.md"
 
@@ -60,6 +64,10 @@ asan:
 properties-thorough:
 	$(MAKE) build
 	RC_PARAMS="max_success=10000" ctest --preset $(PRESET) -L property -j $(JOBS)
+
+accuracy-full: build
+	$(ROTCHECK) study accuracy --preset default --samples 1000000 --out $(STUDY_DIR)
+	$(ROTCHECK) report --in $(STUDY_DIR) --out $(REPORT_DIR)
 
 bench: deps
 	cmake --preset release >/dev/null

@@ -19,7 +19,7 @@ void add_study_blend_command(CLI::App& study, Context& ctx) {
   namespace sb = rot::studies::blend;
   CLI::App* cmd = study.add_subcommand(
       "blend", "Euler-angle vs NLERP vs SLERP blending of the CMU clips: deviation from the shortest path, angular velocity");
-  cmd->add_option("--out", o->out, "output folder for blend.csv, blend_summary.csv, blend_pose.csv, blend.json")->required();
+  cmd->add_option("--out", o->out, "output folder for blend.csv, blend_summary.csv, blend_pose.csv, blend_artefact_pose.csv, blend.json")->required();
   cmd->add_option("--mocap", o->mocap, "folder of the .bvh clips")->default_str(sb::default_mocap_dir().string());
   cmd->add_option("--pairs", o->pairs, "clip pairs A+B,... (file stems)")->default_str("131_01+131_02,131_01+131_03,131_02+131_03");
   cmd->add_option("--weights", o->weights, "blend weights in [0, 1]")->default_str("0.25,0.5,0.75");

@@ -625,7 +625,11 @@ RunSummary merge(const std::vector<std::filesystem::path>& shard_dirs, const std
       throw std::runtime_error(fmt::format("study merge: shard {} was interrupted; rerun it first", dir.string()));
     json b;
     const json own_build = build_info_json();
-    for (const auto& [k, v] : own_build.items()) b[k] = side.at(k);
+    // The build must agree (same code, compiler and flags: same numbers). The machine is
+    // provenance only — an array job runs its shards on different machines — so it is not
+    // compared; each shard's is kept in merged_from (absent in shards from older builds).
+    for (const auto& [k, v] : own_build.items())
+      if (k != "machine") b[k] = side.at(k);
     if (!configuration) {
       configuration = side.at("configuration");
       build = b;
@@ -638,7 +642,9 @@ RunSummary merge(const std::vector<std::filesystem::path>& shard_dirs, const std
         throw std::runtime_error(fmt::format("study merge: {} was written by a different build ({} vs {})", dir.string(),
                                              b.dump(), build->dump()));
     }
-    merged_from.push_back(json{{"dir", dir.string()}, {"shard", side.at("run").at("shard")}});
+    merged_from.push_back(json{{"dir", dir.string()},
+                               {"shard", side.at("run").at("shard")},
+                               {"machine", side.contains("machine") ? side.at("machine") : json("unknown")}});
     for (const json& info : side.at("reference").at("chains")) {
       const std::size_t idx = info.at("family").get<std::size_t>();
       if (infos.count(idx))

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <random>
 #include <string>
@@ -306,6 +307,21 @@ TEST(DriftStudy, MergeOfShardsEqualsTheUnshardedRun) {
   EXPECT_EQ(without_run(whole / "drift.json"), without_run(merged / "drift.json"));
   // A missing shard is refused.
   EXPECT_THROW(drift::merge({s1, s2}, scratch("partial")), std::runtime_error);
+  // Shards of an array job run on different machines: the machine is provenance, not part of
+  // the build that must agree. Rewrite s2's as another machine's (and drop s3's, as a shard
+  // from a build before the field existed): the merge gives the same bytes.
+  {
+    auto side = nlohmann::ordered_json::parse(read_file(s2 / "drift.json"));
+    side["machine"] = {{"cpu_model", "another machine"}, {"logical_cpus", 64}};
+    std::ofstream(s2 / "drift.json") << side.dump(2) << "\n";
+    auto old = nlohmann::ordered_json::parse(read_file(s3 / "drift.json"));
+    old.erase("machine");
+    std::ofstream(s3 / "drift.json") << old.dump(2) << "\n";
+  }
+  const fs::path merged2 = scratch("merged-machines");
+  drift::merge({s1, s2, s3}, merged2);
+  EXPECT_EQ(read_file(whole / "drift.csv"), read_file(merged2 / "drift.csv"));
+  EXPECT_EQ(read_file(whole / "drift_fits.csv"), read_file(merged2 / "drift_fits.csv"));
 }
 
 TEST(DriftStudy, OtherPoliciesGeneratorsAndLongDoubleRun) {
