@@ -7,7 +7,7 @@
 #   make bench     the benchmarks, release preset, results into the report's input folder
 #   make properties-thorough   every property with at least 10,000 cases
 #   make accuracy-full         the accuracy study at 10^6 inputs per operation and scalar
-#                              (~1 h on 2 cores), then the report again
+#                              (~75 min on 2 cores), then the report again
 #
 # PRESET selects the CMake preset for test/report (default: ci, warnings as errors).
 # SKIP_DEPS=1 skips the package check (for non-Debian systems with the packages installed).

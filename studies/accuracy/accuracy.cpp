@@ -103,10 +103,11 @@ Config preset_config(const std::string& preset) {
     c.sweep_samples = 6;
     c.sweep_points_per_decade = 2;
   } else if (preset == "default") {
-    // 40 000 per operation and scalar: ~12 ms of CPU per input index over all operations
-    // and scalars (the MPFR reference is ~95% of it), ~8 min of CPU, ~4 min on 2 idle
-    // cores; --samples 1000000 reaches 10^6 in ~3.4 h of CPU.
-    c.samples = 40000;
+    // 100 000 per operation and scalar, what fits `make report`'s 10 minutes on 2 cores:
+    // ~8.6 ms of CPU per input index over all 69 operations and 3 scalars (the 259-bit MPFR
+    // reference and metrics are ~95% of it), 7 min 12 s on 2 idle cores (measured).
+    // 10^6 (`make accuracy-full`, --samples 1000000) is ~2.4 h of CPU: see README.md.
+    c.samples = 100000;
     c.sweep_samples = 64;
     c.sweep_points_per_decade = 4;
   } else {

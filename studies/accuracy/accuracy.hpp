@@ -17,7 +17,7 @@ namespace rot_study::accuracy {
 
 struct Config {
   std::string preset = "default";
-  std::uint64_t samples = 40000;       // inputs per operation and scalar, split over its regimes
+  std::uint64_t samples = 100000;      // inputs per operation and scalar, split over its regimes
   std::uint64_t sweep_samples = 64;    // inputs per sweep point
   int sweep_points_per_decade = 4;     // log-spaced distances from 1e-1 down to 4u
   std::uint64_t seed = 1;
