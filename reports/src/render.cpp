@@ -1381,7 +1381,7 @@ table { border-collapse: collapse; margin: .6em 0 1.4em; font-size: 13px; width:
 caption { text-align: left; font-weight: bold; padding: .3em 0; caption-side: top; }
 th, td { border: 1px solid var(--rule); padding: .25em .45em; vertical-align: top; text-align: left; }
 th { background: #f2f2f2; } td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
-td.rowhead { font-weight: bold; white-space: nowrap; } td.code { font-family: "DejaVu Sans Mono", monospace; font-size: 12px; }
+td.rowhead { font-weight: bold; white-space: nowrap; } td.code { font-family: "DejaVu Sans Mono", monospace; font-size: 12px; overflow-wrap: anywhere; }
 td.over { background: #fff1d6; } td.pre { white-space: pre-wrap; } td.bad { color: var(--bad); font-weight: bold; } td.good { color: var(--good); }
 td.verdict { font-weight: bold; white-space: nowrap; } td.holds { color: var(--good); } td.qualified { color: var(--warn); }
 td.fails { color: var(--bad); } td.study { color: #0b4f8a; } td.none { color: var(--muted); font-style: italic; font-weight: normal; }
