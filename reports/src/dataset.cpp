@@ -353,7 +353,13 @@ Dataset load_dataset(const std::filesystem::path& dir) {
 
   for (const char* study : {"drift", "accuracy", "lecture", "blend"}) {
     const std::string csv = std::string(study) + ".csv", sidecar = std::string(study) + ".json";
-    if (d.present[csv] && !d.present[sidecar])
+    // find, not operator[]: a study whose CSV the report does not read (blend.csv) must not
+    // enter the inputs list as "missing".
+    const auto has = [&](const std::string& f) {
+      const auto it = d.present.find(f);
+      return it != d.present.end() && it->second;
+    };
+    if (has(csv) && !has(sidecar))
       add(d, Diagnostic::Level::warning, sidecar,
           "the sidecar is missing: the header cannot say how this study was run");
   }
