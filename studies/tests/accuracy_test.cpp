@@ -197,8 +197,9 @@ TEST(AccuracyMetrics, geodesicAngleIsTheRotationAngleBetween) {
 // ~10 operations at 259 bits, each ≤ 2^-259 relative, i.e. ≤ 16·2^-259·|θ| (measured ≤ 8).
 // The cases: every quadrant, both operands of every relative size (the exponent difference
 // up to 1200, beyond double's range), operands that round up to a power of two in double
-// (the carry into the exponent that a first version got wrong: 0.1 rad errors at gimbal
-// lock), the branch cut near ±π, exact zeros of both signs, and infinities.
+// (the carry into the exponent that a first version got wrong: reference Euler angles off by
+// up to 2e-4 rad near gimbal lock), the branch cut near ±π, exact zeros of both signs, and
+// infinities.
 TEST(AccuracyMetrics, referenceAtan2AgreesWithMpfrAtan2) {
   using rot_study::Mp;
   std::mt19937_64 rng(11);
