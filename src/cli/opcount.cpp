@@ -31,6 +31,7 @@
 #include <rot/vec3.hpp>
 
 #include "commands.hpp"
+#include "counts_text.hpp"
 
 namespace rotcheck::cli {
 namespace {
@@ -74,13 +75,6 @@ const rot::Quaternion<double> kQ0 = rot::normalize(rot::Quaternion<double>{1, 2,
 const rot::Quaternion<double> kQ1 = rot::normalize(rot::Quaternion<double>{-5, 1, 7, 2});
 const rot::Vec3<double> kV{0.25, -1.5, 2.0};
 
-std::string counts_text(const rot::OpCounts& n) {
-  std::string s = fmt::format("{} mul + {} add", n.mul, n.add);
-  if (n.div) s += fmt::format(" + {} div", n.div);
-  if (n.sqrt) s += fmt::format(" + {} sqrt", n.sqrt);
-  if (n.trig) s += fmt::format(" + {} trig", n.trig);
-  return s;
-}
 
 void add_compose_and_rotate(std::vector<Row>& rows) {
   const Q q0 = lift(kQ0), q1 = lift(kQ1);

@@ -9,10 +9,8 @@
 // A peer failing a law is a finding, not an error: the exit status is 0 unless the run
 // itself fails; it is 1 when a peer's verdict differs from what the project's tests assert
 // (the peer's behaviour changed).
-#include <fcntl.h>
 #include <fmt/format.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -25,6 +23,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "subprocess.hpp"
 
 #ifndef ROT_PEERS_EXE
 #define ROT_PEERS_EXE ""
@@ -34,32 +33,6 @@ namespace rotcheck::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string run_capture(const std::string& exe, const std::string& rc_params, int& status) {
-  int fd[2];
-  if (pipe(fd) != 0) throw std::runtime_error("peers: pipe failed");
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("peers: fork failed");
-  if (pid == 0) {
-    dup2(fd[1], 1);
-    // RapidCheck's own notes (configuration, reproduce strings) go to stderr; everything is
-    // in the JSON, so they are dropped.
-    if (const int devnull = open("/dev/null", O_WRONLY); devnull >= 0) dup2(devnull, 2);
-    close(fd[0]);
-    close(fd[1]);
-    setenv("RC_PARAMS", rc_params.c_str(), 1);
-    execl(exe.c_str(), exe.c_str(), "--json", static_cast<char*>(nullptr));
-    std::perror("exec");
-    _exit(127);
-  }
-  close(fd[1]);
-  std::string out;
-  char buf[65536];
-  for (ssize_t n; (n = read(fd[0], buf, sizeof buf)) > 0;) out.append(buf, static_cast<size_t>(n));
-  close(fd[0]);
-  waitpid(pid, &status, 0);
-  return out;
-}
 
 std::string utc_now() {
   const std::time_t t = std::time(nullptr);
@@ -131,7 +104,7 @@ void add_peers_command(CLI::App& app, Context& ctx) {
     const std::string start = utc_now();
     const auto t0 = std::chrono::steady_clock::now();
     int status = 0;
-    const std::string out = run_capture(exe, rc, status);
+    const std::string out = capture_output({exe, "--json"}, rc, Stderr::discard, "peers", status);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
       throw std::runtime_error("peers: '" + exe + " --json' failed (status " + std::to_string(status) + ")");
     nlohmann::json j;

@@ -38,6 +38,8 @@
 #include <rot/rot.hpp>
 
 #include "commands.hpp"
+#include "counts_text.hpp"
+#include "subprocess.hpp"
 
 #ifndef ROT_PROPERTIES_DIR
 #define ROT_PROPERTIES_DIR ""
@@ -234,33 +236,6 @@ struct Runner {
   std::map<std::string, TestRun> runs;     // "Suite/type.property" -> result
   std::set<std::string> missing;           // "Suite.property" found in no executable
 
-  static std::string capture(const std::vector<std::string>& argv, const std::string& rc_params, int& status) {
-    int fd[2];
-    if (pipe(fd) != 0) throw std::runtime_error("prove: pipe failed");
-    const pid_t pid = fork();
-    if (pid < 0) throw std::runtime_error("prove: fork failed");
-    if (pid == 0) {
-      dup2(fd[1], 1);
-      dup2(fd[1], 2);
-      close(fd[0]);
-      close(fd[1]);
-      if (!rc_params.empty()) setenv("RC_PARAMS", rc_params.c_str(), 1);
-      std::vector<char*> args;
-      for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-      args.push_back(nullptr);
-      execv(args[0], args.data());
-      std::perror("exec");
-      _exit(127);
-    }
-    close(fd[1]);
-    std::string out;
-    char buf[65536];
-    for (ssize_t n; (n = read(fd[0], buf, sizeof buf)) > 0;) out.append(buf, static_cast<size_t>(n));
-    close(fd[0]);
-    waitpid(pid, &status, 0);
-    return out;
-  }
-
   void discover() {
     if (dir.empty() || !fs::is_directory(dir))
       throw std::runtime_error("prove: the property executables' folder '" + dir.string() +
@@ -276,7 +251,7 @@ struct Runner {
     std::sort(exes.begin(), exes.end());
     for (const auto& exe : exes) {
       int st = 0;
-      const std::string out = capture({exe.string(), "--gtest_list_tests"}, "", st);
+      const std::string out = capture_output({exe.string(), "--gtest_list_tests"}, "", Stderr::merge, "prove", st);
       std::istringstream in(out);
       std::string line, suite;
       while (std::getline(in, line)) {
@@ -317,7 +292,7 @@ struct Runner {
       std::string filter;
       for (const auto& f : filters) filter += (filter.empty() ? "" : ":") + f;
       int st = 0;
-      const std::string out = capture({exe.string(), "--gtest_color=no", "--gtest_filter=" + filter}, rc_params, st);
+      const std::string out = capture_output({exe.string(), "--gtest_color=no", "--gtest_filter=" + filter}, rc_params, Stderr::merge, "prove", st);
       parse(out, exe, st);
     }
   }
@@ -475,13 +450,6 @@ rot::OpCounts count(F&& f) {
   rot::CountScope scope;
   [[maybe_unused]] const auto r = f();
   return scope.counts();
-}
-std::string counts_text(const rot::OpCounts& n) {
-  std::string s = fmt::format("{} mul + {} add", n.mul, n.add);
-  if (n.div) s += fmt::format(" + {} div", n.div);
-  if (n.sqrt) s += fmt::format(" + {} sqrt", n.sqrt);
-  if (n.trig) s += fmt::format(" + {} trig", n.trig);
-  return s;
 }
 rot::Quaternion<C> liftq(const Q& q) { return {q.w, q.x, q.y, q.z}; }
 rot::Vec3<C> liftv(const V& v) { return {v.x, v.y, v.z}; }
