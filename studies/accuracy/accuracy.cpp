@@ -122,6 +122,7 @@ std::vector<OpDesc> all_ops(const Config& config) {
   std::vector<OpDesc> ops;
   add_conversion_ops(ops);
   add_euler_ops(ops, config.sweep_sequences);
+  add_peer_ops(ops);
   if (!config.only.empty()) {
     std::vector<OpDesc> kept;
     for (auto& op : ops)
@@ -270,7 +271,8 @@ void run_table(TaskOut& out, const OpDesc& op, int sidx, const Config& config) {
   const std::uint64_t per = (config.samples + op.regimes.size() - 1) / op.regimes.size();
   std::vector<Accum> all(nalg);
   for (const Regime& regime : op.regimes) {
-    std::mt19937_64 rng = stream(config.seed, op.operation + "|" + scalar + "|" + regime.name);
+    const std::string& name = op.stream.empty() ? op.operation : op.stream;
+    std::mt19937_64 rng = stream(config.seed, name + "|" + scalar + "|" + regime.name);
     std::vector<Accum> acc(nalg);
     for (std::uint64_t n = 0; n < per; ++n) {
       const long double d = draw_distance(rng, regime.range, u, tlo);
@@ -401,9 +403,11 @@ Result run(const Config& config,
       result.inputs_per_operation = static_cast<std::uint64_t>(r.value);
       break;
     }
-  // The 4u goal: per library algorithm (not naive), in double, over every regime.
+  // The 4u goal: per library algorithm (not naive), in double, over every regime; the peers_
+  // comparisons are not library operations (their rot rows repeat a library op's inputs).
   for (const auto& op : ops)
     for (const auto& alg : op.algorithms) {
+      if (op.peers) continue;
       if (alg.rfind("naive", 0) == 0 || alg == "correctly-rounded") continue;
       Goal g{op.operation, alg, 0, "", 0, 0, false, 0};
       bool seen = false;

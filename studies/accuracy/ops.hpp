@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <functional>
 #include <limits>
 #include <random>
@@ -48,12 +49,20 @@ struct OpDesc {
   std::vector<Kind> sweeps;             // singularities swept
   bool has_angle = false;               // emit angle_max_u / angle_p999_u
   bool euler = false;                   // emit backward_* too (primary is the backward error)
+  // A comparison with other libraries (ops_peers.cpp), not a library operation: outside the
+  // 4u goal, and its algorithms other than "rot" and "correctly-rounded" are peers.
+  bool peers = false;
+  // The name of the input streams, if not the operation's: a peers_ op that draws its inputs
+  // exactly as a library op does reads that op's streams, so both see the same inputs.
+  std::string stream;
   std::array<EvalFn, 3> eval;           // float, double, long double
 };
 
 // The operations, in table order (defined in ops_*.cpp).
 void add_conversion_ops(std::vector<OpDesc>& ops);
 void add_euler_ops(std::vector<OpDesc>& ops, const std::vector<std::string>& sweep_sequences);
+// Eigen 3.4 and glm 0.9.9 beside rot on the operations studies/bench times (ops_peers.cpp).
+void add_peer_ops(std::vector<OpDesc>& ops);
 
 // ---- helpers shared by the ops files --------------------------------------------------
 
@@ -223,6 +232,133 @@ rot::AxisAngle<S> axis_angle_near(std::mt19937_64& rng, Kind kind, long double d
 template <class S>
 rot::Vec3<S> random_vector(std::mt19937_64& rng) {
   return rot::random_unit_vector<S>(rng);
+}
+
+
+// ---- evaluation helpers shared by the ops files -----------------------------------------
+
+// Runs one algorithm on one input; an exception (rot::invalid_rotation, ...) is counted as
+// thrown, not as an error value.
+template <class F>
+SampleError guarded(F&& f) {
+  try {
+    return f();
+  } catch (const std::exception&) {
+    SampleError e;
+    e.threw = true;
+    return e;
+  }
+}
+
+inline SampleError nan_error() {
+  SampleError e;
+  e.nan = true;
+  return e;
+}
+
+template <class S>
+SampleError rotation_error(const rot::Quaternion<S>& q, const rot::Quaternion<Mp>& ref) {
+  if (!finite(q)) return nan_error();
+  return {geodesic(promote(q), ref), 0};
+}
+template <class S>
+SampleError rotation_error(const rot::Mat3<S>& m, const rot::Mat3<Mp>& ref) {
+  if (!finite(m)) return nan_error();
+  return {geodesic(promote(m), ref), 0};
+}
+// Axis-angle output: the geodesic angle between the rotations rebuilt (in MPFR) from the
+// output and from the reference; angle = the error of the angle itself.
+template <class S>
+SampleError rotation_error(const rot::AxisAngle<S>& a, const rot::AxisAngle<Mp>& ref,
+                           const rot::Quaternion<Mp>& ref_q) {
+  if (!finite(a.axis) || !finite(a.angle)) return nan_error();
+  const rot::AxisAngle<Mp> p = promote(a);
+  return {geodesic(rot::to_quaternion(p), ref_q), angle_error(p.angle, ref.angle)};
+}
+template <class S>
+SampleError rotation_error(const rot::RotationVector<S>& r, const rot::Quaternion<Mp>& ref_q) {
+  if (!finite(r.v)) return nan_error();
+  return {geodesic(rot::to_quaternion(promote(r)), ref_q), 0};
+}
+template <class S>
+SampleError vector_error(const rot::Vec3<S>& v, const rot::Vec3<Mp>& ref) {
+  if (!finite(v)) return nan_error();
+  return {relative_error(promote(v), ref), 0};
+}
+
+// ---- Euler angles -------------------------------------------------------------------------
+
+// Angles of the sequence in S: first and third uniform in [−π, π); the middle one uniform in
+// its range (kind uniform) or at distance d from one of the two singular values, chosen at
+// random (kind gimbal; d = 0 is the lock itself, to the rounding of the singular value).
+template <class S>
+rot::EulerAngles<S> euler_near(std::mt19937_64& rng, const rot::EulerSequence& seq, Kind kind,
+                               long double d) {
+  const S p = rot::pi<S>();
+  rot::EulerAngles<S> e;
+  e.seq = seq;
+  e.a = S(p * S(S(2) * uniform<S>(rng) - S(1)));
+  e.c = S(p * S(S(2) * uniform<S>(rng) - S(1)));
+  const bool proper = rot::is_proper(seq);
+  if (kind == Kind::gimbal) {
+    const std::array<S, 2> singular = rot::euler_middle_singular<S>(seq);
+    const bool upper = coin(rng);
+    e.b = upper ? S(singular[1] - S(d)) : S(singular[0] + S(d));
+  } else if (proper) {
+    e.b = S(p * uniform<S>(rng));
+  } else {
+    e.b = S(p * S(uniform<S>(rng) - S(1) / S(2)));
+  }
+  return e;
+}
+
+// The input quaternion of a to_euler case: uniform rotations for kind uniform, otherwise the
+// rotation of angles near lock (rounded in S).
+template <class S>
+rot::Quaternion<S> euler_input(std::mt19937_64& rng, const rot::EulerSequence& seq, Kind kind,
+                               long double d) {
+  if (kind == Kind::uniform) return rot::random_rotation<S>(rng);
+  return rot::to_quaternion(euler_near<S>(rng, seq, kind, d));
+}
+
+// The largest circular error of the three angles (the forward error of an Euler output).
+inline double euler_angle_error(const rot::EulerAngles<Mp>& p, const rot::EulerAngles<Mp>& ref) {
+  double angle = angle_error(p.a, ref.a);
+  const double eb = angle_error(p.b, ref.b), ec = angle_error(p.c, ref.c);
+  if (eb > angle) angle = eb;
+  if (ec > angle) angle = ec;
+  return angle;
+}
+
+// An Euler output: the backward error (the geodesic distance between the input rotation and
+// the rotation rebuilt in MPFR from the returned angles) and the forward angle error.
+template <class S>
+SampleError euler_error(const rot::EulerAngles<S>& e, const rot::EulerAngles<Mp>& ref,
+                        const rot::Quaternion<Mp>& input) {
+  if (!finite(e.a) || !finite(e.b) || !finite(e.c)) {
+    SampleError r;
+    r.nan = true;
+    return r;
+  }
+  const rot::EulerAngles<Mp> p = promote(e);
+  return {geodesic(rot::to_quaternion(p), input), euler_angle_error(p, ref)};
+}
+
+
+// The inputs of a SLERP case: q0 uniform; q1 = q0 r with r the rotation by d (kind zero:
+// near-identical, q0·q1 ≈ 1) or −q0 r (kind antipodal: the same rotation pair, but
+// q0·q1 ≈ −1 on S³); uniform: independent. t uniform in [0, 1).
+template <class S>
+void slerp_inputs(std::mt19937_64& rng, Kind kind, long double d, rot::Quaternion<S>& q0,
+                  rot::Quaternion<S>& q1, S& t) {
+  q0 = rot::random_rotation<S>(rng);
+  if (kind == Kind::uniform) {
+    q1 = rot::random_rotation<S>(rng);
+  } else {
+    q1 = q0 * rotation_near<S>(rng, Kind::zero, d, false);
+    if (kind == Kind::antipodal) q1 = -q1;
+  }
+  t = uniform<S>(rng);
 }
 
 }  // namespace rot_study::accuracy

@@ -13,52 +13,6 @@ namespace rot_study::accuracy {
 
 namespace {
 
-template <class F>
-SampleError guarded(F&& f) {
-  try {
-    return f();
-  } catch (const std::exception&) {
-    SampleError e;
-    e.threw = true;
-    return e;
-  }
-}
-
-SampleError nan_error() {
-  SampleError e;
-  e.nan = true;
-  return e;
-}
-
-template <class S>
-SampleError rotation_error(const rot::Quaternion<S>& q, const rot::Quaternion<Mp>& ref) {
-  if (!finite(q)) return nan_error();
-  return {geodesic(promote(q), ref), 0};
-}
-template <class S>
-SampleError rotation_error(const rot::Mat3<S>& m, const rot::Mat3<Mp>& ref) {
-  if (!finite(m)) return nan_error();
-  return {geodesic(promote(m), ref), 0};
-}
-// Axis-angle output: the geodesic angle between the rotations rebuilt (in MPFR) from the
-// output and from the reference; angle = the error of the angle itself.
-template <class S>
-SampleError rotation_error(const rot::AxisAngle<S>& a, const rot::AxisAngle<Mp>& ref,
-                           const rot::Quaternion<Mp>& ref_q) {
-  if (!finite(a.axis) || !finite(a.angle)) return nan_error();
-  const rot::AxisAngle<Mp> p = promote(a);
-  return {geodesic(rot::to_quaternion(p), ref_q), angle_error(p.angle, ref.angle)};
-}
-template <class S>
-SampleError rotation_error(const rot::RotationVector<S>& r, const rot::Quaternion<Mp>& ref_q) {
-  if (!finite(r.v)) return nan_error();
-  return {geodesic(rot::to_quaternion(promote(r)), ref_q), 0};
-}
-template <class S>
-SampleError vector_error(const rot::Vec3<S>& v, const rot::Vec3<Mp>& ref) {
-  if (!finite(v)) return nan_error();
-  return {relative_error(promote(v), ref), 0};
-}
 template <class S>
 SampleError scalar_error(const S& x, const Mp& ref) {
   if (!finite(x)) return nan_error();
@@ -330,20 +284,12 @@ Errors rotate_rodrigues(std::mt19937_64& rng, Kind kind, long double d) {
 
 // ---- SLERP ----------------------------------------------------------------------------------
 
-// q0 uniform; q1 = q0 r with r the rotation by d (kind zero: near-identical, q0·q1 ≈ 1) or
-// −q0 r (kind antipodal: the same rotation pair, but q0·q1 ≈ −1 on S³); uniform: independent.
-// t uniform in [0, 1). All measured against the library's slerp in MPFR.
+// The inputs of slerp_inputs (ops.hpp). All measured against the library's slerp in MPFR.
 template <class S>
 Errors slerp_op(std::mt19937_64& rng, Kind kind, long double d) {
-  const rot::Quaternion<S> q0 = rot::random_rotation<S>(rng);
-  rot::Quaternion<S> q1;
-  if (kind == Kind::uniform) {
-    q1 = rot::random_rotation<S>(rng);
-  } else {
-    q1 = q0 * rotation_near<S>(rng, Kind::zero, d, false);
-    if (kind == Kind::antipodal) q1 = -q1;
-  }
-  const S t = uniform<S>(rng);
+  rot::Quaternion<S> q0, q1;
+  S t;
+  slerp_inputs<S>(rng, kind, d, q0, q1, t);
   const rot::Quaternion<Mp> ref = rot::slerp(promote(q0), promote(q1), Mp(t));
   Errors out;
   out.e[0] = guarded([&] { return rotation_error(rot::slerp(q0, q1, t), ref); });

@@ -15,66 +15,6 @@ namespace rot_study::accuracy {
 
 namespace {
 
-template <class F>
-SampleError guarded(F&& f) {
-  try {
-    return f();
-  } catch (const std::exception&) {
-    SampleError e;
-    e.threw = true;
-    return e;
-  }
-}
-
-// Angles of the sequence in S: first and third uniform in [−π, π); the middle one uniform in
-// its range (kind uniform) or at distance d from one of the two singular values, chosen at
-// random (kind gimbal; d = 0 is the lock itself, to the rounding of the singular value).
-template <class S>
-rot::EulerAngles<S> euler_near(std::mt19937_64& rng, const rot::EulerSequence& seq, Kind kind,
-                               long double d) {
-  const S p = rot::pi<S>();
-  rot::EulerAngles<S> e;
-  e.seq = seq;
-  e.a = S(p * S(S(2) * uniform<S>(rng) - S(1)));
-  e.c = S(p * S(S(2) * uniform<S>(rng) - S(1)));
-  const bool proper = rot::is_proper(seq);
-  if (kind == Kind::gimbal) {
-    const std::array<S, 2> singular = rot::euler_middle_singular<S>(seq);
-    const bool upper = coin(rng);
-    e.b = upper ? S(singular[1] - S(d)) : S(singular[0] + S(d));
-  } else if (proper) {
-    e.b = S(p * uniform<S>(rng));
-  } else {
-    e.b = S(p * S(uniform<S>(rng) - S(1) / S(2)));
-  }
-  return e;
-}
-
-// The input quaternion of a to_euler case: uniform rotations for kind uniform, otherwise the
-// rotation of angles near lock (rounded in S).
-template <class S>
-rot::Quaternion<S> euler_input(std::mt19937_64& rng, const rot::EulerSequence& seq, Kind kind,
-                               long double d) {
-  if (kind == Kind::uniform) return rot::random_rotation<S>(rng);
-  return rot::to_quaternion(euler_near<S>(rng, seq, kind, d));
-}
-
-template <class S>
-SampleError euler_error(const rot::EulerAngles<S>& e, const rot::EulerAngles<Mp>& ref,
-                        const rot::Quaternion<Mp>& input) {
-  if (!finite(e.a) || !finite(e.b) || !finite(e.c)) {
-    SampleError r;
-    r.nan = true;
-    return r;
-  }
-  const rot::EulerAngles<Mp> p = promote(e);
-  double angle = angle_error(p.a, ref.a);
-  const double eb = angle_error(p.b, ref.b), ec = angle_error(p.c, ref.c);
-  if (eb > angle) angle = eb;
-  if (ec > angle) angle = ec;
-  return {geodesic(rot::to_quaternion(p), input), angle};
-}
-
 template <class S>
 Errors quaternion_to_euler(std::mt19937_64& rng, const rot::EulerSequence& seq, Kind kind,
                            long double d) {

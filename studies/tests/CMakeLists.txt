@@ -16,6 +16,12 @@ rot_add_test(rot_study_accuracy_test
   LABELS study
   LIBS rot_studies rot::multiprecision
   TIMEOUT 300)
+# The peers comparison of the accuracy study (Eigen and glm beside rot, ops_peers.cpp).
+rot_add_test(rot_study_accuracy_peers_test
+  SOURCES accuracy_peers_test.cpp
+  LABELS study
+  LIBS rot_studies rot::multiprecision
+  TIMEOUT 120)
 rot_add_test(rot_study_lecture_test
   SOURCES lecture_test.cpp
   LABELS study

@@ -55,8 +55,8 @@ double sweep_max(const acc::Result& r, const std::string& scalar, const std::str
 TEST(AccuracyStudy, quickPresetCoversEveryOperationScalarAndRegime) {
   const acc::Result& r = quick();
   EXPECT_FALSE(r.interrupted);
-  // 21 non-Euler operations + 4 × 12 intrinsic Euler ones.
-  EXPECT_EQ(r.operations, 21u + 48u);
+  // 21 non-Euler operations + 4 × 12 intrinsic Euler ones + 8 peers_ comparisons (ops_peers.cpp).
+  EXPECT_EQ(r.operations, 21u + 48u + 8u);
   EXPECT_EQ(r.inputs_per_operation, 600u);
   std::set<std::string> ops, scalars;
   for (const auto& row : r.rows) {
@@ -76,6 +76,7 @@ TEST(AccuracyStudy, quickPresetCoversEveryOperationScalarAndRegime) {
 TEST(AccuracyStudy, libraryAlgorithmsNeverReturnNanOrThrow) {
   for (const auto& row : quick().rows) {
     if (row.algorithm.rfind("naive", 0) == 0) continue;
+    if (row.algorithm == "eigen" || row.algorithm == "glm") continue;  // peers: accuracy_peers_test.cpp
     if (row.metric == "nan_count" || row.metric == "throw_count") {
       EXPECT_EQ(row.value, 0) << row.scalar << " " << row.operation << " " << row.algorithm << " " << row.regime
                               << " " << row.metric;
