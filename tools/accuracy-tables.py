@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Markdown tables of an accuracy run (accuracy.csv + accuracy.json in DIR), as pasted into
 studies/accuracy/README.md "Last run": the worst max error in u per operation and scalar
-(all regimes), the worst double regime, the correctly rounded floor, and the 4u goal.
+(all regimes), the worst double regime, the correctly rounded floor, and the 4u goal; then the
+peers_ operations (rot beside Eigen and glm, README "Peers") in a table of their own.
 
     tools/accuracy-tables.py build/studies
 """
@@ -43,6 +44,8 @@ def main(folder):
     print("| operation | algorithm | float max u | double max u (worst regime) | long double max u | double floor | 4u met |")
     print("|---|---|---|---|---|---|---|")
     euler = defaultdict(lambda: defaultdict(list))
+    peers = [op for op in ops if op.startswith("peers_")]
+    ops = [op for op in ops if not op.startswith("peers_")]
     for op in ops:
         family = next((f for f in ("quaternion_to_euler", "matrix_to_euler", "euler_to_quaternion",
                                    "euler_to_matrix") if op.startswith(f + "_")), None)
@@ -81,6 +84,37 @@ def main(folder):
         worst_of = lambda sc: fmt(max(d[sc])) if d[sc] else "–"
         print(f"| {fam} | {worst_of('float')} | {worst_of('double')} | {worst_of('long-double')} | "
               f"{fmt(max(d['floor']))} | {len(met)}/{len(d['met'])} ({', '.join(met) if met else 'none'}) |")
+    if not peers:
+        return
+    # The floor of a peers_ op: its own correctly-rounded rows (normalize), else those of the
+    # library op whose inputs it shares (ops_peers.cpp).
+    shares = {"peers_quaternion_to_matrix": "quaternion_to_matrix", "peers_matrix_to_quaternion": "matrix_to_quaternion",
+              "peers_slerp": "slerp", "peers_rotate_axis_angle": "rotate_rodrigues", "peers_rotate_fast": "rotate_fast",
+              "peers_quaternion_to_euler_ZYX": "quaternion_to_euler_ZYX", "peers_matrix_to_euler_XYZ": "matrix_to_euler_XYZ"}
+    print("\n| operation | float: rot / Eigen / glm | double: rot / Eigen / glm (worst regime) | "
+          "long double: rot / Eigen / glm | double floor |")
+    print("|---|---|---|---|---|")
+    for op in peers:
+        cells = []
+        for s in ("float", "double", "long-double"):
+            parts = []
+            for alg in ("rot", "eigen", "glm"):
+                k = (s, op, alg)
+                if k not in regime:
+                    parts.append("–")
+                    continue
+                c = fmt(worst[k])
+                if s == "double":
+                    c += f" ({regime[k]})"
+                if nan[k]:
+                    c += f", NaN {nan[k]}"
+                parts.append(c)
+            cells.append(" / ".join(parts))
+        fk = ("double", op, "correctly-rounded")
+        if fk not in regime:
+            fk = ("double", shares.get(op, op), "correctly-rounded")
+        floor = fmt(worst[fk]) if fk in regime else "–"
+        print(f"| {op} | {cells[0]} | {cells[1]} | {cells[2]} | {floor} |")
 
 
 if __name__ == "__main__":

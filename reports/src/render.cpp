@@ -997,6 +997,105 @@ void bench_tables(Document& doc, Section& s, const Dataset& d, const Json* ops) 
   if (d.bench_native) bench_table(doc, s, *d.bench_native, "bench_native.json", ops);
 }
 
+// Speed beside accuracy (issue 7: "where a peer is faster because it is less accurate, show the
+// accuracy of both"): for each benchmarked operation that the accuracy study measures in rot,
+// Eigen and glm (its peers_ operations, studies/accuracy/ops_peers.cpp), the ratio rot / the
+// faster peer from bench.json beside the worst max error in u of each library from
+// accuracy.csv. The floor is the correctly rounded result on the same inputs: the peers_ op's
+// own, or that of the library op whose inputs it shares.
+void bench_accuracy_table(Document& doc, Section& s, const Dataset& d) {
+  struct Pair {
+    const char *bench, *peers, *library;
+  };
+  static const Pair pairs[] = {{"quat_rotate_fast", "peers_rotate_fast", "rotate_fast"},
+                               {"axis_angle_rotate", "peers_rotate_axis_angle", "rotate_rodrigues"},
+                               {"quat_to_mat", "peers_quaternion_to_matrix", "quaternion_to_matrix"},
+                               {"mat_to_quat", "peers_matrix_to_quaternion", "matrix_to_quaternion"},
+                               {"slerp", "peers_slerp", "slerp"},
+                               {"normalize", "peers_normalize", "peers_normalize"},
+                               {"euler_from_quat", "peers_quaternion_to_euler_ZYX", "quaternion_to_euler_ZYX"},
+                               {"euler_from_mat", "peers_matrix_to_euler_XYZ", "matrix_to_euler_XYZ"}};
+  // (scalar, operation, algorithm) -> worst regime's max_u, that regime, NaN + thrown count
+  struct Worst {
+    double max_u = -1;
+    std::string regime;
+    double bad = 0;
+  };
+  std::map<std::tuple<std::string, std::string, std::string>, Worst> worst;
+  bool any = false;
+  for (const auto& r : d.accuracy) {
+    if (r.regime == "all") continue;
+    any = any || r.operation.rfind("peers_", 0) == 0;
+    Worst& w = worst[{r.scalar, r.operation, r.algorithm}];
+    const double v = std::isnan(r.value) ? std::numeric_limits<double>::infinity() : r.value;  // no finite sample
+    if (r.metric == "max_u" && v > w.max_u) {
+      w.max_u = v;
+      w.regime = r.regime;
+    }
+    if (r.metric == "nan_count" || r.metric == "throw_count") w.bad += r.value;
+  }
+  if (!any) {
+    doc.paragraph(s, "Accuracy beside speed: accuracy.csv has no peers_ operations (rot, Eigen and glm measured on the "
+                     "benchmarked operations): run rotcheck study accuracy without --only, or with --only peers_.");
+    return;
+  }
+  std::map<std::tuple<std::string, std::string, std::string>, std::map<std::string, double>> ns;
+  if (d.bench)
+    for (const auto& e : read_bench(*d.bench).entries) ns[{e.op, e.scalar, e.mode}][e.impl] = e.ns;
+  auto ratio = [&](const char* op, const std::string& sc, const char* mode) -> Cell {
+    const auto it = ns.find({op, sc, mode});
+    if (it == ns.end() || !it->second.count("rot")) return {"—", "num"};
+    const auto& m = it->second;
+    const char* faster = nullptr;
+    double best = std::numeric_limits<double>::infinity();
+    for (const char* p : {"eigen", "glm"})
+      if (m.count(p) && m.at(p) < best) {
+        best = m.at(p);
+        faster = p;
+      }
+    if (!faster) return {"—", "num"};
+    const double r = m.at("rot") / best;
+    return {fmt::format("{} ({})", f2(r), faster == std::string("eigen") ? "Eigen" : "glm"), r > 1.10 ? "num over" : "num"};
+  };
+  auto acc = [&](const std::string& sc, const std::string& op, const std::string& floor_op, const char* alg) -> Cell {
+    const auto it = worst.find({sc, op, alg});
+    if (it == worst.end() || it->second.regime.empty()) return {"—", "num"};
+    Cell c{g3(it->second.max_u) + " (" + it->second.regime + ")", "num"};
+    const auto fl = worst.find({sc, floor_op, "correctly-rounded"});
+    if (fl != worst.end() && !fl->second.regime.empty() && it->second.max_u > 100 * fl->second.max_u) c.cls += " bad";
+    if (it->second.bad != 0) {
+      c.text += " · " + count(it->second.bad) + " NaN/thrown";
+      c.cls += " bad";
+    }
+    return c;
+  };
+  Table t{"bench-accuracy", "Speed beside accuracy: rot, Eigen and glm on the benchmarked operations",
+          std::string("Speed: rot / the faster of Eigen and glm (named), median ns/op of bench.json (-O2), marked above "
+                      "1.10; ") +
+              (d.bench ? "" : "bench.json is missing (run make bench), so no ratios; ") +
+              "accuracy: the largest error in u over the accuracy study's inputs (accuracy.csv, peers_ operations: the "
+              "bench adapters' exact calls), worst regime named — rotations by the geodesic angle, vectors by the "
+              "relative error, Euler angles by the backward error (the rotation rebuilt from the angles, so Eigen's "
+              "other angle ranges do not count), normalize by the largest relative error of a component. floor: the "
+              "correctly rounded result on the same inputs; in red: more than 100× the floor (digits lost). Euler: ZYX from a quaternion (glm::eulerAngles; Eigen "
+              "through toRotationMatrix), XYZ from a matrix.",
+          {"operation", "scalar", "rot / faster peer, throughput", "rot / faster peer, latency", "rot max u", "Eigen max u",
+           "glm max u", "floor"},
+          {}};
+  for (const Pair& p : pairs) {
+    for (const std::string sc : {"double", "float"}) {
+      if (!worst.count({sc, p.peers, "rot"})) continue;
+      std::vector<Cell> row{{p.bench, "rowhead"}, {sc}, ratio(p.bench, sc, "throughput"), ratio(p.bench, sc, "latency"),
+                            acc(sc, p.peers, p.library, "rot"), acc(sc, p.peers, p.library, "eigen"),
+                            acc(sc, p.peers, p.library, "glm")};
+      const auto fl = worst.find({sc, p.library, "correctly-rounded"});
+      row.push_back({fl == worst.end() || fl->second.regime.empty() ? "—" : g3(fl->second.max_u), "num"});
+      t.rows.push_back(std::move(row));
+    }
+  }
+  doc.table(s, std::move(t));
+}
+
 // What the report's own data say about a claim whose verdict points to a study (shown beside
 // claims.json's evidence; the verdict stays claims.json's). Selected numbers, none computed.
 std::string data_evidence(const Dataset& d, const std::string& id) {
@@ -1084,6 +1183,7 @@ void cost_section(Document& doc, const Dataset& d) {
   }
   memory_tables(doc, s, d, ops);
   bench_tables(doc, s, d, ops);
+  bench_accuracy_table(doc, s, d);
   doc.sections.push_back(std::move(s));
 }
 
