@@ -117,19 +117,23 @@ TEST(AccuracyPeers, peerOperationsSeeTheLibraryOperationsInputs) {
 // atan2(2(xy + wz), w² + x² − y² − z²), whose arguments are rounding noise too (cos b ≈ 0 times
 // something): an arbitrary angle. The rotation rebuilt from glm's angles is then off by O(1)
 // rad. The quick sample has ~19 inputs exactly at lock (1 in 16 of 300 gimbal inputs);
-// bound asserted: > 0.1 rad in every scalar (measured: 3.1 rad, a half turn, in each). rot stays within 8u: its
-// default-run maximum over the 12 sequences is 5.8u (README), the correctly rounded floor
-// ~4.1u; 8u leaves 2u over the measured maximum. Eigen goes through the matrix and atan2 of
-// the matrix entries (no such branch): also within 8u.
+// bound asserted: > 0.1 rad in every scalar (measured: 3.1 rad, a half turn, in each).
+// rot stays within 10u: the default run's worst over the 12 sequences is 7.8u in float, 5.8u
+// in double, 5.5u in long double (README "Last run"; the correctly rounded floor ~4.1u), and
+// the quick inputs are a prefix of those; 10u leaves 2u for changes of the library's rounding.
+// Eigen goes through the matrix and atan2 of its entries (no such branch): its error is the
+// sum of its two steps, toRotationMatrix (≤ 3.9u, peers_quaternion_to_matrix at 10^5) and
+// eulerAngles of the rounded matrix (≤ 6.4u, peers_matrix_to_euler_XYZ at 10^5): ≤ 10.3u;
+// asserted ≤ 12u.
 TEST(AccuracyPeers, glmEulerAnglesLosesTheRotationAtGimbalLock) {
   const auto m = index_rows(peers_quick());
   for (const std::string& s : kScalars) {
     const double u = s == "float" ? std::ldexp(1.0, -24) : s == "double" ? std::ldexp(1.0, -53) : std::ldexp(1.0, -64);
     const double glm_rad = value(m, s, "peers_quaternion_to_euler_ZYX", "glm", "gimbal", "backward_max_u") * u;
     EXPECT_GT(glm_rad, 0.1) << s;
-    EXPECT_LE(value(m, s, "peers_quaternion_to_euler_ZYX", "rot", "gimbal", "backward_max_u"), 8) << s;
-    EXPECT_LE(value(m, s, "peers_quaternion_to_euler_ZYX", "eigen", "gimbal", "backward_max_u"), 8) << s;
-    EXPECT_LE(value(m, s, "peers_quaternion_to_euler_ZYX", "eigen", "uniform", "backward_max_u"), 8) << s;
+    EXPECT_LE(value(m, s, "peers_quaternion_to_euler_ZYX", "rot", "gimbal", "backward_max_u"), 10) << s;
+    EXPECT_LE(value(m, s, "peers_quaternion_to_euler_ZYX", "eigen", "gimbal", "backward_max_u"), 12) << s;
+    EXPECT_LE(value(m, s, "peers_quaternion_to_euler_ZYX", "eigen", "uniform", "backward_max_u"), 12) << s;
     // Not asserted: glm's yaw asin(−2(xz − wy)) also loses accuracy like u / cos(yaw) short of
     // the lock, so even uniform rotations come out worse (quick sample: 19u float, 11u double).
   }
