@@ -500,7 +500,9 @@ void accuracy_section(Document& doc, const Dataset& d) {
   doc.paragraph(s, "Each cell: maximum / 99.9th percentile of the error in units of u of the scalar, over the inputs "
                    "of that regime; for Euler outputs both the angle error (ill-conditioned at gimbal lock) and the "
                    "backward error (the rotation rebuilt from the angles) are shown. Cells in double above the "
-                   "library's 4 u goal are marked; NaN counts are shown when non-zero.");
+                   "library's 4 u goal are marked; NaN counts are shown when non-zero. The peers_ operations measure "
+                   "Eigen and glm beside rot on the same inputs (their cells are not marked: the goal is rot's); see "
+                   "“Speed beside accuracy” under Cost.");
   for (const auto& sc : sorted_unique(scalars, kScalarOrder)) {
     Table t{"accuracy-" + sc, "Error in u — " + sc, "", {"operation", "algorithm", "measure"}, {}};
     for (const auto& rg : regime_list) t.head.push_back(rg);
@@ -529,7 +531,9 @@ void accuracy_section(Document& doc, const Dataset& d) {
           const auto nan = v.find({sc, op, alg, rg, "nan_count"});
           const auto thrown = v.find({sc, op, alg, rg, "throw_count"});
           Cell c{g3(mx->second) + (p != v.end() ? " / " + g3(p->second) : ""), "num"};
-          if (sc == "double" && (m.label != std::string("angle")) && !(mx->second <= 4.0)) c.cls += " over";
+          // The 4u goal is the library's: a peer's cells (peers_ operations) are not marked.
+          const bool peer = alg == "eigen" || alg == "glm";
+          if (sc == "double" && !peer && (m.label != std::string("angle")) && !(mx->second <= 4.0)) c.cls += " over";
           if (nan != v.end() && nan->second != 0) {
             c.text += " · " + count(nan->second) + " NaN";
             c.cls += " bad";
