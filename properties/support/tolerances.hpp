@@ -32,7 +32,9 @@ inline constexpr double triple_product = 6.05;
 inline constexpr double norm = 2.55;
 // norm(pq) against |p||q|: the product's ‖Δ‖₂ ≤ 2·γ_4|p||q| = 4ε, plus norm's 2.5ε.
 inline constexpr double norm_of_product = 6.55;
-// normalize(q), each component (≤ 1 in size): q/m (u), √|q/m|² (γ_4/2 + u = 3u), ÷ (u): 5u.
+// normalize(q), each component (≤ 1 in size): q/m (u, multiprecision types; float and double
+// scale by a power of two, exactly, or not at all), √|q/m|² (γ_4/2 + u = 3u), ÷ (u): 5u.
+// (float works in double: 0.5u plus 2^-29 u.)
 inline constexpr double normalize = 2.55;
 // inverse(q), each component relative to |q|⁻¹: q/m (u), |q/m|² (γ_4), ·m (u), ÷ (u): 7u.
 inline constexpr double inverse = 3.55;

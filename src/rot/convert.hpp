@@ -2,7 +2,10 @@
 // no header includes its peers in a cycle. See conventions.hpp for the conventions.
 #pragma once
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include <string>
 
@@ -24,6 +27,10 @@ template <Scalar S>
 inline Mat3<S> to_matrix(const Quaternion<S>& q) {
   const S ww = q.w * q.w, xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
   const S n = ww + xx + yy + zz;
+  // Kept with four divisions: one reciprocal and products (3 divisions fewer) measured no
+  // faster in throughput and 1.1× in latency, and 1 − d for the reciprocal of a near-unit
+  // |q|² (no division at all) rounds ties the wrong way for |q|² just below 1 — a bias that
+  // doubled the determinant defect of the drift study's matrix chains (studies/bench README).
   const S s = S(2) / n;
   const S xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
   const S wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
@@ -32,41 +39,68 @@ inline Mat3<S> to_matrix(const Quaternion<S>& q) {
            {S(s * (xz - wy)), S(s * (yz + wx)), S((ww - xx - yy + zz) / n)}}};
 }
 
+namespace detail {
+// c ? a : b without a jump for float and double (GCC turns ?: on doubles into a jump when
+// it cannot prove both sides cheap; here c is data-dependent and unpredictable).
+template <Scalar S>
+inline S select(bool c, const S& a, const S& b) {
+  if constexpr (std::is_same_v<S, double> || std::is_same_v<S, float>) {
+    using U = std::conditional_t<sizeof(S) == 8, std::uint64_t, std::uint32_t>;
+    const U m = U(0) - U(c);
+    return std::bit_cast<S>(U((std::bit_cast<U>(a) & m) | (std::bit_cast<U>(b) & ~m)));
+  } else {
+    return c ? a : b;
+  }
+}
+}  // namespace detail
+
 // Rotation matrix → unit quaternion with w ≥ 0, by Shepperd's largest-pivot method
 // (S. W. Shepperd, "Quaternion from rotation matrix", J. Guidance and Control 1(3), 1978):
 // of 4w², 4x², 4y², 4z² (each 1 ± the diagonal entries) take the largest, whose square root
 // is ≥ 1, and divide only by it. The plain trace formula w = √(1 + tr R)/2 loses every digit
 // near the half turn (tr R → −1), where w → 0.
+
 template <Scalar S>
 inline Quaternion<S> to_quaternion(const Mat3<S>& r) {
   using std::sqrt;
   const S m00 = r.m[0][0], m11 = r.m[1][1], m22 = r.m[2][2];
-  const S t[4] = {S(S(1) + m00 + m11 + m22), S(S(1) + m00 - m11 - m22), S(S(1) - m00 + m11 - m22),
-                  S(S(1) - m00 - m11 + m22)};
-  int k = 0;
-  for (int i = 1; i < 4; ++i)
-    if (t[i] > t[k]) k = i;
-  const S root = sqrt(t[k]);    // 2|q_k|, ≥ 1 for a rotation
+  // Row k of the symmetric matrix 4 q qᵀ (in the order w, x, y, z) is 4 q_k q: the diagonal
+  // entries are 4q_k² = t_k, the others sums and differences of off-diagonal entries of R.
+  const S t0 = S(S(1) + m00 + m11 + m22), t1 = S(S(1) + m00 - m11 - m22),
+          t2 = S(S(1) - m00 + m11 - m22), t3 = S(S(1) - m00 - m11 + m22);
+  const S dx = S(r.m[2][1] - r.m[1][2]), dy = S(r.m[0][2] - r.m[2][0]), dz = S(r.m[1][0] - r.m[0][1]);
+  const S sxy = S(r.m[0][1] + r.m[1][0]), sxz = S(r.m[0][2] + r.m[2][0]), syz = S(r.m[1][2] + r.m[2][1]);
+  // The pivot: the largest t_k (the first of equal ones), whose square root 2|q_k| is ≥ 1
+  // for a rotation. Chosen by selects, not jumps: the pivot and the sign below are
+  // data-dependent, and a mispredicted jump per call made this 4× slower than glm's
+  // (studies/bench, mat_to_quat, over 2^14 random rotations).
+  using std::max;  // max(a, b) is b only if a < b: the first of equal ones is kept
+  int k = t0 < t1;
+  S tk = max(t0, t1);
+  k += int(tk < t2) * (2 - k);  // arithmetic, not ?: — GCC turned that into a jump
+  tk = max(tk, t2);
+  k += int(tk < t3) * (3 - k);
+  tk = max(tk, t3);
+  const S rows[4][4] = {{t0, dx, dy, dz}, {dx, t1, sxy, sxz}, {dy, sxy, t2, syz}, {dz, sxz, syz, t3}};
+  const S(&row)[4] = rows[k];
+  const S root = sqrt_no_errno(tk);  // 2|q_k|
   const S half = S(1) / S(2);
-  const S inv = half / root;  // 1 / (4|q_k|)
-  if (k == 0) {
-    return {S(half * root), S((r.m[2][1] - r.m[1][2]) * inv), S((r.m[0][2] - r.m[2][0]) * inv),
-            S((r.m[1][0] - r.m[0][1]) * inv)};
+  // 1 / (4|q_k|), with the sign that makes w ≥ 0 (q and −q are the same rotation; row[0] is
+  // 4 q_k w, and for k = 0 it is t0 > 0). A w of −0 keeps the sign of the pivot.
+  S inv = S(half / root), pivot = S(half * root);  // 4q_k²/(4|q_k|), as √t_k / 2
+  if constexpr (std::is_floating_point_v<S>) {
+    const S sign = row[0] + S(0);  // −0 + 0 = +0: no flip for w = −0
+    inv = std::copysign(inv, sign);
+    pivot = std::copysign(pivot, sign);
+  } else if (row[0] < S(0)) {
+    inv = -inv;
+    pivot = -pivot;
   }
-  // Pivot on the vector component i = k − 1, with (i, j, l) a cyclic permutation of
-  // (0, 1, 2): q_i = |q_i|, w = (R_lj − R_jl)/(4|q_i|), q_j = (R_ij + R_ji)/(4|q_i|),
-  // q_l = (R_il + R_li)/(4|q_i|). Indexed rather than a switch over the three cases: the
-  // pivot is data-dependent, and a mispredicted jump per call made this 2.5× slower than
-  // Eigen's indexed form (studies/bench, mat_to_quat); the arithmetic is the same.
-  const int i = k - 1, j = (i + 1) % 3, l = (j + 1) % 3;
-  S v[3];
-  v[i] = S(half * root);
-  v[j] = S((r.m[i][j] + r.m[j][i]) * inv);
-  v[l] = S((r.m[i][l] + r.m[l][i]) * inv);
-  const S w = S((r.m[l][j] - r.m[j][l]) * inv);
-  // Canonical sign: w ≥ 0 (q and −q are the same rotation; for k = 0, w > 0 already).
-  if (w < S(0)) return {S(-w), S(-v[0]), S(-v[1]), S(-v[2])};
-  return {w, v[0], v[1], v[2]};
+  // Not q[k] = pivot on an array: that store inside the returned 32 bytes stalled the
+  // store-to-load forwarding of the copy that followed (2.5× the time of glm's branches).
+  // Nor ?: — GCC compiles it to jumps; detail::select masks the bits for float and double.
+  return {detail::select(k == 0, pivot, S(row[0] * inv)), detail::select(k == 1, pivot, S(row[1] * inv)),
+          detail::select(k == 2, pivot, S(row[2] * inv)), detail::select(k == 3, pivot, S(row[3] * inv))};
 }
 
 // ---- axis-angle and rotation vector ------------------------------------------------
@@ -103,7 +137,7 @@ inline void require_finite(const Mat3<S>& r, const char* where) {
 // A zero axis has no direction: allowed only with the angle 0 (the identity), for which the
 // axis (1, 0, 0) is returned.
 template <Scalar S>
-inline Vec3<S> unit_axis(const AxisAngle<S>& a, const char* where) {
+Vec3<S> unit_axis_checked(const AxisAngle<S>& a, const char* where) {
   require_finite(a.axis, where, "axis");
   if (!is_finite(a.angle)) throw invalid_rotation(std::string(where) + ": angle is not finite");
   const S n = norm(a.axis);
@@ -112,6 +146,31 @@ inline Vec3<S> unit_axis(const AxisAngle<S>& a, const char* where) {
     throw invalid_rotation(std::string(where) + ": axis is zero but the angle is not");
   }
   return a.axis / n;
+}
+
+template <Scalar S>
+inline Vec3<S> unit_axis(const AxisAngle<S>& a, const char* where) {
+  if constexpr (std::is_same_v<S, float>) {
+    // float: in double, as normalize (quaternion.hpp): ≈ 0.5u per component, no scaling.
+    const double x = a.axis.x, y = a.axis.y, z = a.axis.z;
+    const double n2 = x * x + y * y + z * z;
+    if (n2 > 0.0 && n2 <= std::numeric_limits<double>::max() && is_finite(a.angle)) {
+      const double inv = 1.0 / sqrt_no_errno(n2);
+      return {float(x * inv), float(y * inv), float(z * inv)};
+    }
+  } else if constexpr (is_ieee_binary_v<S>) {
+    // The common case first: |axis|² neither over- nor underflows (then the axis is finite
+    // too), and axis/√|axis|² needs no scaling (the scaled path below cost three more
+    // divisions: 1.5× the peers' time, studies/bench, axis_angle_rotate).
+    const S n2 = squared_norm(a.axis);
+    const S lo = std::numeric_limits<S>::min() / (std::numeric_limits<S>::epsilon() *
+                                                   std::numeric_limits<S>::epsilon());
+    if (n2 >= lo && n2 <= std::numeric_limits<S>::max() && is_finite(a.angle)) {
+      const S n = sqrt_no_errno(n2);
+      return {S(a.axis.x / n), S(a.axis.y / n), S(a.axis.z / n)};
+    }
+  }
+  return unit_axis_checked(a, where);
 }
 
 // ½ (sin(x/2)/(x/2))² = (1 − cos x)/x² = 2 sin²(x/2)/x², for x ≥ 0; ½ at x = 0.
@@ -274,11 +333,16 @@ inline RotationVector<S> to_rotation_vector(const AxisAngle<S>& a) {
 //   v' = v cos θ + (n × v) sin θ + n (n·v)(1 − cos θ) = v + sin θ (n × v) + 2 sin²(θ/2) n × (n × v).
 template <Scalar S>
 inline Vec3<S> rotate(const AxisAngle<S>& a, const Vec3<S>& v) {
+  using std::cos;
   using std::sin;
   const Vec3<S> n = detail::unit_axis(a, "rotate(AxisAngle)");
-  const S sh = sin(S(a.angle / S(2)));
+  // sin θ = 2 sin(θ/2) cos(θ/2): one sincos of θ/2 instead of two sines (1.5u relative on
+  // sin θ instead of 0.5u; the error of this function is the nested cross product's, ~12u
+  // near π, studies/accuracy).
+  const S h = S(a.angle / S(2));
+  const S sh = sin(h), ch = cos(h);
   const Vec3<S> nv = cross(n, v);
-  return v + S(sin(a.angle)) * nv + S(S(2) * sh * sh) * cross(n, nv);
+  return v + S(S(2) * sh * ch) * nv + S(S(2) * sh * sh) * cross(n, nv);
 }
 
 // Rotate v by a rotation vector (through its axis-angle).

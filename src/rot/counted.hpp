@@ -285,6 +285,11 @@ struct constants<Counted<S>> {
   static Counted<S> pi() { return Counted<S>::literal(constants<S>::pi()); }
 };
 
+// Counted<double> takes double's code paths (scalar.hpp), so that it gives double's bits and
+// counts the operations double performs.
+template <class S>
+struct is_ieee_binary<Counted<S>> : std::is_floating_point<S> {};
+
 }  // namespace rot
 
 // numeric_limits: every property of S, with the value-returning members as Counted<S>.

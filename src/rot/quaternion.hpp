@@ -110,20 +110,77 @@ inline Quaternion<S> inverse(const Quaternion<S>& q) {
 }
 
 // Q/‖Q‖: the exact renormalization. Throws invalid_rotation for a zero or non-finite
-// quaternion. The scaling by the largest component keeps it overflow-free (Mascarenhas,
-// "Fast and accurate normalization of vectors and quaternions", 2016, discusses the issue).
+// quaternion.
+//  * float: |Q|², 1/|Q| and the products in double, where the squares of floats are exact
+//    and cannot overflow or underflow; one rounding to float at the end (≈ 0.5u per
+//    component, the double roundings before it are 2^-29 of a float ulp).
+//  * double, long double: q_i / √|Q|², as Eigen's normalized(). When |Q|² over- or
+//    underflows, Q is first scaled by a power of two (exact), so the result is the one the
+//    same formula gives without exponent limits (Mascarenhas, "Fast and accurate
+//    normalization of vectors and quaternions", 2016, discusses the issue). The common case
+//    costs one square root and four divisions: the earlier scaling by the largest component
+//    (four more divisions, and not exact) made it 2.5× slower than the peers
+//    (studies/bench, normalize).
+//  * Other scalars (multiprecision, counted): scaled by the largest component, then q_i / |q|.
+namespace detail {
+// The rare paths of normalize, out of line: a call inside normalize made GCC spill the live
+// registers around it, and the reload after the 8-byte spills stalled every call (store
+// forwarding), which cost 2× Eigen's time (studies/bench, normalize).
+template <Scalar S>
+[[noreturn, gnu::noinline, gnu::cold]] void throw_cannot_normalize(const Quaternion<S>& q) {
+  require_finite_nonzero(q, "normalize");  // throws, naming what is wrong
+  throw invalid_rotation("normalize: quaternion has a non-finite component or is zero");
+}
+
+// q / |q| for a finite, non-zero q whose |q|² over- or underflows: scaled first by a power of
+// two (exact), so the result is the one of the same formula without exponent limits.
+template <Scalar S>
+[[gnu::noinline]] Quaternion<S> normalize_scaled(const Quaternion<S>& q) {
+  using std::frexp;
+  using std::ldexp;
+  detail::require_finite_nonzero(q, "normalize");
+  int e = 0;
+  (void)frexp(detail::max_abs(q), &e);  // max_abs = f · 2^e, f in [1/2, 1)
+  const Quaternion<S> s{S(ldexp(q.w, -e)), S(ldexp(q.x, -e)), S(ldexp(q.y, -e)), S(ldexp(q.z, -e))};
+  const S n = sqrt_no_errno(squared_norm(s));
+  return {S(s.w / n), S(s.x / n), S(s.y / n), S(s.z / n)};
+}
+}  // namespace detail
+
 template <Scalar S>
 inline Quaternion<S> normalize(const Quaternion<S>& q) {
   using std::sqrt;
-  detail::require_finite_nonzero(q, "normalize");
-  // Kept as is although q/|q| without the scaling is 2× faster for ordinary magnitudes
-  // (studies/bench, normalize): measured over 2e5 quaternions against MPFR it is not more
-  // accurate in every type (float: max component error 1.35u against 1.26u), and it changes
-  // the drift study's renormalized chains and the report's accuracy baseline
-  // (studies/bench/README.md).
-  const S m = detail::max_abs(q);
-  const Quaternion<S> s = q / m;
-  return s / S(sqrt(squared_norm(s)));
+  if constexpr (std::is_same_v<S, float>) {
+    const double w = q.w, x = q.x, y = q.y, z = q.z;
+    const double n2 = w * w + x * x + y * y + z * z;
+    // n2 is finite and > 0 exactly when every component is finite and one is not zero.
+    if (!(n2 > 0.0 && n2 <= std::numeric_limits<double>::max())) detail::throw_cannot_normalize(q);
+    const double inv = 1.0 / sqrt_no_errno(n2);  // relative error ≤ 2^-52: far below float's u
+    return {float(w * inv), float(x * inv), float(y * inv), float(z * inv)};
+  } else if constexpr (is_ieee_binary_v<S>) {
+    const S n2 = squared_norm(q);
+    // No square lost to underflow is worth ε² relative to n2 ≥ min/ε²; n2 finite means none
+    // overflowed.
+    const S lo = std::numeric_limits<S>::min() / (std::numeric_limits<S>::epsilon() *
+                                                   std::numeric_limits<S>::epsilon());
+    if (!(n2 >= lo && n2 <= std::numeric_limits<S>::max())) return detail::normalize_scaled(q);
+    const S n = sqrt_no_errno(n2);
+#if defined(__SSE2__)
+    if constexpr (std::is_same_v<S, double>) {  // the same four quotients, two per divpd
+      const __m128d d = _mm_set1_pd(n);
+      const __m128d wx = _mm_div_pd(_mm_set_pd(q.x, q.w), d);
+      const __m128d yz = _mm_div_pd(_mm_set_pd(q.z, q.y), d);
+      return {_mm_cvtsd_f64(wx), _mm_cvtsd_f64(_mm_unpackhi_pd(wx, wx)), _mm_cvtsd_f64(yz),
+              _mm_cvtsd_f64(_mm_unpackhi_pd(yz, yz))};
+    }
+#endif
+    return {S(q.w / n), S(q.x / n), S(q.y / n), S(q.z / n)};
+  } else {
+    detail::require_finite_nonzero(q, "normalize");
+    const S m = detail::max_abs(q);
+    const Quaternion<S> s = q / m;
+    return s / S(sqrt(squared_norm(s)));
+  }
 }
 
 // First-order renormalization without a square root, for a quaternion already close to

@@ -8,6 +8,10 @@
 #include <numbers>
 #include <type_traits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace rot {
 
 // A real number type: field operations, ordering, numeric_limits, and the math functions
@@ -39,6 +43,15 @@ struct constants {
   }
 };
 
+// Binary floating-point types with IEEE arithmetic: the built-ins, and wrappers that only
+// observe it (Counted<double>, counted.hpp, specializes this). Such types take the library's
+// fast paths, which rely on a fixed exponent range; wrappers take the same paths as the type
+// they wrap, so that they give its bits.
+template <class S>
+struct is_ieee_binary : std::is_floating_point<S> {};
+template <class S>
+inline constexpr bool is_ieee_binary_v = is_ieee_binary<S>::value;
+
 template <class S>
 inline S pi() {
   return constants<S>::pi();
@@ -57,6 +70,24 @@ concept HasAdlFma = requires(S a) {
 };
 
 }  // namespace detail
+
+// √x, correctly rounded as std::sqrt, but for float and double on x86-64 without the errno
+// check that GCC puts around std::sqrt by default (-fmath-errno): the possible call to the
+// library made GCC spill the live registers around every square root, and it cost normalize
+// twice the time of Eigen's (studies/bench, normalize). A negative x gives NaN either way.
+template <class S>
+inline S sqrt_no_errno(const S& x) {
+#if defined(__SSE2__)
+  if constexpr (std::is_same_v<S, double>) {
+    const __m128d v = _mm_set_sd(x);
+    return _mm_cvtsd_f64(_mm_sqrt_sd(v, v));
+  } else if constexpr (std::is_same_v<S, float>) {
+    return _mm_cvtss_f32(_mm_sqrt_ss(_mm_set_ss(x)));
+  }
+#endif
+  using std::sqrt;
+  return S(sqrt(x));
+}
 
 // Fused multiply-add a·b + c with one rounding where the type has it (IEEE built-ins,
 // MPFR, cpp_bin_float); otherwise two roundings (only types that are not under test).

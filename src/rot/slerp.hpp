@@ -50,6 +50,9 @@ inline Quaternion<S> slerp(const Quaternion<S>& q0, const Quaternion<S>& q1, con
   const Quaternion<S> r = detail::shortest_path_end(q0, q1);
   if (t == S(0)) return q0;  // exact endpoint
   if (t == S(1)) return r;   // exact endpoint (the shortest-path sign of q1)
+  // The chords through the scaled norm: √|q|² unscaled was 12% faster here but less
+  // accurate (max over 60 000 inputs, uniform regime: float 3.67u → 3.99u, long double
+  // 4.07u → 4.47u; studies/accuracy), so it was not kept.
   const S omega = S(S(2) * S(atan2(norm(Quaternion<S>(q0 - r)), norm(Quaternion<S>(q0 + r)))));
   if (omega == S(0)) return q0;  // q1 = ±q0 exactly (|q0 − r| = 0): s(t) = q0 (C21)
   const S u = S(S(1) - t);

@@ -6,6 +6,11 @@ rot_add_test(rot_known_answer_core
 
 # The counting scalar Counted<double> (counted.hpp): the library instantiates with it and the
 # counts of the written-out formulas are the ones read off the code (C24, C25).
+# The fast paths of issue 7 against the formulas they replace (fast_paths_test.cpp).
+rot_add_test(rot_known_answer_fast_paths
+  SOURCES fast_paths_test.cpp
+  LABELS known-answer)
+
 rot_add_test(rot_known_answer_counted
   SOURCES counted_test.cpp
   LABELS known-answer)

@@ -248,9 +248,11 @@ template <class F>
 void throughput(benchmark::State& state, F op_at) {
   using Out = decltype(op_at(std::size_t{0}));
   std::vector<Out> out(kBlock);
+  PassOrder order;
   for (auto _ : state) {
+    order.next();
     for (std::size_t i = 0; i < kPool; i += kBlock) {
-      for (std::size_t j = 0; j < kBlock; ++j) out[j] = op_at(i + j);
+      for (std::size_t j = 0; j < kBlock; ++j) out[j] = op_at(order(i + j));
       benchmark::DoNotOptimize(out.data());
       benchmark::ClobberMemory();
     }
@@ -261,9 +263,11 @@ void throughput(benchmark::State& state, F op_at) {
 // x ← step(x, i) along the pool, restarted from x0 at every iteration.
 template <class X, class F>
 void chain(benchmark::State& state, const X& x0, F step) {
+  PassOrder order;
   for (auto _ : state) {
+    order.next();
     X x = x0;
-    for (std::size_t i = 0; i < kPool; ++i) x = step(x, i);
+    for (std::size_t i = 0; i < kPool; ++i) x = step(x, order(i));
     benchmark::DoNotOptimize(x);
   }
   set_per_op_counters(state, kPool);
@@ -274,10 +278,12 @@ template <class I, class S, class In, class F>
 void unary_chain(benchmark::State& state, const std::vector<In>& pool, F op) {
   const S zero = S(opaque_zero());
   using Out = decltype(op(pool[0]));
+  PassOrder order;
   for (auto _ : state) {
-    Out out = op(pool[0]);
+    order.next();
+    Out out = op(pool[order(0)]);
     for (std::size_t i = 1; i < kPool; ++i) {
-      In in = pool[i];
+      In in = pool[order(i)];
       I::nudge(in, S(I::first(out) * zero));
       out = op(in);
       I::consume(out);
