@@ -69,7 +69,7 @@ void rotationAnglesAdd() {
   if (th == 0) {
     require(back == 0, "angle2d(rotation2d(0)) != 0");
   } else {
-    require_within<S>(ref::in_u<S>(abs(d) / scale), tol::angle2d, "angle2d(rotation2d(theta))");
+    require_within<S>(ref::in_u<S>(abs(d) / scale), tol::angle2d_for<S>(), "angle2d(rotation2d(theta))");
   }
 }
 

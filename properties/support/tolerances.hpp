@@ -110,6 +110,14 @@ inline constexpr double compose2d = 3.9;
 // angle2d(rotation2d(θ)) against θ, relative to max(|θ|, ε-floor): cos, sin (1ε·|θ| each for
 // |θ| ≤ π, from d atan2 = (x dy − y dx)) and the atan2 (1ε): 3ε|θ|.
 inline constexpr double angle2d = 3.05;
+// The same for a type whose elementary functions are not faithful: cpp_bin_float_50's sin
+// and cos reach 2.5ε (trig above) and its atan2 3.2ε (6.3u, src/tests/mp_oracle.hpp), so
+// each of the three terms above grows by its excess over 1ε: 3.05 + 2·1.5 + 2.2. (With the
+// faithful budget, seeds that draw θ ≈ 0.09 failed at 3.48ε.)
+template <class S>
+double angle2d_for() {
+  return std::is_same_v<S, rot_props::bin_float_50> ? angle2d + 2 * 1.5 + 2.2 : angle2d;
+}
 // Polar form |z|·e^{i arg z} against z, relative to |z|: |z| (2.5ε, as norm), arg z (1ε·π
 // absolute at most... it is an angle error, |Δθ| ≤ 1.6ε) and e^{iθ} (1ε each): 2.5 + 1.6 + 1 + 1.
 inline constexpr double polar_form = 6.15;
