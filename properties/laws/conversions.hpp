@@ -69,7 +69,7 @@ void axisAngleRoundTripReturnsTheRotation() {
   if (exact == 0) {
     require(aa.angle == S(0), "angle of the identity is not 0");
   } else {
-    require_within<S>(ref::in_u<S>(abs(got - exact) / exact), tol::axis_angle_angle, "to_axis_angle angle");
+    require_within<S>(ref::in_u<S>(abs(got - exact) / exact), tol::axis_angle_angle_for<S>(), "to_axis_angle angle");
     // The exact axis, of the representative with w ≥ 0.
     const ref::Q P = Q.w < 0 ? ref::scale(ref::O(-1), Q) : Q;
     const ref::V n = ref::vscale(1 / ref::vnorm(ref::V{P.x, P.y, P.z}), ref::V{P.x, P.y, P.z});

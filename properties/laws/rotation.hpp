@@ -191,7 +191,7 @@ void angularDistanceIsAccurateRelativeToTheAngle() {
   const ref::O angle = ref::angle(ref::promote(a.q));
   require_within<S>(ref::in_u<S>(abs(rot_props::promote(S(rot::rotation_angle(rot::to_matrix(a.q)))) - angle)), tol::matrix_rotation_angle, "rotation_angle(R)");
   if (angle != 0)
-    require_within<S>(ref::in_u<S>(abs(rot_props::promote(S(rot::rotation_angle(a.q))) - angle) / angle), tol::axis_angle_angle, "rotation_angle(q) relative");
+    require_within<S>(ref::in_u<S>(abs(rot_props::promote(S(rot::rotation_angle(a.q))) - angle) / angle), tol::axis_angle_angle_for<S>(), "rotation_angle(q) relative");
 }
 
 }  // namespace rot_props::rotation

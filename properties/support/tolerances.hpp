@@ -114,9 +114,14 @@ inline constexpr double angle2d = 3.05;
 // and cos reach 2.5ε (trig above) and its atan2 3.2ε (6.3u, src/tests/mp_oracle.hpp), so
 // each of the three terms above grows by its excess over 1ε: 3.05 + 2·1.5 + 2.2. (With the
 // faithful budget, seeds that draw θ ≈ 0.09 failed at 3.48ε.)
+// What a bound built on a faithful atan2 (1ε) must add for cpp_bin_float_50's (3.2ε).
+template <class S>
+double atan2_excess() {
+  return std::is_same_v<S, rot_props::bin_float_50> ? 2.2 : 0.0;
+}
 template <class S>
 double angle2d_for() {
-  return std::is_same_v<S, rot_props::bin_float_50> ? angle2d + 2 * 1.5 + 2.2 : angle2d;
+  return std::is_same_v<S, rot_props::bin_float_50> ? angle2d + 2 * 1.5 + atan2_excess<S>() : angle2d;
 }
 // Polar form |z|·e^{i arg z} against z, relative to |z|: |z| (2.5ε, as norm), arg z (1ε·π
 // absolute at most... it is an angle error, |Δθ| ≤ 1.6ε) and e^{iθ} (1ε each): 2.5 + 1.6 + 1 + 1.
@@ -128,6 +133,12 @@ namespace rot_props::tol {
 // to_axis_angle(q): θ = 2 atan2(|V|, |w|) relative to θ: |V| (2.5ε relative, as norm), the
 // atan2 (1ε; d atan2(n, w)/atan2 ≤ dn/n), ×2 exact: 3.5ε relative. Axis V/|V|: 2.5ε + u.
 inline constexpr double axis_angle_angle = 3.55;
+// The same with cpp_bin_float_50's atan2 (3.2ε): 5.75ε. (With 3.55ε, 10 000-case runs found
+// rotation_angle(q) at 3.90ε for q = unit(8, 1, 3, 1).)
+template <class S>
+double axis_angle_angle_for() {
+  return axis_angle_angle + atan2_excess<S>();
+}
 inline constexpr double axis_angle_axis = 3.05;
 // to_rotation_vector(q) relative to |θ|: the angle's 3.5ε, ÷|V| (2.5ε + u), ·V (u): 7.5ε.
 inline constexpr double rotation_vector = 7.55;
