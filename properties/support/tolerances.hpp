@@ -151,11 +151,15 @@ inline constexpr double rodrigues = 6.0;
 
 namespace rot_props::tol {
 // ---- SLERP (slerp.hpp) ------------------------------------------------------------------------
-// slerp(q0, q1, t) against the oracle (q0 (q0* q1')^t): Ω = 2 atan2(|q0 − r|, |q0 + r|)
-// relative to itself (the differences are exact by Sterbenz for close inputs, else γ_1;
-// the norms 2.5ε each, atan2 1ε: 6ε relative), the sinc ratios (each sinc 2ε, three of them,
-// the products u each: 7ε relative in a and b, and Ω's error moves them by ≤ Ω·|∂a/∂Ω|·6εΩ
-// ≤ 6ε), the blend a q0 + b r (γ_2 with a, b ≥ 0 and a + b ≤ √2): ≈ (7 + 6 + 1)·√2 ≈ 20ε.
+// slerp(q0, q1, t) against the oracle (q0 (q0* q1')^t). Ω relative to itself ≤ 6ε on
+// either path of slerp.hpp: the chords (|q0 ∓ r|², differences exact by Sterbenz for close
+// inputs, else γ_1, four squares summed γ_4 = 2ε; x = √(ρ²/σ²) ≈ 3ε, atan 1ε: ≤ 4.5ε), or
+// for float and double with |q0·q1| < 0.7 acos(|q0·q1|) (the dot γ_4 = 2ε absolute, times
+// 1/sin Ω ≤ 1.43, plus acos 1ε: ≤ 4ε absolute with Ω ≥ 0.79, ≤ 5ε relative). The weights
+// sin(·)·k: the sine 1ε, its argument's product 0.5ε, the product with k 0.5ε, and k = 1/sin Ω
+// itself ≤ 5ε (a factor common to both weights: it scales the result, it does not rotate
+// it) — 7ε relative in a and b; Ω's error moves them by ≤ Ω·|∂a/∂Ω|·6ε ≤ 6ε; the blend
+// a q0 + b q1 (γ_2 with |a|, |b| ≥ 0 and |a| + |b| ≤ √2): ≈ (7 + 6 + 1)·√2 ≈ 20ε.
 inline constexpr double slerp = 20.0;
 // |slerp| − 1: implied by the above (≤ the component bound times 2).
 inline constexpr double slerp_norm = 40.0;

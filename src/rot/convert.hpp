@@ -3,9 +3,7 @@
 #pragma once
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
-#include <cstdint>
 
 #include <string>
 
@@ -38,21 +36,6 @@ inline Mat3<S> to_matrix(const Quaternion<S>& q) {
            {S(s * (xy + wz)), S((ww - xx + yy - zz) / n), S(s * (yz - wx))},
            {S(s * (xz - wy)), S(s * (yz + wx)), S((ww - xx - yy + zz) / n)}}};
 }
-
-namespace detail {
-// c ? a : b without a jump for float and double (GCC turns ?: on doubles into a jump when
-// it cannot prove both sides cheap; here c is data-dependent and unpredictable).
-template <Scalar S>
-inline S select(bool c, const S& a, const S& b) {
-  if constexpr (std::is_same_v<S, double> || std::is_same_v<S, float>) {
-    using U = std::conditional_t<sizeof(S) == 8, std::uint64_t, std::uint32_t>;
-    const U m = U(0) - U(c);
-    return std::bit_cast<S>(U((std::bit_cast<U>(a) & m) | (std::bit_cast<U>(b) & ~m)));
-  } else {
-    return c ? a : b;
-  }
-}
-}  // namespace detail
 
 // Rotation matrix → unit quaternion with w ≥ 0, by Shepperd's largest-pivot method
 // (S. W. Shepperd, "Quaternion from rotation matrix", J. Guidance and Control 1(3), 1978):

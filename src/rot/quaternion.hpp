@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "error.hpp"
@@ -78,12 +79,29 @@ inline S max_abs(const Quaternion<S>& q) {
   return m;
 }
 
+// The exact check of require_finite_nonzero, out of line: it throws naming what is wrong,
+// or returns when q was fine after all (huge finite components whose sum overflowed).
 template <Scalar S>
-inline void require_finite_nonzero(const Quaternion<S>& q, const char* where) {
+[[gnu::noinline, gnu::cold]] void check_finite_nonzero(const Quaternion<S>& q, const char* where) {
   if (!is_finite(q.w) || !is_finite(q.x) || !is_finite(q.y) || !is_finite(q.z))
     throw invalid_rotation(std::string(where) + ": quaternion has a non-finite component");
   if (q.w == S(0) && q.x == S(0) && q.y == S(0) && q.z == S(0))
     throw invalid_rotation(std::string(where) + ": quaternion is zero");
+}
+
+// Throws invalid_rotation, naming `where` and the problem, for a zero or non-finite q. For
+// the IEEE types one test on |w| + |x| + |y| + |z| (NaN and ∞ propagate through the sum,
+// and it is 0 only for q = 0) decides the common case; the eight tests and the message
+// building inlined in every caller cost slerp 8 ns, 15% (studies/bench).
+template <Scalar S>
+inline void require_finite_nonzero(const Quaternion<S>& q, const char* where) {
+  if constexpr (std::is_floating_point_v<S>) {
+    using std::abs;
+    const S sum = S(S(abs(q.w) + abs(q.x)) + S(abs(q.y) + abs(q.z)));
+    if (sum > S(0) && sum <= std::numeric_limits<S>::max()) [[likely]]
+      return;
+  }
+  check_finite_nonzero(q, where);
 }
 }  // namespace detail
 

@@ -2,8 +2,10 @@
 // See conventions.hpp for the library's conventions.
 #pragma once
 
+#include <bit>
 #include <cmath>
 #include <concepts>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <type_traits>
@@ -69,6 +71,21 @@ concept HasAdlFma = requires(S a) {
   { fma(a, a, a) } -> std::convertible_to<S>;
 };
 
+}  // namespace detail
+
+namespace detail {
+// c ? a : b without a jump for float and double (GCC turns ?: on doubles into a jump when
+// it cannot prove both sides cheap; here c is data-dependent and unpredictable).
+template <Scalar S>
+inline S select(bool c, const S& a, const S& b) {
+  if constexpr (std::is_same_v<S, double> || std::is_same_v<S, float>) {
+    using U = std::conditional_t<sizeof(S) == 8, std::uint64_t, std::uint32_t>;
+    const U m = U(0) - U(c);
+    return std::bit_cast<S>(U((std::bit_cast<U>(a) & m) | (std::bit_cast<U>(b) & ~m)));
+  } else {
+    return c ? a : b;
+  }
+}
 }  // namespace detail
 
 // √x, correctly rounded as std::sqrt, but for float and double on x86-64 without the errno

@@ -9,6 +9,8 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
+#include <type_traits>
 
 #include "matrix.hpp"
 #include "quaternion.hpp"
@@ -18,41 +20,40 @@
 namespace rot {
 
 namespace detail {
-// q1 or −q1, whichever is closer to q0 on S³ (q0·q1 ≥ 0 after the choice).
+// q1 or −q1, whichever is closer to q0 on S³ (q0·q1 ≥ 0 after the choice). As q1 times
+// ±1 (exact: the same bits as −q1, signed zeros included) chosen by detail::select, not by
+// a jump: the sign is data-dependent, and the jump's mispredictions and the copy of q1 it
+// stored and reloaded cost slerp ~10 ns (studies/bench).
 template <Scalar S>
 inline Quaternion<S> shortest_path_end(const Quaternion<S>& q0, const Quaternion<S>& q1) {
-  return dot(q0, q1) < S(0) ? Quaternion<S>(-q1) : q1;
+  const S sign = detail::select(dot(q0, q1) < S(0), S(-1), S(1));
+  return {S(sign * q1.w), S(sign * q1.x), S(sign * q1.y), S(sign * q1.z)};
+}
+
+// −1 if x < 0, else +1 (also for −0), as an exact ±1; without a jump for the IEEE types
+// (copysign of x + 0, which is +0 for x = −0): the sign is data-dependent, and a jump and
+// the copy of q1 it stored and reloaded cost slerp ~10 ns (studies/bench).
+template <Scalar S>
+inline S sign_of(const S& x) {
+  if constexpr (std::is_floating_point_v<S>) {
+    return std::copysign(S(1), S(x + S(0)));
+  } else {
+    return x < S(0) ? S(-1) : S(1);
+  }
 }
 
 template <Scalar S>
 inline void require_finite_t(const S& t, const char* where) {
   if (!is_finite(t)) throw invalid_rotation(std::string(where) + ": parameter t is not finite");
 }
-}  // namespace detail
 
-// SLERP, the library's default (Shoemake 1985, with the angle by Kahan's formula):
-//   s(t) = sin((1−t)Ω)/sin Ω · q0 + sin(tΩ)/sin Ω · q1,  Ω = 2·atan2(|q0 − q1|, |q0 + q1|),
-// the angle between q0 and q1 on S³ (Ω ∈ [0, π/2] after the shortest-path choice). Kahan's
-// form keeps Ω accurate relative to itself for tiny Ω (acos(q0·q1) cannot resolve Ω below
-// √(2u): 1.5e-8 in double) and has no trouble anywhere else. The coefficients are written
-// with sinc(x) = sin x/x as (1−t)·sinc((1−t)Ω)/sinc Ω and t·sinc(tΩ)/sinc Ω, which tend to
-// the linear blend 1−t, t as Ω → 0 with no 0/0 and no loss of accuracy.
-// Inputs are unit quaternions. Exact at the endpoints: s(0) = q0, s(1) = ±q1 (the sign of
-// the shortest path), and s(t) = q0 for every t when q1 = ±q0 (C21). Any real t
-// extrapolates along the same great circle. Throws invalid_rotation for a non-finite t or a
-// zero or non-finite quaternion.
+// The weights of slerp from Ω by the sinc form, with the chords through the scaled norm
+// (neither overflows nor underflows for any finite input). The rare path of slerp below:
+// taken when |q0 − r|² or |q0 + r|² leaves the range where its rounding is relative
+// (q1 = ±q0 exactly, or components so close that their squared differences underflow).
 template <Scalar S>
-inline Quaternion<S> slerp(const Quaternion<S>& q0, const Quaternion<S>& q1, const S& t) {
+[[gnu::noinline]] Quaternion<S> slerp_scaled(const Quaternion<S>& q0, const Quaternion<S>& r, const S& t) {
   using std::atan2;
-  detail::require_finite_nonzero(q0, "slerp");
-  detail::require_finite_nonzero(q1, "slerp");
-  detail::require_finite_t(t, "slerp");
-  const Quaternion<S> r = detail::shortest_path_end(q0, q1);
-  if (t == S(0)) return q0;  // exact endpoint
-  if (t == S(1)) return r;   // exact endpoint (the shortest-path sign of q1)
-  // The chords through the scaled norm: √|q|² unscaled was 12% faster here but less
-  // accurate (max over 60 000 inputs, uniform regime: float 3.67u → 3.99u, long double
-  // 4.07u → 4.47u; studies/accuracy), so it was not kept.
   const S omega = S(S(2) * S(atan2(norm(Quaternion<S>(q0 - r)), norm(Quaternion<S>(q0 + r)))));
   if (omega == S(0)) return q0;  // q1 = ±q0 exactly (|q0 − r| = 0): s(t) = q0 (C21)
   const S u = S(S(1) - t);
@@ -61,6 +62,79 @@ inline Quaternion<S> slerp(const Quaternion<S>& q0, const Quaternion<S>& q1, con
   const S b = S(t * detail::sinc(S(t * omega)) / sinc_omega);
   return {S(a * q0.w + b * r.w), S(a * q0.x + b * r.x), S(a * q0.y + b * r.y),
           S(a * q0.z + b * r.z)};
+}
+}  // namespace detail
+
+// SLERP, the library's default (Shoemake 1985):
+//   s(t) = sin((1−t)Ω)/sin Ω · q0 + sin(tΩ)/sin Ω · r,
+// Ω ∈ [0, π/2] the angle between q0 and r = ±q1 on S³ (the shortest path, q0·r ≥ 0). Ω is
+// taken where its formula is well-conditioned (Kahan, "How futile are mindless assessments
+// of roundoff", 2006):
+//  * near q0 (|q0·q1| ≥ 0.7, Ω ≤ 0.80), and always for long double, from the chords:
+//    Ω = 2·atan(ρ/σ), ρ = |q0 − r|, σ = |q0 + r| (≤ 1 ulp-level relative error down to the
+//    smallest Ω; acos(q0·q1) cannot resolve Ω below √(2u), 1.5e-8 in double), and
+//    1/sin Ω = (1 + x²)/(2x) with x = ρ/σ = tan(Ω/2): no third sine and no 0/0 as Ω → 0;
+//  * elsewhere, for float and double, Ω = acos(|q0·q1|) and 1/sin Ω = 1/√((1−d)(1+d)),
+//    d = |q0·q1| < 0.7: there sin Ω > 0.71, so acos amplifies the dot's rounding (≤ 2u
+//    absolute) at most 1.4×. This path is ~1.2× faster: the chords' division and square
+//    root sit on the chain before the libm call (studies/bench, slerp: 1.10–1.16× Eigen's
+//    time with the chords everywhere, 0.88–1.05× with this path).
+// 1/sin Ω is a factor common to both weights: its rounding scales the result by a few u
+// but does not rotate it. Measured against MPFR (max geodesic error over 10⁵ inputs,
+// `rotcheck study accuracy --only slerp`): float 3.73u, double 4.19u, long double 4.22u;
+// the former form (the sinc of 2·atan2 of the scaled chords everywhere, now the rare path
+// detail::slerp_scaled) 3.67u, 3.99u, 4.07u at 1.6–1.9× Eigen's time; Eigen 3.77u, 3.53u,
+// 3.78u. Those maxima are the tail of one sample: over another 10⁵ uniform pairs (double)
+// the max was 4.09u here, 4.45u for Eigen, 4.77u for the former form, and the mean (0.865u)
+// and 99.9th percentile (3.03u) equal Eigen's within 1%. In long double the acos path
+// measured 4.38u against 3.92u for the chords (that sample, uniform): chords only there.
+// Inputs are unit quaternions. Exact at the endpoints: s(0) = q0, s(1) = ±q1 (the sign of
+// the shortest path), and s(t) = q0 for every t when q1 = ±q0 (C21). Any real t
+// extrapolates along the same great circle. Throws invalid_rotation for a non-finite t or a
+// zero or non-finite quaternion.
+template <Scalar S>
+inline Quaternion<S> slerp(const Quaternion<S>& q0, const Quaternion<S>& q1, const S& t) {
+  using std::abs;
+  using std::acos;
+  using std::atan;
+  using std::sin;
+  detail::require_finite_nonzero(q0, "slerp");
+  detail::require_finite_nonzero(q1, "slerp");
+  detail::require_finite_t(t, "slerp");
+  const S d = dot(q0, q1);
+  const S sign = detail::sign_of(d);  // −1 iff q0·q1 < 0: r = sign·q1, exactly
+  const Quaternion<S> r{S(sign * q1.w), S(sign * q1.x), S(sign * q1.y), S(sign * q1.z)};
+  if (t == S(0)) return q0;  // exact endpoint
+  if (t == S(1)) return r;   // exact endpoint (the shortest-path sign of q1)
+  if constexpr (!is_ieee_binary_v<S>) {
+    return detail::slerp_scaled(q0, r, t);  // multiprecision: no fixed exponent range
+  } else {
+    constexpr bool acos_path = std::numeric_limits<S>::digits <= 53;  // float and double
+    const S ad = abs(d);
+    S omega, k;
+    if (acos_path && ad < S(0.7)) {
+      omega = S(acos(ad));
+      k = S(S(1) / sqrt_no_errno(S(S(S(1) - ad) * S(S(1) + ad))));
+    } else {
+      const S dd = squared_norm(Quaternion<S>(q0 - r)), ss = squared_norm(Quaternion<S>(q0 + r));
+      // ρ², σ² unscaled while their rounding is relative: ρ² ≥ min/ε (a subnormal square's
+      // absolute error ≤ min·u is then below u·ε of ρ²) and σ² ≤ max/4 (no overflow).
+      // Otherwise — q1 = ±q0 exactly (ρ = 0, where k would be ∞), near-equal inputs whose
+      // differences underflow when squared, or inputs far from unit — the scaled path.
+      // (For tiny Ω the coefficients hardly depend on x: sin(tΩ)·k → t whatever x is, so
+      // even a subnormal ρ² of few bits would do; the threshold is the conservative one.)
+      const S lo = std::numeric_limits<S>::min() / std::numeric_limits<S>::epsilon();
+      const S hi = std::numeric_limits<S>::max() / S(4);
+      if (!(dd >= lo && ss <= hi)) return detail::slerp_scaled(q0, r, t);
+      const S x = sqrt_no_errno(S(dd / ss));  // tan(Ω/2) = ρ/σ ≤ 1 (to rounding)
+      omega = S(S(2) * S(atan(x)));
+      k = S(S(S(1) + S(x * x)) / S(S(2) * x));  // 1/sin Ω = (1 + tan²)/(2 tan)
+    }
+    const S a = S(S(sin(S(S(S(1) - t) * omega))) * k);
+    const S b = S(S(sin(S(t * omega))) * S(sign * k));  // b·r = (±b)·q1, exactly
+    return {S(a * q0.w + b * q1.w), S(a * q0.x + b * q1.x), S(a * q0.y + b * q1.y),
+            S(a * q0.z + b * q1.z)};
+  }
 }
 
 // SLERP in the lecture's power form (C18), written literally: s(t) = (r q⁻¹)^t q, with

@@ -3,11 +3,15 @@
 // (C18, C19) against a 600-bit evaluation, NLERP, and the matrix counter-example (C5).
 //
 // Tolerance of slerp, per component (components ≤ 1), in u of the type under test
-// (kSlerp = 10): Ω = 2·atan2(|q0 − r|, |q0 + r|) has a relative error ≤ 5u (two norms ≤ 2u
-// each, the atan2 1u); each coefficient t·sinc(tΩ)/sinc(Ω) carries ≤ 3u of its own (two
-// sinc quotients of 2u … the products and the division, partly cancelling) plus the Ω error
-// with weight |x cot x − 1| ≤ 1 on [0, π/2]; the blend a q0 + b r adds 2 roundings:
-// 3 + 5 + 2 = 10. For cpp_bin_float_50 add Boost's sin/atan2 error (function_error_u).
+// (kSlerp = 10), for both paths of slerp.hpp. Chords: x = tan(Ω/2) = √(ρ²/σ²) has a relative
+// error ≤ 4u, which moves Ω = 2·atan(x) and k = 1/sin Ω = (1 + x²)/(2x) together so that
+// each coefficient sin(·)·k changes by ≤ 1·(4u + atan's 1u); acos path (|q0·q1| < 0.7): the
+// dot's ≤ 2u absolute moves Ω = acos(d) by ≤ 2u/sin Ω ≤ 2.9u, and each coefficient
+// sin(·)/sin Ω by ≤ |t cot tΩ − cot Ω|·2.9u ≤ 1.3·2.9u ≤ 3.8u. Each coefficient then
+// carries ≤ 3.5u of its own (the sine 1u, its argument 0.5u, k's own roundings ≤ 2u, the
+// product 0.5u), and the blend a q0 + b q1 adds 2 roundings: 3.5 + 5 + 2 ≈ 10. For
+// cpp_bin_float_50 (the former sinc path, Ω by atan2 of the scaled norms) add Boost's
+// sin/atan2 error (function_error_u).
 #include <rot/rot.hpp>
 
 #include <cmath>
@@ -185,6 +189,74 @@ TYPED_TEST(Slerp, elementWiseMatrixBlendIsNotARotation) {
 }
 
 using rot_test::message_of;
+
+// slerp's two paths for float and double (slerp.hpp): acos(|q0·q1|) below 0.7, the chords
+// from 0.7 up. Pairs whose |q0·q1| straddles the switch, and t inside and outside [0, 1]
+// (extrapolation), all within the bound of both paths against the 600-bit oracle; and q1
+// against −q1 (the shortest-path sign) gives the same bits on either side.
+TYPED_TEST(Slerp, bothPathsAreAccurateAcrossTheirSwitch) {
+  using S = TypeParam;
+  using Q = rot::Quaternion<S>;
+  std::mt19937_64 rng(71);
+  std::uniform_real_distribution<double> offset(-1e-3, 1e-3);
+  int below = 0, above = 0;
+  double worst = 0;
+  for (int i = 0; i < 400; ++i) {
+    const Q q0 = rot::random_rotation<S>(rng);
+    const rot::Vec3<S> n = rot::random_unit_vector<S>(rng);
+    // q0·q1 = cos(angle/2) = 0.7 + offset.
+    const mp angle = mp(2) * acos(mp(0.7 + offset(rng)));
+    const Q q1 = rot_test::from_mp<S>(rot::Quaternion<mp>(to_mp(q0) * rot::from_axis_angle_unit(to_mp(n), angle)));
+    (std::abs(double(rot::dot(q0, q1))) < 0.7 ? below : above)++;
+    for (const S& t : {S(S(1) / S(3)), S(S(9) / S(10)), S(-0.5), S(1.5)}) {
+      const rot::Quaternion<mp> exact = down(rot::slerp(to_hi(q0), to_hi(q1), mp_hi(to_mp(t))));
+      const double e = rot_test::abs_err_u(rot::slerp(q0, q1, t), exact);
+      EXPECT_LE(e, slerp_tolerance<S>()) << "q0.q1 " << double(rot::dot(q0, q1)) << " t " << double(t);
+      worst = std::max(worst, e);
+      EXPECT_EQ(rot::slerp(q0, q1, t), rot::slerp(q0, Q(-q1), t));
+    }
+  }
+  EXPECT_GT(below, 100);
+  EXPECT_GT(above, 100);
+  rot_test::report_measured("slerp at |q0.q1| = 0.7 +- 1e-3 (both paths), max component err", rot_test::scalar_name<S>(), worst);
+}
+
+// Inputs so close that their chords' squares underflow (|q0 − q1|² below min/ε, subnormal
+// or 0) take the scaled path: the result keeps full relative accuracy in the tiny component,
+// t·δ, and q1 = q0 is exact (C21; with the unscaled path ρ = 0 gives k = ∞ and NaN — seen
+// to fail with the threshold set to 0). A subnormal ρ² alone would not hurt (for tiny Ω
+// sin(tΩ)·k → t whatever x is: this passes with the threshold at denorm_min too). And huge
+// finite components, whose |w| + |x| + |y| + |z| overflows the fast finiteness check, are
+// not rejected.
+template <class S>
+void check_underflowing_chords_and_huge_components() {
+  using Q = rot::Quaternion<S>;
+  const int digits = std::numeric_limits<S>::digits, emin = std::numeric_limits<S>::min_exponent;
+  // δ with δ² subnormal (2^(emin − 1 − digits/2): a few bits left) and with δ² underflowing
+  // to 0 (2^(emin/2 − digits)); q1 = (1, δ, 0, 0) is unit to rounding (1 + δ²/2 → 1).
+  for (const int e : {(emin - 1 - digits / 2) / 2, emin / 2 - digits}) {
+    const S delta = std::ldexp(S(0.7234567), e);  // not a power of two: δ² is inexact
+    const Q q0 = Q::identity(), q1{S(1), delta, S(0), S(0)};
+    for (const S& t : {S(S(1) / S(3)), S(S(1) / S(2)), S(S(9) / S(10))}) {
+      const Q s = rot::slerp(q0, q1, t);
+      EXPECT_EQ(s.w, S(1));
+      const double rel = static_cast<double>(abs(mp(mp(to_mp(s.x)) / mp(to_mp(t) * to_mp(delta)) - mp(1))) /
+                                             to_mp(rot_test::unit_roundoff<S>()));
+      EXPECT_LE(rel, slerp_tolerance<S>()) << "delta 2^" << e << ", t " << double(t);
+    }
+  }
+  const S huge = std::numeric_limits<S>::max() / S(2);
+  const Q h{huge, huge, huge, S(0)};
+  EXPECT_NO_THROW(rot::slerp(h, h, S(S(1) / S(2))));
+  EXPECT_EQ(rot::slerp(h, h, S(S(1) / S(2))), h);  // C21: q1 = q0 gives q0
+  EXPECT_NO_THROW(rot::normalize(h));
+}
+TYPED_TEST(Slerp, underflowingChordsAndHugeComponentsAreHandled) {
+  if constexpr (std::is_floating_point_v<TypeParam>)
+    check_underflowing_chords_and_huge_components<TypeParam>();
+  else
+    GTEST_SKIP() << "the IEEE types' exponent range only";
+}
 
 TYPED_TEST(Slerp, invalidInputsThrowNamingTheProblem) {
   using S = TypeParam;
