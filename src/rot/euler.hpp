@@ -205,9 +205,15 @@ inline std::array<int, 3> applied_axes(const EulerSequence& seq) {
 template <Scalar S>
 inline S angle_of(S y, S x) {
   using std::atan2;
-  if (y == S(0)) y = S(0);
-  if (x == S(0)) x = S(0);
-  return S(atan2(y, x));
+  if constexpr (std::is_floating_point_v<S>) {
+    // The same bits without the two compares and selects (7% of to_euler(Mat3)): in IEEE
+    // round-to-nearest, −0 + 0 = +0 and v + 0 = v for every other v.
+    return atan2(y + S(0), x + S(0));
+  } else {
+    if (y == S(0)) y = S(0);
+    if (x == S(0)) x = S(0);
+    return S(atan2(y, x));
+  }
 }
 
 }  // namespace detail
@@ -444,12 +450,225 @@ inline EulerAngles<S> to_euler(const Quaternion<S>& q_in, const EulerSequence& s
   return out;
 }
 
-// Rotation matrix → Euler angles through Shepperd's quaternion (convert.hpp) and the direct
-// quaternion method above.
+namespace detail {
+
+// √(a² + b²) for a pair of rotation-matrix entries (|a|, |b| ≤ 1). IEEE types: the plain
+// form (≤ 1 ulp), as accurate as hypot here and several times cheaper; a² + b² underflows
+// only for a norm below ~√(min normal), deep inside the lock test, which it then still passes.
+template <Scalar W>
+inline W pair_norm(const W& a, const W& b) {
+  if constexpr (is_ieee_binary_v<W>) {
+    return sqrt_no_errno(W(a * a + b * b));
+  } else {
+    using std::hypot;
+    return W(hypot(a, b));
+  }
+}
+
+// to_euler(Mat3) (below) for angles in S, computed in W (W = S, or double for float): the
+// lock test at S's rounding level, the first angle rounded to S before the third is derived.
+template <Scalar S, Scalar W>
+inline EulerAngles<S> euler_from_matrix(const Mat3<W>& r, const EulerSequence& seq) {
+  using std::abs;
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  const std::array<int, 3> ax = applied_axes(seq);
+  const int i = ax[0], j = ax[1];
+  const bool proper = ax[0] == ax[2];
+  const int k = proper ? 3 - i - j : ax[2];
+  const W eps = W((j == (i + 1) % 3) ? 1 : -1);  // sign of the permutation p = (i, j, k)
+  // A[a][b] = R[p_a][p_b]; the formulas are derived in the comment of to_euler(Mat3) below.
+  const W a00 = r.m[i][i], a01 = r.m[i][j], a02 = r.m[i][k], a10 = r.m[j][i], a11 = r.m[j][j],
+          a12 = r.m[j][k], a20 = r.m[k][i], a21 = r.m[k][j], a22 = r.m[k][k];
+
+  EulerAngles<S> out;
+  out.seq = seq;
+  const W zero(0);
+  // The written first angle: γ for intrinsic, α for extrinsic sequences; (y, x) ∝ its sine
+  // and cosine, c ≥ 0 the norm of its pair (sβ proper, cβ Tait–Bryan), s_mid the other factor
+  // of the middle angle (cβ, sβ).
+  const bool gamma_first = seq.intrinsic;
+  W y, x, c;
+  if (proper) {
+    y = gamma_first ? a10 : a01;
+    x = gamma_first ? W(-eps * a20) : W(eps * a02);
+    c = gamma_first ? pair_norm(a10, a20) : pair_norm(a01, a02);
+  } else {
+    y = gamma_first ? W(eps * a10) : W(eps * a21);
+    x = gamma_first ? a00 : a22;
+    c = gamma_first ? pair_norm(a00, a10) : pair_norm(a21, a22);
+  }
+  const W a_lock = proper ? a00 : a20;
+  const W s_mid = proper ? a00 : W(-eps * a20);
+  if (c <= W(W(epsilon<S>()) * abs(s_mid))) {
+    // Lock: the first angle's pair is at the rounding level of the entries, δ ≤ ~2u.
+    out.gimbal_lock = true;
+    // upper: β = π (proper) or εβ = +π/2 (Tait–Bryan), i.e. A00 < 0 resp. A20 < 0; there
+    // φ = γ − α, otherwise φ = γ + α. (ly, lx) ∝ (sin φ', cos φ').
+    const bool upper = a_lock < zero;
+    W ly, lx;
+    if (proper) {
+      ly = upper ? W(a21 + a12) : W(a21 - a12);
+      lx = upper ? W(a11 - a22) : W(a11 + a22);
+      out.b = upper ? pi<S>() : S(0);
+    } else {
+      ly = upper ? W(a12 - a01) : W(W(-a12) - a01);
+      lx = upper ? W(a11 + a02) : W(a11 - a02);
+      const S half_pi = pi<S>() / S(2);
+      out.b = (upper == (eps > zero)) ? half_pi : S(-half_pi);
+    }
+    // Written first angle: γ = φ (intrinsic, α = 0) or α = ±φ (extrinsic, γ = 0).
+    const W flip = (!seq.intrinsic && upper) ? W(-1) : W(1);
+    out.a = S(angle_of(W(flip * eps * ly), lx));
+    out.c = S(0);
+    return out;
+  }
+  // Regular case.
+  out.a = S(angle_of(y, x));
+  if (proper) {
+    out.b = S(atan2(c, a00));
+  } else if constexpr (is_ieee_binary_v<W>) {
+    // c > 0 here, so β = atan(sβ/cβ) in (−π/2, π/2) needs no quadrant: glibc's atan is half
+    // the cost of its atan2 (10 vs 20 ns in double), and the quotient's rounding (≤ u/2
+    // relative) moves β by ≤ u/4 (d atan x = dx/(1 + x²) ≤ |x|/(1 + x²) · u/2).
+    using std::atan;
+    out.b = S(atan(W(s_mid / c)));
+  } else {
+    out.b = S(atan2(s_mid, c));
+  }
+  const W first = W(out.a);
+  const W sf = sin(first), cf = cos(first);
+  // p·q − r·t as fma(p, q, −fl(r·t)): error ≤ u/2 (|r·t| + |result|), absolute ≤ u for
+  // these arguments of norm ~1 (what atan2 sees), and as accurate in measurement as Kahan's
+  // difference of products (max backward error equal to 0.01u over 20 000 XYZ matrices) at
+  // half its cost: without -mfma every fma is a libm call, and the two calls it saves were
+  // ~5% of the conversion. Plain where W is wider than S (float in double: ~2^-53 relative,
+  // invisible at float's 2^-24).
+  const auto dop = [](const W& p, const W& q, const W& r2, const W& t) -> W {
+    if constexpr (std::numeric_limits<W>::digits > std::numeric_limits<S>::digits) {
+      return W(p * q - r2 * t);
+    } else {
+      return fused_mul_add(p, q, W(-(r2 * t)));
+    }
+  };
+  W third_y, third_x;
+  if (proper) {
+    if (gamma_first) {  // α from R_i(−γ̂) R = R_j(β) R_i(α)
+      third_y = dop(W(-eps * a12), cf, a22, sf);
+      third_x = dop(a11, cf, W(-eps * a21), sf);
+    } else {  // γ from R R_i(−α̂) = R_i(γ) R_j(β)
+      third_y = dop(W(eps * a21), cf, a22, sf);
+      third_x = dop(a11, cf, W(eps * a12), sf);
+    }
+  } else {
+    if (gamma_first) {  // α from R_k(−γ̂) R = R_j(β) R_i(α)
+      third_y = dop(a02, sf, W(eps * a12), cf);
+      third_x = dop(a11, cf, W(eps * a01), sf);
+    } else {  // γ from R R_i(−α̂) = R_k(γ) R_j(β)
+      third_y = dop(a02, sf, W(eps * a01), cf);
+      third_x = dop(a11, cf, W(eps * a12), sf);
+    }
+  }
+  out.c = S(angle_of(third_y, third_x));
+  return out;
+}
+
+}  // namespace detail
+
+// Rotation matrix → Euler angles, directly from the entries (no quaternion in between: the
+// route through Shepperd's quaternion was 1.5–2× slower than glm's extractEulerAngleXYZ and
+// less accurate, its ≤ 4u quaternion error adding to the extraction's).
+//
+// Work in the applied (extrinsic) order i, j, k as to_euler(Quaternion) does. Let p = (i, j, k)
+// for Tait–Bryan (k ≠ i), p = (i, j, l) with l = 3 − i − j for proper sequences, ε = ±1 the
+// sign of the permutation p, and A the matrix R seen in those axes, A[a][b] = R[p_a][p_b].
+// Relabelling the axes by p turns R_{p_a}(θ) into R_a(εθ) (a permutation of sign −1 is a
+// reflection, which reverses every rotation), so A is the canonical sequence at the angles
+// ε(α, β, γ): A = Rz(εγ) Ry(εβ) Rx(εα) (Tait–Bryan xyz) or Rx(εγ) Ry(εβ) Rx(εα) (proper xyx).
+// (K. Shoemake, "Euler angle conversion", Graphics Gems IV, 1994, relabels the same way;
+// Eigen's eulerAngles and glm's extractEulerAngleXYZ use these formulas for one sequence
+// each.) Expanding the canonical products:
+//   Tait–Bryan: A20 = −ε sβ, A21 = ε cβ sα, A22 = cβ cα, A10 = ε cβ sγ, A00 = cβ cγ
+//     (cβ ≥ 0 on [−π/2, π/2]):  α = atan2(ε A21, A22),  γ = atan2(ε A10, A00),
+//     β = atan2(−ε A20, cβ) with cβ = |(A21, A22)| = |(A00, A10)|;
+//   proper: A00 = cβ, A01 = sβ sα, A02 = ε sβ cα, A10 = sβ sγ, A20 = −ε sβ cγ
+//     (sβ ≥ 0 on [0, π]):  α = atan2(A01, ε A02),  γ = atan2(A10, −ε A20),
+//     β = atan2(sβ, A00) with sβ = |(A01, A02)| = |(A10, A20)|.
+// Only the written first angle (γ for intrinsic, α for extrinsic sequences) is taken from its
+// own pair, and its pair's norm is the one used for β. Near lock both pairs are small (~cβ
+// resp. sβ), each direction known only to ~u/cβ, and two independent errors of that size in
+// α and γ do not cancel in the rotation. So, as glm does, the other angle comes from the
+// computed one, f̂ (rounded to S), through R R_i(−α̂) = R_k(γ) R_j(β) (α first) or
+// R_k(−γ̂) R = R_j(β) R_i(α) (γ first; R_i for proper sequences), whose column resp. row j
+// holds its sine and cosine; with sf, cf the sine and cosine of f̂:
+//   Tait–Bryan, α first: γ = atan2(A02 sf − ε A01 cf,  A11 cf − ε A12 sf)
+//               γ first: α = atan2(A02 sf − ε A12 cf,  A11 cf − ε A01 sf)
+//   proper,     α first: γ = atan2(ε A21 cf − A22 sf,  A11 cf − ε A12 sf)
+//               γ first: α = atan2(−ε A12 cf − A22 sf, A11 cf + ε A21 sf)
+// each argument one fused multiply-add (see the branch). The third angle thereby
+// absorbs the first's error in the direction the rotation cannot tell apart (near lock R
+// depends only on α ± γ): the backward error stays a few u at every distance from lock, and
+// the rounding of f̂ to S is compensated rather than added. Computing the first angle first
+// also puts one atan2 of two entries, not three calls, before the first output.
+// float is computed in double (the entries are exact in double; f̂ is still rounded to float
+// before its sine and cosine, so that the compensation covers that rounding too): in float
+// the error is then that of rounding two angles, not of the arithmetic.
+// Measured against MPFR, 20 000 intrinsic XYZ matrices (to_matrix of a quaternion rounded in
+// S; half uniform, half within 10^-p, p ≤ 18, of lock), max backward error: the distance to
+// the MPFR decomposition of the same matrix (the accuracy study's metric) / to the matrix's
+// nearest rotation (its polar factor): double 3.2u / 3.6u, against 6.9u / 6.6u through
+// Shepperd's quaternion and 3.4u / 3.7u for glm; float 3.2u / 3.2u (6.9 / 7.8, glm 4.6 / 4.4);
+// long double 3.2u / 3.5u (6.7 / 6.5, glm 3.6 / 3.6).
+//
+// Gimbal lock. The entries of a rotation matrix in S are known to ~u absolute (|R_ab| ≤ 1;
+// rounding, and the error of whatever computed R). The lock is where the first angle's pair
+// is itself at that level, so that a rotation within ~u of R can have it point anywhere:
+// only α ± γ is then determined. With c the pair's norm (cβ Tait–Bryan, sβ proper) and
+// s = |A20| resp. |A00| (|sβ| resp. |cβ|), c/s is the tangent of the middle angle's distance
+// δ to lock; the test is c ≤ ε_mach·s = 2u·s, i.e. tan δ ≤ 2u, δ ≤ ~2u: the neighbourhood of
+// the quaternion route (δ ≤ 2 atan(u)). A real middle angle of 1e-13 rad (~900u in double)
+// off lock is not a lock (SciPy's 1e-7 rad is far too wide). Just outside the threshold the
+// first angle carries ~u/δ of error, but the third compensates it (above): no loss there.
+// At lock the convention is that of to_euler(Quaternion): the middle angle is the singular
+// value exactly, the third angle (written order) is 0, and the first carries the combination
+// φ. In the canonical axes A = Rz(φ') Ry(±π/2) (Tait–Bryan; columns 1 and 2 are
+// (−sφ', cφ', 0) and ±(cφ', sφ', 0)) or A = Rx(φ') Ry(0 or π) (proper; the lower right 2×2
+// block is [[cφ', ∓sφ'], [sφ', ±cφ']]); φ' is the atan2 of the sums of the two estimates of
+// its sine and cosine in those four entries, and φ = εφ' is γ + α at β = 0 (Tait–Bryan
+// εβ = −π/2) and γ − α at β = π (εβ = +π/2). The rotation returned then differs from R by
+// the neglected δ ≤ ~2u.
+//
+// Inputs: the entries must be finite (invalid_rotation naming the entry otherwise). R is
+// taken as a rotation: a matrix orthonormal only to ~u (rounded, or a product of rotations)
+// gives the angles of a rotation within a few u of it (seven of the nine entries enter).
 template <Scalar S>
 inline EulerAngles<S> to_euler(const Mat3<S>& r, const EulerSequence& seq) {
-  detail::require_valid_sequence(seq, "to_euler");
-  return to_euler(to_quaternion(r), seq);
+  // The checks' common path inline, the messages out of line.
+  const auto& ax = seq.axes;
+  if (!(unsigned(ax[0]) < 3 && unsigned(ax[1]) < 3 && unsigned(ax[2]) < 3 && ax[0] != ax[1] && ax[1] != ax[2]))
+    detail::require_valid_sequence(seq, "to_euler");
+  if constexpr (is_ieee_binary_v<S>) {
+    // x·0 is ±0 for every finite x and NaN for ±∞ and NaN: one test of a sum (a tree, for a
+    // short dependency chain) instead of nine classifications; the entry is named on the rare
+    // path.
+    const auto& m = r.m;
+    const S z(0);
+    const S any_non_finite = S(S(S(S(m[0][0] * z) + S(m[0][1] * z)) + S(S(m[0][2] * z) + S(m[1][0] * z))) +
+                               S(S(S(m[1][1] * z) + S(m[1][2] * z)) + S(S(m[2][0] * z) + S(m[2][1] * z)))) +
+                             S(m[2][2] * z);
+    if (!(any_non_finite == z)) detail::require_finite(r, "to_euler(Mat3)");
+  } else {
+    detail::require_finite(r, "to_euler(Mat3)");
+  }
+  if constexpr (std::is_same_v<S, float>) {
+    Mat3<double> wide;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) wide.m[a][b] = r.m[a][b];
+    return detail::euler_from_matrix<float>(wide, seq);
+  } else {
+    return detail::euler_from_matrix<S>(r, seq);
+  }
 }
 
 // Linear interpolation of the three angles, (1 − t)·e0 + t·e1 component-wise: the lecture's

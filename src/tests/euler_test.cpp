@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <iostream>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -520,9 +521,9 @@ TEST(EulerNearLock, accuracyAcrossTheLockNeighbourhoodInDouble) {
 TYPED_TEST(EulerAnglesTest, matrixRoundTripReproducesTheRotation) {
   using S = TypeParam;
   // to_matrix(e) then to_euler(R): the matrix entries carry ≤ ~6u each (two roundings of
-  // Kahan differences over products of sin/cos, each ≤ 1 ulp), Shepperd's quaternion adds
-  // ≤ ~4u, to_euler ≤ 16u as above: we allow 32u of backward error against the oracle's
-  // quaternion of the exact angles.
+  // Kahan differences over products of sin/cos, each ≤ 1 ulp), to_euler(Mat3) ≤ 16u of
+  // backward error (matrixRouteAgreesWithTheQuaternionRouteAwayFromLock below): we allow 32u
+  // against the oracle's quaternion of the exact angles.
   std::mt19937_64 rng(7);
   double worst = 0;
   for (const auto& seq : rot::all_euler_sequences()) {
@@ -544,7 +545,177 @@ TYPED_TEST(EulerAnglesTest, matrixRoundTripReproducesTheRotation) {
     }
   }
   std::cout << "[ measured ] " << type_name<S>()
-            << ": angles -> matrix -> angles (Shepperd route), max rotation error " << worst << " u\n";
+            << ": angles -> matrix -> angles, max rotation error " << worst << " u\n";
+}
+
+// The rotation the oracle assigns to a matrix in S (orthonormal only to ~u): that of the
+// oracle's own decomposition of it, as in the accuracy study (studies/accuracy, matrix_to_euler).
+template <class S>
+Quaternion<Oracle> oracle_rotation_of(const rot::Mat3<S>& m, const EulerSequence& seq) {
+  rot::Mat3<Oracle> mo;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) mo.m[r][c] = up(m.m[r][c]);
+  return rot::to_quaternion(rot::to_euler(mo, seq));
+}
+
+TYPED_TEST(EulerAnglesTest, matrixRouteAgreesWithTheQuaternionRouteAwayFromLock) {
+  using S = TypeParam;
+  // to_euler(Mat3) works on the entries directly; to_euler(Quaternion) on the quaternion. For
+  // q and m = to_matrix(q) (entries within ~2u of q's rotation) away from lock both must find
+  // the same triple (not the other decomposition, nor another range) and reproduce it.
+  // Backward error of the matrix route against the oracle's decomposition of the same m:
+  // first angle ≤ 1 ulp of atan2 (≤ 4u near π), compensated by the third up to a factor
+  // cβ resp. sβ ≤ 1; middle: the pair norm ≤ 1 ulp relative, atan/atan2 ≤ 1 ulp (≤ 4u);
+  // third: two fused arguments ≤ u absolute each (norm ~1) and atan2 ≤ 1 ulp (≤ 4u): ≤ 12u,
+  // plus cpp_bin_float_50's atan2/sin/cos excess over 1 ulp (mp_oracle.hpp: 3.2ε, 2.5ε),
+  // which the three angles do not all reach at once: we allow 16u, as for the quaternion
+  // route (roundTripAwayFromLockMatchesOracle), and report the measured maximum.
+  // Agreement of the angles: both rotations are within 16u + 16u + 2u of each other; an outer
+  // angle is amplified by ≤ 1/sin(0.05) ≈ 20 (middle angle ≥ 0.05 from lock): ≤ 700u.
+  const double tol_backward_u = 16.0, tol_agree_u = 700.0;
+  std::mt19937_64 rng(20261215);
+  double worst_backward = 0, worst_gap = 0;
+  const int samples = (std::is_floating_point_v<S> ? 40 : 8) * sample_scale();
+  for (const auto& seq : rot::all_euler_sequences()) {
+    const bool proper = rot::is_proper(seq);
+    for (int n = 0; n < samples; ++n) {
+      const double pi = 3.141592653589793;
+      const double m = proper ? 0.05 + (pi - 0.1) * uniform01(rng) : -pi / 2 + 0.05 + (pi - 0.1) * uniform01(rng);
+      const EulerAngles<S> e{S(pi * (2 * uniform01(rng) - 1)), S(m), S(pi * (2 * uniform01(rng) - 1)), seq};
+      const Quaternion<S> q = rot::to_quaternion(e);
+      const rot::Mat3<S> mat = rot::to_matrix(q);
+      const EulerAngles<S> from_m = rot::to_euler(mat, seq), from_q = rot::to_euler(q, seq);
+      SCOPED_TRACE(rot::to_string(seq));
+      ASSERT_FALSE(from_m.gimbal_lock);
+      ASSERT_EQ(from_m.seq, seq);
+      const double bwd = static_cast<double>(rotation_distance(oracle_rotation_of(mat, seq), rot::to_quaternion(up(from_m)))) /
+                         unit_roundoff<S>();
+      const double gap = std::max({static_cast<double>(angle_gap(up(from_m.a), up(from_q.a))),
+                                   static_cast<double>(abs(Oracle(up(from_m.b) - up(from_q.b)))),
+                                   static_cast<double>(angle_gap(up(from_m.c), up(from_q.c)))}) /
+                         unit_roundoff<S>();
+      worst_backward = std::max(worst_backward, bwd);
+      worst_gap = std::max(worst_gap, gap);
+      EXPECT_LE(bwd, tol_backward_u);
+      EXPECT_LE(gap, tol_agree_u);
+    }
+  }
+  std::cout << "[ measured ] " << type_name<S>() << ": to_euler(Mat3) away from lock, 24 sequences: max backward error "
+            << worst_backward << " u, max angle gap to to_euler(Quaternion) " << worst_gap << " u\n";
+}
+
+TYPED_TEST(EulerAnglesTest, matrixAtExactLockIsFlaggedForAllSequences) {
+  using S = TypeParam;
+  // Two kinds of locked matrices: to_matrix(EulerAngles) at the singular value (its quarter
+  // turns are exact, so the first angle's pair is exactly 0), and the oracle's matrix at the
+  // exact lock rounded to S (the pair is ~1e-150, far below 2u). Both must be flagged with the
+  // middle angle exactly singular and the third 0. Bound: φ is the atan2 of two sums of two
+  // entries (one rounding each, u/2 of a norm ~2) ≤ 1 ulp (≤ 4u near π), the entries carry
+  // ≤ ~6u (to_matrix) resp. u/2 (rounded oracle) of the rotation: ≤ 10u; cpp_bin_float_50's
+  // atan2 excess (3.2ε) is within that for one call. We allow 10u, as the quaternion lock test.
+  const double tol_u = 10.0;
+  double worst = 0;
+  const double phis[] = {0.0, 0.7, -2.3, 3.0, 3.141592653589793};
+  for (const auto& seq : rot::all_euler_sequences()) {
+    const auto singular = rot::euler_middle_singular<S>(seq);
+    const auto singular_o = rot::euler_middle_singular<Oracle>(seq);
+    for (const bool upper : {false, true}) {
+      for (const double phi : phis) {
+        const double other = 1.25 - phi;  // the third angle, not 0: only the combination is kept
+        for (int kind = 0; kind < 2; ++kind) {
+          // kind 0: to_matrix in S of the angles in S (their rotation, with the singular
+          // value fl(π/2) or fl(π) within u/2 of the exact one, is the reference); kind 1:
+          // the oracle's matrix of the exact angles, rounded to S.
+          const EulerAngles<S> es{S(phi), singular[upper ? 1 : 0], S(other), seq};
+          const EulerAngles<Oracle> eo{Oracle(phi), singular_o[upper ? 1 : 0], Oracle(other), seq};
+          rot::Mat3<S> mat = rot::to_matrix(es);
+          if (kind == 1) {
+            const rot::Mat3<Oracle> exact = rot::to_matrix(eo);
+            for (int r = 0; r < 3; ++r)
+              for (int c = 0; c < 3; ++c) mat.m[r][c] = down<S>(exact.m[r][c]);
+          }
+          const EulerAngles<S> e = rot::to_euler(mat, seq);
+          SCOPED_TRACE(rot::to_string(seq) + (upper ? " upper" : " lower") + " phi " + std::to_string(phi) +
+                       (kind == 0 ? " to_matrix" : " rounded oracle"));
+          EXPECT_TRUE(e.gimbal_lock);
+          EXPECT_EQ(e.b, singular[upper ? 1 : 0]);
+          EXPECT_EQ(e.c, S(0));
+          EXPECT_TRUE(e.a >= S(-rot::pi<S>()) && e.a <= rot::pi<S>());
+          const Oracle d = rotation_distance(rot::to_quaternion(kind == 0 ? up(es) : eo), rot::to_quaternion(up(e)));
+          const double err = static_cast<double>(d) / unit_roundoff<S>();
+          worst = std::max(worst, err);
+          EXPECT_LE(err, tol_u);
+        }
+      }
+    }
+  }
+  std::cout << "[ measured ] " << type_name<S>() << ": to_euler(Mat3) at exact lock, 24 sequences x 2 x 5 x 2: max backward error "
+            << worst << " u\n";
+}
+
+TYPED_TEST(EulerAnglesTest, nonFiniteMatrixEntriesThrowNamingTheEntry) {
+  using S = TypeParam;
+  const EulerSequence seqs[] = {rot::parse_euler_sequence("XYZ"), rot::parse_euler_sequence("zxz")};
+  const S bad[] = {std::numeric_limits<S>::quiet_NaN(), std::numeric_limits<S>::infinity(),
+                   S(-std::numeric_limits<S>::infinity())};
+  for (const auto& seq : seqs) {
+    for (const S& value : bad) {
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) {
+          rot::Mat3<S> m = rot::Mat3<S>::identity();
+          m.m[r][c] = value;
+          const std::string entry = "(" + std::to_string(r) + ", " + std::to_string(c) + ")";
+          try {
+            (void)rot::to_euler(m, seq);
+            ADD_FAILURE() << "no throw for a non-finite entry " << entry;
+          } catch (const rot::invalid_rotation& err) {
+            const std::string what = err.what();
+            EXPECT_NE(what.find("to_euler(Mat3)"), std::string::npos) << what;
+            EXPECT_NE(what.find("entry " + entry + " is not finite"), std::string::npos) << what;
+          }
+        }
+      }
+    }
+  }
+  // A huge but finite entry is not rejected by the sum test (x·0 = 0 for finite x).
+  rot::Mat3<S> m = rot::Mat3<S>::identity();
+  m.m[0][1] = std::numeric_limits<S>::max();
+  EXPECT_NO_THROW((void)rot::to_euler(m, seqs[0]));
+}
+
+TEST(EulerNearLock, matrixMiddleAngleOneEMinus13FromLockIsNotFlaggedAndReproduces) {
+  // The matrix route's lock test is c ≤ 2u·s (tan δ ≤ 2u, euler.hpp): 1e-8 and 1e-13 rad
+  // (≈ 900u) from lock are real middle angles. Matrices built in the oracle at first/third
+  // angles 0.7, −1.9 and rounded to double. Bounds as in
+  // matrixRouteAgreesWithTheQuaternionRouteAwayFromLock (16u, against the oracle's
+  // decomposition of the same matrix); the distance to lock recovered within 9u (middle
+  // angle ≤ 1 ulp of atan near π/2 or of atan2 plus the entries' u/2 and the pair norm's u).
+  double worst_bwd = 0, worst_mid = 0;
+  for (const double delta : {1e-8, 1e-13}) {
+    for (const auto& seq : rot::all_euler_sequences()) {
+      for (const bool upper : {false, true}) {
+        const auto singular_o = rot::euler_middle_singular<Oracle>(seq);
+        const Oracle middle = upper ? Oracle(singular_o[1] - delta) : Oracle(singular_o[0] + delta);
+        const rot::Mat3<Oracle> exact = rot::to_matrix(EulerAngles<Oracle>{Oracle(7) / 10, middle, Oracle(-19) / 10, seq});
+        rot::Mat3<double> m;
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 3; ++c) m.m[r][c] = static_cast<double>(exact.m[r][c]);
+        const EulerAngles<double> e = rot::to_euler(m, seq);
+        SCOPED_TRACE(rot::to_string(seq) + (upper ? " upper" : " lower") + " delta " + std::to_string(delta));
+        EXPECT_FALSE(e.gimbal_lock);
+        const double bwd = static_cast<double>(rotation_distance(oracle_rotation_of(m, seq), rot::to_quaternion(up(e)))) /
+                           unit_roundoff<double>();
+        worst_bwd = std::max(worst_bwd, bwd);
+        EXPECT_LE(bwd, 16.0);
+        const auto singular = rot::euler_middle_singular<double>(seq);
+        const double dist = std::abs(e.b - singular[upper ? 1 : 0]);
+        worst_mid = std::max(worst_mid, std::abs(dist - delta) / unit_roundoff<double>());
+        EXPECT_NEAR(dist, delta, 9.0 * unit_roundoff<double>());
+      }
+    }
+  }
+  std::cout << "[ measured ] " << type_name() << ": to_euler(Mat3) 1e-8 and 1e-13 from lock: max backward error " << worst_bwd
+            << " u, max error of the distance to lock " << worst_mid << " u\n";
 }
 
 TEST(EulerMatrix, elementalProductIsMoreAccurateThanViaQuaternion) {
