@@ -185,9 +185,11 @@ const std::vector<Claim>& claims() {
        {}, {}, {},
        {{"studies/drift/README.md", "last default run (commit 2d6cacb): unnormalized angle error at N = 1e6 double matrix 3.57e-14, quaternion 1.14e-13; float 2.03e-5 / 6.82e-5; exact:1 double 8.92e-14 / 7.59e-14; rotated-vector error 1.0e-11 / 1.0e-13"}},
        "rotcheck study drift --out DIR"},
-      {"C27", "Quaternions are faster than matrices.", "see-study",
-       "Not measured yet: the benchmarks (make bench) are not built in this tree. By operation count (rotcheck opcount) quaternions are cheaper to compose (28 vs 45 operations) and dearer to rotate a vector (30 with the fast form vs 15): 'faster' depends on the operation.",
-       {}, {}, {}, {{"make bench", "not yet built: no bench.json"}}, "make bench"},
+      {"C27", "Quaternions are faster than matrices.", "holds-with-qualification",
+       "Faster to compose, slower to apply. Measured (make bench, rot at -O2, double, median ns per operation over independent inputs): composing two rotations 4.0 ns as quaternions vs 7.5 ns as matrices (1.9x faster), as the operation counts say (28 vs 45, rotcheck opcount); rotating a vector 3.5 ns by a matrix vs 4.7 ns by a quaternion in the fast form (1.35x slower) and 7.3 ns as the sandwich q v q* (2.1x slower), again as counted (15 vs 30 vs 56). Converting between the two costs 5.8 ns (quaternion to matrix) and 15.9 ns (matrix to quaternion). So a chain of compositions applied to many vectors is cheapest composed as quaternions and converted once to a matrix. Times are this machine's; the ratios are the claim.",
+       {}, {}, {},
+       {{"studies/bench/README.md", "make bench of 2026-12-15 01:14 UTC (git 70089ac), -O2, double throughput: quat_mul 4.0 ns, mat_mul 7.5, mat_vec 3.5, quat_rotate_fast 4.7, quat_rotate_sandwich 7.3, quat_to_mat 5.8, mat_to_quat 15.9; the report's Cost section shows the numbers of its own bench.json"}},
+       "make bench"},
       {"C28", "Quaternions avoid gimbal lock.", "holds-with-qualification",
        "The unit-quaternion parametrization has no singular point (every rotation, those at Euler lock included, converts to a quaternion and back exactly); the price is the double cover q = -q, and any 3-angle readout taken from a quaternion (to_euler) still locks.",
        {"GimbalLock.eulerJacobianLosesRankOnlyAtLock", "GimbalLock.matrixToEulerAtLockIsFlaggedAndReproducesTheRotation",
@@ -632,7 +634,7 @@ std::vector<std::string> worked(const std::string& id) {
     w.push_back("compose, measured on Counted<double>: matrix " + counts_text(c.compose_m) + " (lecture 27 + 18), quaternion " + counts_text(c.compose_q) +
                 " (lecture 16 + 12)");
     if (id == "C27")
-      w.push_back("rotate a vector: matrix " + counts_text(c.rotate_m) + ", quaternion (fast form) " + counts_text(c.rotate_fast) + "; speed itself needs make bench");
+      w.push_back("rotate a vector: matrix " + counts_text(c.rotate_m) + ", quaternion (fast form) " + counts_text(c.rotate_fast) + "; the speed: make bench (studies/bench/README.md)");
   } else if (id == "C25") {
     const Costs c = measure_costs();
     w.push_back("rotate, measured on Counted<double>: matrix " + counts_text(c.rotate_m) + " (lecture 9 + 6)");
@@ -714,7 +716,7 @@ void print_list() {
     for (const auto& s : c.studies) std::printf("     study: %s\n", s.name.c_str());
     if (tests.empty()) {
       if (c.id == "C24" || c.id == "C25") std::printf("     no property: counted by rotcheck prove %s itself and by rotcheck opcount\n", c.id.c_str());
-      else if (c.id == "C27") std::printf("     no property: make bench (not yet built)\n");
+      else if (c.id == "C27") std::printf("     no property: measured by make bench (studies/bench/README.md), counted by rotcheck opcount\n");
       else std::printf("     no property: %s\n", c.command.c_str());
     } else if (c.id == "C23") {
       std::printf("     also: sizeof of the rot types, printed by rotcheck prove C23\n");

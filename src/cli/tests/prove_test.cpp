@@ -55,7 +55,7 @@ TEST(Prove, listNamesEveryClaimWithItsEvidence) {
   EXPECT_NE(r.out.find("QuaternionAlgebra.hamiltonTableHolds"), std::string::npos);
   EXPECT_NE(r.out.find("CounterExamples.multiplicationCommutes (expected falsified)"), std::string::npos);
   EXPECT_NE(r.out.find("studies/drift/README.md"), std::string::npos);  // C26
-  EXPECT_NE(r.out.find("make bench (not yet built)"), std::string::npos);  // C27
+  EXPECT_NE(r.out.find("measured by make bench (studies/bench/README.md)"), std::string::npos);  // C27
 }
 
 TEST(Prove, c11HoldsWithCasesAndAWorkedInstance) {
