@@ -51,10 +51,13 @@ report: build
 	  else echo "report: rotcheck has no 'study lecture' yet"; fi
 	@if $(ROTCHECK) opcount --help >/dev/null 2>&1; then $(ROTCHECK) opcount --json > $(STUDY_DIR)/opcount.json.tmp && \
 	  mv $(STUDY_DIR)/opcount.json.tmp $(STUDY_DIR)/opcount.json; else echo "report: rotcheck has no 'opcount' yet"; fi
-	@if $(ROTCHECK) prove --help >/dev/null 2>&1; then $(ROTCHECK) prove --all --json > $(STUDY_DIR)/claims.json.tmp; \
-	  mv $(STUDY_DIR)/claims.json.tmp $(STUDY_DIR)/claims.json; else echo "report: rotcheck has no 'prove' yet"; fi
 	$(ROTCHECK) study blend --out $(STUDY_DIR)
 	$(ROTCHECK) peers --out $(STUDY_DIR)
+	@# The claim ledger last: its verdicts are computed from the study outputs written above
+	@# (and bench.json when make bench has run). prove exits 1 when a law misbehaves; the
+	@# ledger is still written so that the report shows which.
+	$(ROTCHECK) prove --all --json --evidence $(STUDY_DIR) > $(STUDY_DIR)/claims.json.tmp; st=$$?; \
+	  mv $(STUDY_DIR)/claims.json.tmp $(STUDY_DIR)/claims.json; exit $$st
 	$(ROTCHECK) report --in $(STUDY_DIR) --out $(REPORT_DIR)
 	@echo "report written to $(REPORT_DIR)/index.html and $(REPORT_DIR)/summary.md"
 

@@ -78,7 +78,7 @@ struct CsvSpec {
 // well-formed record. Returns whether the file was present.
 bool read_csv(Dataset& d, const CsvSpec& spec,
               const std::function<void(const std::vector<std::string>&,
-                                       const std::vector<double>&)>& row) {
+                                       const std::vector<double>&, std::size_t)>& row) {
   const std::filesystem::path path = d.dir / spec.file;
   std::ifstream in(path, std::ios::binary);
   if (!in) {
@@ -149,7 +149,7 @@ bool read_csv(Dataset& d, const CsvSpec& spec,
       ++wrong_study;
       continue;
     }
-    row(ordered, numbers);
+    row(ordered, numbers, line_number);
   }
   if (bad_rows > 0) {
     const bool last_line_truncated = bad_rows == 1 && !ends_with_newline;
@@ -272,8 +272,8 @@ Dataset load_dataset(const std::filesystem::path& dir) {
          {"study", "scalar", "representation", "policy", "generator", "seed", "step", "metric",
           "value"},
          {"seed", "step", "value"}},
-        [&](const auto& f, const auto& n) {
-          d.drift.push_back({f[1], f[2], f[3], f[4], f[7], static_cast<long long>(n[5]), n[6], n[8]});
+        [&](const auto& f, const auto& n, std::size_t ln) {
+          d.drift.push_back({f[1], f[2], f[3], f[4], f[7], static_cast<long long>(n[5]), n[6], n[8], ln});
         });
     const bool b = read_csv(
         d,
@@ -282,9 +282,9 @@ Dataset load_dataset(const std::filesystem::path& dir) {
           "exponent", "exponent_min", "exponent_max", "c_sqrtN", "c_sqrtN_min", "c_sqrtN_max"},
          {"seeds", "exponent", "exponent_min", "exponent_max", "c_sqrtN", "c_sqrtN_min",
           "c_sqrtN_max"}},
-        [&](const auto& f, const auto& n) {
+        [&](const auto& f, const auto& n, std::size_t ln) {
           d.drift_fits.push_back(
-              {f[1], f[2], f[3], f[4], f[5], n[6], n[7], n[8], n[9], n[10], n[11], n[12]});
+              {f[1], f[2], f[3], f[4], f[5], n[6], n[7], n[8], n[9], n[10], n[11], n[12], ln});
         });
     if (!a) add(d, Diagnostic::Level::error, "drift.csv", "not found: the drift study did not run (rotcheck study drift --out DIR)");
     if (!b) add(d, Diagnostic::Level::error, "drift_fits.csv", "not found: no fitted exponents to show");
@@ -297,8 +297,8 @@ Dataset load_dataset(const std::filesystem::path& dir) {
         {"accuracy.csv", "accuracy",
          {"study", "scalar", "operation", "algorithm", "regime", "metric", "value"},
          {"value"}},
-        [&](const auto& f, const auto& n) {
-          d.accuracy.push_back({f[1], f[2], f[3], f[4], f[5], n[6]});
+        [&](const auto& f, const auto& n, std::size_t ln) {
+          d.accuracy.push_back({f[1], f[2], f[3], f[4], f[5], n[6], ln});
         });
     const bool b = read_csv(
         d,
@@ -306,8 +306,9 @@ Dataset load_dataset(const std::filesystem::path& dir) {
          {"study", "scalar", "operation", "algorithm", "singularity", "distance", "metric",
           "value"},
          {"distance", "value"}},
-        [&](const auto& f, const auto& n) {
+        [&](const auto& f, const auto& n, std::size_t ln) {
           d.accuracy_sweep.push_back({f[1], f[2], f[3], f[4], f[6], n[5], n[7]});
+          (void)ln;
         });
     if (!a) add(d, Diagnostic::Level::error, "accuracy.csv", "not found: the accuracy study did not run (rotcheck study accuracy --out DIR)");
     if (!b) add(d, Diagnostic::Level::error, "accuracy_sweep.csv", "not found: no singularity sweeps to show");
@@ -317,12 +318,12 @@ Dataset load_dataset(const std::filesystem::path& dir) {
   if (read_sidecar(d, "lecture")) {
     const bool a = read_csv(
         d, {"lecture.csv", "lecture", {"study", "figure", "method", "t", "metric", "value"}, {"t", "value"}},
-        [&](const auto& f, const auto& n) { d.lecture.push_back({f[1], f[2], f[4], n[3], n[5]}); });
+        [&](const auto& f, const auto& n, std::size_t ln) { d.lecture.push_back({f[1], f[2], f[4], n[3], n[5], ln}); });
     const bool b = read_csv(
         d,
         {"gimbal.csv", "lecture", {"study", "sequence", "middle_angle", "metric", "value"},
          {"middle_angle", "value"}},
-        [&](const auto& f, const auto& n) { d.gimbal.push_back({f[1], f[3], n[2], n[4]}); });
+        [&](const auto& f, const auto& n, std::size_t ln) { d.gimbal.push_back({f[1], f[3], n[2], n[4], ln}); });
     if (!a) add(d, Diagnostic::Level::error, "lecture.csv", "not found: the lecture study did not run (rotcheck study lecture --out DIR)");
     if (!b) add(d, Diagnostic::Level::error, "gimbal.csv", "not found: no gimbal-lock figure");
   }
@@ -332,14 +333,15 @@ Dataset load_dataset(const std::filesystem::path& dir) {
     const bool a = read_csv(
         d,
         {"blend_summary.csv", "blend", {"study", "pair", "weight", "method", "joint", "metric", "value"}, {"weight", "value"}},
-        [&](const auto& f, const auto& n) { d.blend_summary.push_back({f[1], f[3], f[4], f[5], n[2], n[6]}); });
+        [&](const auto& f, const auto& n, std::size_t ln) { d.blend_summary.push_back({f[1], f[3], f[4], f[5], n[2], n[6], ln}); });
     const bool b = read_csv(
         d,
         {"blend_artefact_pose.csv", "blend",
          {"study", "pair", "weight", "frame", "artefact_joint", "pose", "joint", "parent", "x", "y", "z"},
          {"weight", "frame", "x", "y", "z"}},
-        [&](const auto& f, const auto& n) {
+        [&](const auto& f, const auto& n, std::size_t ln) {
           d.blend_poses.push_back({f[1], f[4], f[5], f[6], f[7], n[2], n[3], n[8], n[9], n[10]});
+          (void)ln;
         });
     if (!a && !b && !d.present["blend.json"])
       add(d, Diagnostic::Level::warning, "blend.json",

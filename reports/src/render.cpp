@@ -223,14 +223,16 @@ std::string verdict_label(const std::string& v) {
   if (v == "holds") return "holds";
   if (v == "holds-with-qualification") return "holds with a qualification";
   if (v == "does-not-hold") return "does not hold";
-  if (v == "see-study") return "see the study";
+  if (v == "mixed") return "mixed";
+  if (v == "not-measured") return "not measured";
   return v;
 }
 std::string verdict_class(const std::string& v) {
   if (v == "holds") return "verdict holds";
   if (v == "holds-with-qualification") return "verdict qualified";
   if (v == "does-not-hold") return "verdict fails";
-  if (v == "see-study") return "verdict study";
+  if (v == "mixed") return "verdict mixed";
+  if (v == "not-measured") return "verdict none";
   return "verdict none";
 }
 
@@ -286,8 +288,6 @@ void header_section(Document& doc, const Dataset& d, const ReportOptions& opt) {
   doc.sections.push_back(std::move(s));
 }
 
-std::string data_evidence(const Dataset& d, const std::string& id);
-
 void ledger_section(Document& doc, const Dataset& d) {
   Section s{"ledger", "The claim ledger (C1–C29)", {}};
   std::map<std::string, const Json*> by_id;
@@ -312,7 +312,7 @@ void ledger_section(Document& doc, const Dataset& d) {
       const std::string verdict = c.value("verdict", std::string("no evidence yet"));
       row.push_back({c.contains("text") && c["text"].is_string() ? c["text"].get<std::string>() : info.text});
       Cell v{verdict_label(verdict), verdict_class(verdict)};
-      if (verdict == "see-study" && info.section[0] != '\0') v.href = std::string("#") + info.section;
+      if (info.section[0] != '\0') v.href = std::string("#") + info.section;
       row.push_back(v);
       row.push_back({c.contains("qualification") && c["qualification"].is_string() && !c["qualification"].get<std::string>().empty()
                          ? c["qualification"].get<std::string>() : "—"});
@@ -326,8 +326,6 @@ void ledger_section(Document& doc, const Dataset& d) {
             item += ": " + e["detail"].get<std::string>();
           evidence += (evidence.empty() ? "" : "; ") + item;
         }
-      const std::string ours = data_evidence(d, info.id);
-      if (!ours.empty()) evidence += (evidence.empty() ? "" : "; ") + std::string("in this report: ") + ours;
       row.push_back({evidence.empty() ? "—" : evidence});
       row.push_back({c.value("command", std::string("—")), "code"});
       ++tally[verdict_label(verdict)];
@@ -337,7 +335,9 @@ void ledger_section(Document& doc, const Dataset& d) {
   std::string summary;
   for (const auto& [label, n] : tally) summary += fmt::format("{}{} {}", summary.empty() ? "" : ", ", n, label);
   doc.paragraph(s, "Tally: " + summary + ". A claim without an entry in claims.json is shown as “no evidence yet”: "
-                   "the report never supplies a verdict of its own. “see the study” links to the section with the numbers.");
+                   "the report never supplies a verdict of its own. Each verdict is computed by `rotcheck prove` from a rule over the laws "
+                   "and the study outputs (the rule and every number it used, with its file and line, are in claims.json); a verdict "
+                   "links to the section with the study's data.");
   doc.table(s, std::move(t));
   doc.sections.push_back(std::move(s));
 }
@@ -1102,39 +1102,6 @@ void bench_accuracy_table(Document& doc, Section& s, const Dataset& d) {
 
 // What the report's own data say about a claim whose verdict points to a study (shown beside
 // claims.json's evidence; the verdict stays claims.json's). Selected numbers, none computed.
-std::string data_evidence(const Dataset& d, const std::string& id) {
-  if (id == "C22" && d.sidecars.count("blend")) {
-    const Json& b = d.sidecars.at("blend");
-    std::string out;
-    if (b.contains("artefact_poses") && b["artefact_poses"].is_array())
-      for (const auto& a : b["artefact_poses"])
-        if (a.is_object() && a.value("weight", -1.0) == 0.5)
-          out += fmt::format("{}{}: {} frame {}, {:.1f}° from SLERP", out.empty() ? "" : "; ", a.value("pair", std::string("?")),
-                             a.value("joint", std::string("?")), a.value("frame", -1), a.value("deviation_deg", std::nan("")));
-    if (!out.empty()) return "blend study (blend.json), largest Euler-blend deviation at weight 0.5, smooth sources: " + out;
-  }
-  if (id == "C23" && d.opcount && d.opcount->is_array()) {
-    std::string out;
-    for (const auto& o : *d.opcount)
-      if (o.is_object() && o.value("operation", std::string()) == "memory" && o.value("scalar", std::string()) == "double")
-        out += fmt::format("{}{} {} B = {} numbers", out.empty() ? "" : ", ", o.value("representation", std::string("?")),
-                           json_number(o, "bytes"), json_number(o, "scalars"));
-    if (!out.empty()) return "opcount.json, sizeof in double: " + out;
-  }
-  if (id == "C27" && d.bench) {
-    const BenchData bd = read_bench(*d.bench);
-    auto find = [&](const char* op) -> std::string {
-      for (const auto& e : bd.entries)
-        if (e.op == op && e.impl == "rot" && e.scalar == "double" && e.mode == "throughput") return g3(e.ns) + " ns";
-      return "—";
-    };
-    return fmt::format("bench.json (rot, double, throughput, median ns/op): compose quaternion {} vs matrix {}; rotate a "
-                       "vector: matrix {} vs quaternion fast form {}, sandwich {} (see Cost)",
-                       find("quat_mul"), find("mat_mul"), find("mat_vec"), find("quat_rotate_fast"),
-                       find("quat_rotate_sandwich"));
-  }
-  return "";
-}
 
 void cost_section(Document& doc, const Dataset& d) {
   Section s{"cost", "Cost: operation counts, memory, speed (C23, C24, C25, C27)", {}};
@@ -1233,8 +1200,7 @@ void blend_section(Document& doc, const Dataset& d) {
     for (const auto& c : *d.claims)
       if (c.is_object() && c.value("claim", std::string()) == "C22")
         doc.paragraph(s, "C22 in the ledger (claims.json): " + verdict_label(c.value("verdict", std::string("?"))) +
-                             (c.contains("qualification") && c["qualification"].is_string() ? " — " + c["qualification"].get<std::string>() : "") +
-                             " From this study's data: " + data_evidence(d, "C22") + ".");
+                             (c.contains("qualification") && c["qualification"].is_string() ? " — " + c["qualification"].get<std::string>() : ""));
 
   // Largest artefact per pair and weight (blend.json).
   if (side && side->contains("artefact_poses") && (*side)["artefact_poses"].is_array()) {
@@ -1488,7 +1454,7 @@ th { background: #f2f2f2; } td.num { text-align: right; font-variant-numeric: ta
 td.rowhead { font-weight: bold; white-space: nowrap; } td.code { font-family: "DejaVu Sans Mono", monospace; font-size: 12px; overflow-wrap: anywhere; }
 td.over { background: #fff1d6; } td.pre { white-space: pre-wrap; } td.bad { color: var(--bad); font-weight: bold; } td.good { color: var(--good); }
 td.verdict { font-weight: bold; white-space: nowrap; } td.holds { color: var(--good); } td.qualified { color: var(--warn); }
-td.fails { color: var(--bad); } td.study { color: #0b4f8a; } td.none { color: var(--muted); font-style: italic; font-weight: normal; }
+td.fails { color: var(--bad); } td.mixed { color: #8a4b0b; } td.study { color: #0b4f8a; } td.none { color: var(--muted); font-style: italic; font-weight: normal; }
 p.note { color: var(--muted); font-size: 13px; margin: -.8em 0 1.2em; }
 figure { margin: 1.2em 0 2em; } figure svg { width: 100%; height: auto; border: 1px solid #eee; }
 figcaption { font-size: 13.5px; color: #333; margin-top: .4em; } figcaption b { color: var(--ink); }

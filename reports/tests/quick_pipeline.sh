@@ -27,10 +27,10 @@ if "$R" opcount --help >/dev/null 2>&1; then
     { echo "FAIL: opcount --json"; exit 1; }
 fi
 if "$R" prove --help >/dev/null 2>&1; then
-  # The claim ledger; prove exits 1 when a verdict is unexpected, which the page then shows.
+  # The claim ledger, after every study it reads; prove exits 1 when a verdict is unexpected, which the page then shows.
   # An empty output (no property executables built) is not installed: the page then says
   # claims.json is missing rather than invalid.
-  "$R" prove --all --json --cases 20 > "$W/studies/claims.json.tmp"
+  "$R" prove --all --json --cases 20 --evidence "$W/studies" > "$W/studies/claims.json.tmp"
   if [ -s "$W/studies/claims.json.tmp" ]; then
     mv "$W/studies/claims.json.tmp" "$W/studies/claims.json" || { echo "FAIL: prove --all --json"; exit 1; }
   else

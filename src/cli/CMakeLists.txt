@@ -10,10 +10,12 @@ target_sources(rotcheck PRIVATE blend.cpp study_blend.cpp)
 # `rotcheck study accuracy` (studies/accuracy/README.md)
 target_sources(rotcheck PRIVATE study_accuracy.cpp study_lecture.cpp)
 # `rotcheck prove` (src/cli/prove.cpp): runs the built property executables as subprocesses.
-target_sources(rotcheck PRIVATE prove.cpp)
-# The properties' folder, on prove.cpp only (a target-wide definition would rebuild all of rotcheck).
+# The claim ledger (ledger.hpp): the claims as records with decision rules (claims.cpp).
+target_sources(rotcheck PRIVATE prove.cpp ledger.cpp claims.cpp)
+# The properties' folder and the default evidence folder (where `make report` writes the study
+# outputs), on prove.cpp only (a target-wide definition would rebuild all of rotcheck).
 set_source_files_properties(prove.cpp PROPERTIES
-  COMPILE_DEFINITIONS "ROT_PROPERTIES_DIR=\"$<TARGET_FILE_DIR:rot_properties_algebra>\"")
+  COMPILE_DEFINITIONS "ROT_PROPERTIES_DIR=\"$<TARGET_FILE_DIR:rot_properties_algebra>\";ROT_DEFAULT_EVIDENCE_DIR=\"${PROJECT_SOURCE_DIR}/build/studies\"")
 # `rotcheck peers` (src/cli/peers.cpp): runs the built rot_peers executable as a subprocess.
 target_sources(rotcheck PRIVATE peers.cpp)
 set_source_files_properties(peers.cpp PROPERTIES COMPILE_DEFINITIONS "ROT_PEERS_EXE=\"$<TARGET_FILE:rot_peers>\"")

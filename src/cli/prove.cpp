@@ -1,17 +1,18 @@
-// rotcheck prove CLAIM | --list | --all [--json] [--cases N] [--seed S]
+// rotcheck prove CLAIM | --list | --all [--json] [--cases N] [--seed S] [--evidence DIR]
 //
-// The proof by example of each lecture claim C1–C29 (/work/shared/lecture-claims.md):
+// The proof by example of each lecture claim C1–C29 (the claim list is linked from the README):
 // - runs the property tests behind the claim — the built property executables
 //   (build/<preset>/properties/rot_properties_*), as subprocesses with --gtest_filter, so that
 //   rotcheck itself never compiles RapidCheck or the multiprecision laws — and reads their
 //   output: pass/fail, the number of cases ("OK, passed N tests"), and for a counter-example
 //   claim the shrunk counterexample;
-// - prints two or three worked instances computed here with rot in double;
-// - for claims that no property can check (cost, speed, stability, animation), cites the study
-//   or command that measures them; the numbers of a study are quoted from its README (prove
-//   never reruns a study).
-// Exit status 0 when every verdict is the one the suite expects (laws pass, counter-examples are
-// found), 1 otherwise.
+// - reads the study outputs of --evidence DIR (default: where `make report` writes them);
+// - decides each verdict by the claim's rule (claims.cpp, ledger.hpp): nothing here or there
+//   types a verdict or a study figure;
+// - prints two or three worked instances computed here with rot in double (illustrations).
+// Exit status 0 when every law gave its expected result (laws pass, counter-examples are found
+// for their stated reason), 1 otherwise; a claim the evidence contradicts is a verdict, not an
+// error.
 #include <fmt/format.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -38,11 +39,16 @@
 #include <rot/rot.hpp>
 
 #include "commands.hpp"
+#include "costs.hpp"
 #include "counts_text.hpp"
+#include "ledger.hpp"
 #include "subprocess.hpp"
 
 #ifndef ROT_PROPERTIES_DIR
 #define ROT_PROPERTIES_DIR ""
+#endif
+#ifndef ROT_DEFAULT_EVIDENCE_DIR
+#define ROT_DEFAULT_EVIDENCE_DIR "build/studies"
 #endif
 
 namespace rotcheck::cli {
@@ -53,172 +59,6 @@ using Q = rot::Quaternion<double>;
 using V = rot::Vec3<double>;
 using M = rot::Mat3<double>;
 constexpr double kPi = std::numbers::pi;
-
-// ---- the claim table --------------------------------------------------------------------
-struct StudyRef {
-  std::string name;    // e.g. "studies/drift/README.md"
-  std::string detail;  // the figure quoted from it
-};
-
-struct Claim {
-  std::string id, text;
-  std::string verdict;        // the verdict the suite expects
-  std::string qualification;  // why, and the limits
-  std::vector<std::string> laws;             // "Suite.property": must pass for every scalar type
-  std::vector<std::string> counterexamples;  // "Suite.property": expected falsified (the test passes when falsified)
-  std::vector<std::string> known_answers;    // "Suite.test": fixed cases (Regressions)
-  std::vector<StudyRef> studies;
-  std::string command;  // what reproduces the evidence beyond `rotcheck prove`
-};
-
-const std::vector<Claim>& claims() {
-  static const std::vector<Claim> table = {
-      {"C1", "A rotation is three successive rotations: precession about Oz, nutation about the line of nodes Ou, spin about Oz' (intrinsic z-x-z).",
-       "holds", "R(psi, theta, phi) = Rz(psi) Rx(theta) Rz(phi) for intrinsic ZXZ (conventions.hpp); the angles are unique only away from theta = 0, pi (C3).",
-       {"EulerAngles.eulerAnglesComposeTheThreeRotations", "EulerAngles.eulerMatrixEulerReturnsTheAngles",
-        "EulerAngles.eulerAnglesAreInRangeAndReproduceTheRotation"}, {}, {}, {}, ""},
-      {"C2", "Interpolating the three Euler angles linearly gives a path that is not quite the geodesic.",
-       "holds-with-qualification",
-       "True, but 'not quite' understates it: between the lecture study's two ZXZ orientations the rotated axis leaves the SLERP arc by up to 1.98 rad, and on motion capture the Euler blend is up to 180 deg off at the root; it is the geodesic only in special cases (one angle changing).",
-       {}, {"CounterExamples.linearEulerInterpolationIsTheGeodesic"}, {},
-       {{"studies/lecture/README.md", "c2-path: the two rotated axes separate by up to 1.98 rad mid-way (same ends)"}},
-       "rotcheck study lecture --out DIR"},
-      {"C3", "Gimbal lock: when the nutation brings one rotation axis onto another, one degree of freedom is lost.",
-       "holds", "At the singular middle angle R(a, theta*, c) depends only on a +- c; the Jacobian has rank 2 there and its smallest singular value vanishes like d/sqrt(2) (d the distance to lock).",
-       {"GimbalLock.atGimbalLockOnlyTheCombinationMatters", "GimbalLock.eulerJacobianLosesRankOnlyAtLock",
-        "GimbalLock.matrixToEulerAtLockIsFlaggedAndReproducesTheRotation"},
-       {}, {"Regressions.taitBryanAtLockReproducesTheRotation"},
-       {{"studies/lecture/README.md", "gimbal.csv: sigma_min/d = 0.7071068 at d = 1e-12 for ZXZ and ZYX (closed form 1/sqrt 2); sigma_min = 0 exactly at b = 0 (ZXZ)"}},
-       "rotcheck study lecture --out DIR"},
-      {"C4", "A 3x3 rotation matrix has no gimbal lock.",
-       "holds", "The matrix is not a 3-parameter chart: 9 numbers with 6 constraints, every rotation (those where Euler angles lock included) has one matrix and converts back; the price is the redundancy (C5, C26: drift off the group).",
-       {"Conversions.matrixToQuaternionToMatrixIsIdentity", "Conversions.quaternionToMatrixToQuaternionIsIdentity",
-        "Rotation.matrixIsOrthonormalWithDeterminantOne", "EulerAngles.eulerAnglesAreInRangeAndReproduceTheRotation"},
-       {}, {"Regressions.matrixToQuaternionAtTraceMinusOne"}, {}, ""},
-      {"C5", "Interpolating the 9 entries of two rotation matrices does not give orthonormal matrices, and in some cases also loses a degree of freedom.",
-       "holds", "The half-way blend of the identity and a half turn is singular (det 0); the quarter-turn blend has det 1/2.",
-       {}, {"CounterExamples.elementwiseMatrixBlendStaysOrthonormal"}, {"Regressions.counterexampleC5HalfTurnBlendIsSingular"},
-       {{"studies/lecture/README.md", "c5-matrix-lerp: the half-turn blend has det = 0 at t = 1/2 and an orthonormality defect of sqrt 2; the quarter-turn blend det >= 1/2"}},
-       "rotcheck study lecture --out DIR"},
-      {"C6", "z = x + iy with i^2 = -1; real part, imaginary part, conjugate x - iy.", "holds", "",
-       {"ComplexNumbers.productMatchesTheFormula"}, {}, {}, {}, ""},
-      {"C7", "Equality, sum, difference, scalar product and product zw = (xu - yv) + i(xv + yu).", "holds", "",
-       {"ComplexNumbers.productMatchesTheFormula"}, {}, {}, {}, ""},
-      {"C8", "Every z has a polar form r(cos theta + i sin theta) = r e^{i theta}, r >= 0.", "holds",
-       "theta is defined modulo 2 pi, and arbitrary for z = 0.",
-       {"ComplexNumbers.polarFormReconstructsZ"}, {}, {}, {}, ""},
-      {"C9", "Multiplying z by e^{i theta} rotates P(z) by theta about the origin.", "holds", "",
-       {"ComplexNumbers.multiplicationByUnitComplexRotates", "ComplexNumbers.rotationAnglesAdd"}, {},
-       {"Regressions.rotation2dOfMinusTwoPiIsWithinTheTrigBudget"}, {}, ""},
-      {"C10", "A quaternion is a + bi + cj + dk with i^2 = j^2 = k^2 = ijk = -1.", "holds", "",
-       {"QuaternionAlgebra.hamiltonTableHolds"}, {}, {}, {}, ""},
-      {"C11", "ij = k, jk = i, ki = j, ji = -k, kj = -i, ik = -j; the product is not commutative.",
-       "holds", "pq - qp = 2 V x V': quaternions commute exactly when their vector parts are parallel (rotations about one axis).",
-       {"QuaternionAlgebra.hamiltonTableHolds", "QuaternionAlgebra.commutatorIsTwiceTheCrossProduct"},
-       {"CounterExamples.multiplicationCommutes"}, {"Regressions.counterexampleC11ijIsNotji"}, {}, ""},
-      {"C12", "Product formula: QQ' = aa' - V.V' + aV' + a'V + V x V'.", "holds", "",
-       {"QuaternionAlgebra.productMatchesLectureFormula", "QuaternionAlgebra.productIsAssociative",
-        "QuaternionAlgebra.productDistributesOverSum", "QuaternionAlgebra.accurateCrossIsAccurateForNearlyParallelVectors"},
-       {}, {}, {}, ""},
-      {"C13", "Conjugate Q* = a - V; |Q|^2 = QQ* = a^2 + V^2; quaternions of norm 1 are unit.",
-       "holds-with-qualification",
-       "V^2 must be read as V.V = |V|^2: the quaternion square of the pure quaternion V is -|V|^2 (see the worked instance).",
-       {"QuaternionAlgebra.normIsMultiplicative", "QuaternionAlgebra.normNeitherOverflowsNorUnderflows",
-        "QuaternionAlgebra.conjugateLawsHold", "QuaternionAlgebra.normalizeGivesTheUnitQuaternion"},
-       {}, {}, {}, ""},
-      {"C14", "Inverse Q^-1 = Q*/|Q|^2, Q** = Q, (Q + Q')* = Q* + Q'*, (QQ')* = Q'*Q*, (QQ')^-1 = Q'^-1 Q^-1.",
-       "holds", "For Q != 0 (zero has no inverse; rot::inverse throws).",
-       {"QuaternionAlgebra.conjugateLawsHold", "QuaternionAlgebra.inverseLawsHold"}, {}, {}, {}, ""},
-      {"C15", "A quaternion of norm q can be written q(cos Phi + sin Phi N) with N a unit vector.", "holds",
-       "N is arbitrary when the vector part is 0 (Phi = 0 or pi).",
-       {"Rotation.quaternionOfHalfAngleRotatesByTheAngle", "Conversions.axisAngleRoundTripReturnsTheRotation"},
-       {}, {"Regressions.axisAngleNearZeroAndPiKeepsItsDigits"}, {}, ""},
-      {"C16", "For a unit quaternion, (cos Phi + sin Phi N)(0 + U)(cos Phi + sin Phi N)* rotates U by 2 Phi about N.",
-       "holds-with-qualification",
-       "(cos Phi, N sin Phi) represents the rotation, but so does its negative: unit quaternions cover each rotation twice (q and -q rotate every vector identically).",
-       {"Rotation.rotationFormsAgreeAndPreserveNorm", "Rotation.negatedQuaternionIsTheSameRotation",
-        "Rotation.quaternionOfHalfAngleRotatesByTheAngle", "Rotation.matrixIsOrthonormalWithDeterminantOne",
-        "Conversions.rodriguesMatchesTheRotation"},
-       {}, {}, {}, ""},
-      {"C17", "Applying R1 (quaternion Q1) then R2 (Q2) gives the rotation Q2 Q1.", "holds",
-       "With the Hamilton product and active rotations (conventions.hpp); under the JPL convention the order is reversed.",
-       {"Rotation.compositionAppliesTheRightFactorFirst"}, {}, {}, {}, ""},
-      {"C18", "s(t) = (r q^-1)^t q interpolates from s(0) = q to s(1) = r, with q^t = [cos t theta, u sin t theta].",
-       "holds-with-qualification",
-       "Written literally it takes the long arc when q.r < 0 (r must be replaced by -r for the shortest path, as rot::slerp_power does); and the power form is less accurate (6.0u in double) than rot::slerp (3.3u).",
-       {"Slerp.slerpMatchesTheGeodesic", "Slerp.slerpHasExactEndpoints", "Slerp.powerAndSineFormsAgree"},
-       {}, {"Regressions.expOfLogIsTheQuaternion", "Regressions.logNearMinusOneIsFiniteAndAccurate"},
-       {{"studies/accuracy/README.md", "slerp power form max 5.96u in double (uniform), library slerp 3.29u"}},
-       "rotcheck study accuracy --only slerp --out DIR"},
-      {"C19", "Equivalently s(t) = (sin((1-t) theta) q + sin(t theta) r) / sin theta, cos theta = q.r.",
-       "holds-with-qualification",
-       "Equal in exact arithmetic, but theta = acos(q.r) has an absolute floor of ~sqrt(2u): when q.r rounds to 1 (rotations closer than ~2e-8 rad in double) the form returns q, a 100% error of the interpolated angle (worked instance); up to 3.0e8 u in double in the accuracy study; and 0/0 at theta = 0 (C21).",
-       {"Slerp.powerAndSineFormsAgree"}, {}, {"Regressions.slerpOfNearlyEqualQuaternionsIsAccurate"},
-       {{"studies/accuracy/README.md", "slerp sine-acos: 3.01e+08 u in double (near-identical), against 3.29u for the library's slerp"}},
-       "rotcheck study accuracy --only slerp --out DIR"},
-      {"C20", "As t goes from 0 to 1, s(t) turns about a fixed axis at constant speed.", "holds", "",
-       {"Slerp.slerpTurnsAboutAFixedAxisAtConstantSpeed", "Rotation.angularDistanceIsAccurateRelativeToTheAngle"}, {}, {},
-       {{"studies/lecture/README.md", "c20-speed: SLERP 2.7580 rad per unit t, constant to 6e-14 relative; Euler lerp 2.74 to 7.73 (max/min 2.82); NLERP max/min 1.68"}},
-       "rotcheck study lecture --out DIR"},
-      {"C21", "If q0 = q1 then theta = 0 and s(t) = q0 for every t (the formula divides by sin theta = 0).",
-       "holds-with-qualification",
-       "The limit is q0 and rot's slerp, slerp_sine and slerp_power return q0 exactly (also for q1 = -q0); but nearly equal endpoints need care too: the acos sine form returns q0 whenever q0.q1 rounds to 1 (rotations closer than ~2e-8 rad in double), a 100% error of the interpolated angle (C19).",
-       {"Slerp.slerpHasExactEndpoints", "Slerp.slerpMatchesTheGeodesic"}, {},
-       {"Regressions.slerpOfNearlyEqualQuaternionsIsAccurate", "Regressions.slerpOfAntipodalQuaternionsStaysPut"}, {}, ""},
-      {"C22", "In pose blending, interpolating Euler angles makes visible artefacts (the right arm) that quaternion interpolation avoids.",
-       "holds-with-qualification",
-       "On CMU motion capture the Euler blend leaves the shortest path by up to 180 deg at the root and by 25-40 deg on the right arm; but SLERP itself jumps when the two source orientations are nearly antipodal (Hips up to 21 400 deg/s).",
-       {}, {}, {},
-       {{"studies/blend/README.md", "weight 0.5: Hips up to 179.9-180.0 deg from SLERP, RightShoulder 26-40 deg, RightElbow 25-32 deg, RightWrist 20-33 deg; SLERP flips when the roots are ~180 deg apart"}},
-       "rotcheck study blend --out DIR"},
-      {"C23", "Memory: rotation matrix 9 numbers, quaternion 4, axis-angle 4, or 3 as axis x angle at the cost of renormalising before use.",
-       "holds",
-       "Sizes measured with sizeof (rot's types hold exactly those numbers). The 3-number rotation vector keeps full relative accuracy from 1e-300 to pi; its cost of use is the norm |v| (a sqrt), the divisions of the renormalisation and sin/cos, per conversion (counted).",
-       {"Conversions.rotationVectorRoundTripReturnsTheRotation"}, {}, {}, {}, "rotcheck opcount"},
-      {"C24", "Composition cost: matrices 27 mul + 18 add (45); quaternions 16 mul + 12 add (28).", "holds", "",
-       {}, {}, {}, {}, "rotcheck opcount"},
-      {"C25", "Rotating a vector: matrix 9 mul + 6 add (15); quaternion 21 mul + 18 add (39); axis-angle 23 mul + 16 add + 2 sin/cos (41).",
-       "holds-with-qualification", "",  // the qualification is measured (worked instances)
-       {}, {}, {}, {}, "rotcheck opcount"},
-      {"C26", "Operations on quaternions are numerically more stable than on matrices.", "does-not-hold",
-       "Drift study, N = 1e6 compositions of small random rotations, angle error (RMS of 3 seeds): unnormalized, matrices drift about 3x LESS than quaternions (double 3.57e-14 vs 1.14e-13 rad, float 2.03e-5 vs 6.82e-5); renormalized every step they are equal within the seed scatter (double 8.92e-14 vs 7.59e-14). What is true is narrower: the quaternion stays near the group (norm defect 1.7e-14 in double) while the unnormalized matrix's orthogonality defect grows linearly (3.5e-11), so the error of a rotated vector is 1.0e-11 (matrix) vs 1.0e-13 (quaternion).",
-       {}, {}, {},
-       {{"studies/drift/README.md", "last default run (commit 2d6cacb): unnormalized angle error at N = 1e6 double matrix 3.57e-14, quaternion 1.14e-13; float 2.03e-5 / 6.82e-5; exact:1 double 8.92e-14 / 7.59e-14; rotated-vector error 1.0e-11 / 1.0e-13"}},
-       "rotcheck study drift --out DIR"},
-      {"C27", "Quaternions are faster than matrices.", "holds-with-qualification",
-       "Faster to compose, slower to apply. Measured (make bench, rot at -O2, double, median ns per operation over independent inputs): composing two rotations 4.0 ns as quaternions vs 7.5 ns as matrices (1.9x faster), as the operation counts say (28 vs 45, rotcheck opcount); rotating a vector 3.5 ns by a matrix vs 4.7 ns by a quaternion in the fast form (1.35x slower) and 7.3 ns as the sandwich q v q* (2.1x slower), again as counted (15 vs 30 vs 56). Converting between the two costs 5.8 ns (quaternion to matrix) and 15.9 ns (matrix to quaternion). So a chain of compositions applied to many vectors is cheapest composed as quaternions and converted once to a matrix. Times are this machine's; the ratios are the claim.",
-       {}, {}, {},
-       {{"studies/bench/README.md", "make bench of 2026-12-15 01:14 UTC (git 70089ac), -O2, double throughput: quat_mul 4.0 ns, mat_mul 7.5, mat_vec 3.5, quat_rotate_fast 4.7, quat_rotate_sandwich 7.3, quat_to_mat 5.8, mat_to_quat 15.9; the report's Cost section shows the numbers of its own bench.json"}},
-       "make bench"},
-      {"C28", "Quaternions avoid gimbal lock.", "holds-with-qualification",
-       "The unit-quaternion parametrization has no singular point (every rotation, those at Euler lock included, converts to a quaternion and back exactly); the price is the double cover q = -q, and any 3-angle readout taken from a quaternion (to_euler) still locks.",
-       {"GimbalLock.eulerJacobianLosesRankOnlyAtLock", "GimbalLock.matrixToEulerAtLockIsFlaggedAndReproducesTheRotation",
-        "Conversions.quaternionToMatrixToQuaternionIsIdentity"},
-       {}, {}, {}, ""},
-      {"C29", "Quaternions are useful for interpolating between two rotations.", "holds-with-qualification",
-       "SLERP follows the geodesic at constant speed (C20), where Euler and matrix blends do not (C2, C5); but the shortest path is ambiguous for nearly antipodal endpoints, where the blend jumps (worked instance; blend study: Hips up to 21 400 deg/s).",
-       {"Slerp.slerpTurnsAboutAFixedAxisAtConstantSpeed", "Slerp.slerpMatchesTheGeodesic", "Slerp.slerpIsSymmetric"}, {}, {},
-       {{"studies/lecture/README.md", "SLERP speed constant to 6e-14 relative, Euler lerp max/min 2.82"},
-        {"studies/blend/README.md", "Euler blend up to 180 deg off SLERP at the root; SLERP flips for near-antipodal roots"}},
-       "rotcheck study blend --out DIR"},
-  };
-  return table;
-}
-
-const Claim* find_claim(const std::string& id) {
-  std::string up = id;
-  for (auto& ch : up) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-  for (const auto& c : claims())
-    if (c.id == up) return &c;
-  return nullptr;
-}
-
-std::vector<std::string> all_tests(const Claim& c) {
-  std::vector<std::string> v = c.laws;
-  v.insert(v.end(), c.counterexamples.begin(), c.counterexamples.end());
-  v.insert(v.end(), c.known_answers.begin(), c.known_answers.end());
-  return v;
-}
 
 // ---- running the property executables ----------------------------------------------------
 struct TestRun {  // one gtest test instance, e.g. CounterExamples/double.multiplicationCommutes
@@ -356,19 +196,14 @@ struct Runner {
   }
 };
 
-// The evidence of one "Suite.property" over its scalar instances.
-struct Evidence {
-  std::string name;
-  int cases = 0;
-  bool expected = true;  // laws passed / counter-examples found
-  std::string detail;
-  std::string counterexample;  // the shrunk one (first falsified instance)
-  std::string failure;         // output of an unexpected failure
-};
+// The outcome of one "Suite.property" over its scalar instances.
+using ledger::LawOutcome;
 
-Evidence summarize(const Runner& r, const std::string& test, const std::string& kind) {
-  Evidence e;
+LawOutcome summarize(const Runner& r, const std::string& test, const std::string& kind) {
+  LawOutcome e;
   e.name = test;
+  e.kind = kind;
+  e.expected = true;
   const auto inst = r.instances(test);
   int ok = 0, skipped = 0, failed = 0, falsified = 0;
   std::vector<std::string> types;
@@ -446,43 +281,7 @@ rot::EulerAngles<double> euler(const char* seq, double a, double b, double c) {
   return e;
 }
 
-using C = rot::Counted<double>;
-template <class F>
-rot::OpCounts count(F&& f) {
-  rot::CountScope scope;
-  [[maybe_unused]] const auto r = f();
-  return scope.counts();
-}
-rot::Quaternion<C> liftq(const Q& q) { return {q.w, q.x, q.y, q.z}; }
-rot::Vec3<C> liftv(const V& v) { return {v.x, v.y, v.z}; }
-rot::Mat3<C> liftm(const M& m) {
-  rot::Mat3<C> r;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r.m[i][j] = m.m[i][j];
-  return r;
-}
-const Q kQ0 = rot::normalize(Q{1, 2, 3, 4}), kQ1 = rot::normalize(Q{-5, 1, 7, 2});
-const V kV{0.25, -1.5, 2.0};
-
-struct Costs {
-  rot::OpCounts compose_m, compose_q, rotate_m, rotate_sandwich, rotate_fast, rotate_aa, rotvec_to_q;
-};
-Costs measure_costs() {
-  Costs c;
-  const auto q0 = liftq(kQ0), q1 = liftq(kQ1);
-  const auto m0 = liftm(rot::to_matrix(kQ0)), m1 = liftm(rot::to_matrix(kQ1));
-  const auto v = liftv(kV);
-  c.compose_m = count([&] { return rot::compose(m0, m1); });
-  c.compose_q = count([&] { return rot::compose(q0, q1); });
-  c.rotate_m = count([&] { return rot::rotate(m0, v); });
-  c.rotate_sandwich = count([&] { return rot::rotate_sandwich(q0, v); });
-  c.rotate_fast = count([&] { return rot::rotate_fast(q0, v); });
-  const auto aa = rot::to_axis_angle(q0);
-  c.rotate_aa = count([&] { return rot::rotate(aa, v); });
-  const auto rv = rot::to_rotation_vector(q0);
-  c.rotvec_to_q = count([&] { return rot::to_quaternion(rv); });
-  return c;
-}
+const Q kQ0 = rot::normalize(Q{1, 2, 3, 4});
 
 // Returns the worked instances of a claim as lines of text.
 std::vector<std::string> worked(const std::string& id) {
@@ -649,129 +448,52 @@ std::vector<std::string> worked(const std::string& id) {
   return w;
 }
 
-// ---- one claim's verdict ----------------------------------------------------------------
-struct Result {
-  const Claim* claim;
-  std::string verdict, qualification;
-  bool expected = true;
-  std::vector<Evidence> evidence;
-  std::vector<std::string> instances;
-};
-
-Result prove_one(const Claim& c, const Runner& r) {
-  Result res{&c, c.verdict, c.qualification, true, {}, {}};
-  for (const auto& t : c.laws) res.evidence.push_back(summarize(r, t, "law"));
-  for (const auto& t : c.counterexamples) res.evidence.push_back(summarize(r, t, "counterexample"));
-  for (const auto& t : c.known_answers) res.evidence.push_back(summarize(r, t, "known-answer"));
-  try {
-    res.instances = worked(c.id);
-  } catch (const std::exception& e) {
-    res.instances.push_back(std::string("worked instance failed: ") + e.what());
-    res.expected = false;
-  }
-  if (c.id == "C24" || c.id == "C25") {
-    const Costs k = measure_costs();
-    auto is = [](const rot::OpCounts& n, int mul, int add) { return n.mul == mul && n.add == add && n.div == 0 && n.sqrt == 0 && n.trig == 0; };
-    if (c.id == "C24") {
-      if (!is(k.compose_m, 27, 18) || !is(k.compose_q, 16, 12)) {
-        res.verdict = "does-not-hold", res.expected = false;
-        res.qualification = "measured compose: matrix " + counts_text(k.compose_m) + ", quaternion " + counts_text(k.compose_q);
-      }
-    } else {
-      res.qualification = std::string(is(k.rotate_m, 9, 6) ? "The matrix figure is exact (9 mul + 6 add). " : "Matrix measured " + counts_text(k.rotate_m) + ". ") +
-                          "The quaternion's 21 + 18 matches neither form: q (0, v) q* as written costs " + counts_text(k.rotate_sandwich) +
-                          ", the fast form t = 2 u x v, v + w t + u x t " + counts_text(k.rotate_fast) +
-                          " (cheaper than the lecture says, still dearer than the matrix); axis-angle (Rodrigues with the axis renormalized) " +
-                          counts_text(k.rotate_aa) + " against 23 + 16 + 2 sin/cos.";
-    }
-  }
-  for (const auto& e : res.evidence)
-    if (!e.expected) res.expected = false;
-  if (!res.expected && res.verdict == c.verdict) {
-    res.verdict = "does-not-hold";
-    std::string which;
-    for (const auto& e : res.evidence)
-      if (!e.expected) which += (which.empty() ? "" : ", ") + e.name;
-    res.qualification = "UNEXPECTED: " + (which.empty() ? std::string("a worked instance failed") : which + " did not give the expected result") +
-                        " - the library (or the law) is wrong; see rotcheck prove " + c.id + " for the output. Expected verdict: " + c.verdict;
-  }
-  return res;
+// ---- one claim's entry ----------------------------------------------------------------
+std::map<std::string, LawOutcome> outcomes(const ledger::Claim& c, const Runner& r) {
+  std::map<std::string, LawOutcome> m;
+  for (const auto& t : c.laws) m[t] = summarize(r, t, "law");
+  for (const auto& t : c.counterexamples) m[t] = summarize(r, t, "counterexample");
+  for (const auto& t : c.known_answers) m[t] = summarize(r, t, "known-answer");
+  return m;
 }
 
-std::string prop_name(const std::string& t, const Claim& c) {
-  for (const auto& x : c.counterexamples)
-    if (x == t) return t + " (expected falsified)";
-  return t;
-}
+std::string prop_name(const LawOutcome& l) { return l.kind == "counterexample" ? l.name + " (expected falsified)" : l.name; }
 
 void print_list() {
-  for (const auto& c : claims()) {
+  for (const auto& c : ledger::claims()) {
     std::printf("%-4s %s\n", c.id.c_str(), c.text.c_str());
-    const auto tests = all_tests(c);
-    if (!tests.empty()) {
-      std::printf("     properties:");
-      for (const auto& t : tests) std::printf(" %s;", prop_name(t, c).c_str());
-      std::printf("\n");
-    }
-    for (const auto& s : c.studies) std::printf("     study: %s\n", s.name.c_str());
-    if (tests.empty()) {
-      if (c.id == "C24" || c.id == "C25") std::printf("     no property: counted by rotcheck prove %s itself and by rotcheck opcount\n", c.id.c_str());
-      else if (c.id == "C27") std::printf("     no property: measured by make bench (studies/bench/README.md), counted by rotcheck opcount\n");
-      else std::printf("     no property: %s\n", c.command.c_str());
-    } else if (c.id == "C23") {
-      std::printf("     also: sizeof of the rot types, printed by rotcheck prove C23\n");
-    }
+    std::string props;
+    for (const auto& t : c.laws) props += " " + t + ";";
+    for (const auto& t : c.counterexamples) props += " " + t + " (expected falsified);";
+    for (const auto& t : c.known_answers) props += " " + t + ";";
+    if (!props.empty()) std::printf("     properties:%s\n", props.c_str());
+    for (const auto& f : c.inputs) std::printf("     study output: %s (%s)\n", f.c_str(), c.command.c_str());
+    if (props.empty() && c.inputs.empty()) std::printf("     measured by rotcheck prove %s itself (%s)\n", c.id.c_str(), c.command.c_str());
+    std::printf("     rule: %s\n", c.rule.c_str());
   }
 }
 
-void print_result(const Result& r, bool verbose) {
-  const Claim& c = *r.claim;
+void print_entry(const ledger::Entry& e, const std::vector<std::string>& instances, bool verbose) {
+  const auto& c = *e.claim;
   std::printf("%s  %s\n", c.id.c_str(), c.text.c_str());
-  std::printf("  verdict: %s%s\n", r.verdict.c_str(), r.expected ? "" : "  (NOT the verdict the suite expects)");
-  if (!r.qualification.empty()) std::printf("  %s\n", r.qualification.c_str());
-  for (const auto& e : r.evidence) {
-    std::printf("  property %s: %d cases, %s\n", prop_name(e.name, c).c_str(), e.cases, e.detail.c_str());
-    if (verbose && !e.counterexample.empty()) {
-      std::printf("    shrunk counterexample %s", e.counterexample.c_str());
-      if (e.counterexample.back() != '\n') std::printf("\n");
+  std::printf("  verdict: %s%s\n", ledger::to_string(e.verdict).c_str(), e.laws_as_expected ? "" : "  (a law did not give its expected result)");
+  std::printf("  rule: %s\n", c.rule.c_str());
+  if (!e.text.empty()) std::printf("  %s\n", e.text.c_str());
+  for (const auto& l : e.laws) {
+    std::printf("  property %s: %d cases, %s\n", prop_name(l).c_str(), l.cases, l.detail.c_str());
+    if (verbose && !l.counterexample.empty()) {
+      std::printf("    shrunk counterexample %s", l.counterexample.c_str());
+      if (l.counterexample.back() != '\n') std::printf("\n");
     }
-    if (verbose && !e.failure.empty()) std::printf("    --- output of the failure ---\n%s", e.failure.c_str());
+    if (verbose && !l.failure.empty()) std::printf("    --- output of the failure ---\n%s", l.failure.c_str());
   }
-  for (const auto& s : c.studies) std::printf("  study %s: %s\n", s.name.c_str(), s.detail.c_str());
-  if (!r.instances.empty()) {
+  if (verbose)
+    for (const auto& n : e.numbers) std::printf("  number: %s = %.17g (%s, %s)\n", n.name.c_str(), n.value, n.source.c_str(), n.row.c_str());
+  if (!instances.empty()) {
     std::printf("  worked instances (rot, double):\n");
-    for (const auto& w : r.instances) std::printf("    - %s\n", w.c_str());
+    for (const auto& w : instances) std::printf("    - %s\n", w.c_str());
   }
-  if (!c.command.empty()) std::printf("  more: %s\n", c.command.c_str());
-}
-
-nlohmann::json to_json(const Result& r) {
-  const Claim& c = *r.claim;
-  nlohmann::json ev = nlohmann::json::array();
-  for (const auto& e : r.evidence) {
-    std::string detail = e.detail;
-    if (!e.counterexample.empty()) {
-      // The last non-empty line of RapidCheck's report: the law's own explanation.
-      std::istringstream in(e.counterexample);
-      std::string line, last;
-      while (std::getline(in, line))
-        if (!line.empty() && line.rfind("/", 0) != 0 && line.rfind("RC_", 0) != 0) last = line;
-      detail += "; e.g. " + last;
-    }
-    ev.push_back({{"kind", "property"}, {"name", prop_name(e.name, c)}, {"cases", e.cases}, {"detail", detail}});
-  }
-  for (const auto& s : c.studies) ev.push_back({{"kind", "study"}, {"name", s.name}, {"detail", s.detail}});
-  // Sizes and operation counts are measured by prove itself: they are the evidence of C23–C25
-  // and C27. Elsewhere the worked instances only illustrate (printed by `rotcheck prove CLAIM`).
-  if (c.id == "C23" || c.id == "C24" || c.id == "C25" || c.id == "C27")
-    for (const auto& w : r.instances) ev.push_back({{"kind", "measurement"}, {"name", "rotcheck prove " + c.id}, {"detail", w}});
-  return {{"claim", c.id},
-          {"text", c.text},
-          {"verdict", r.verdict},
-          {"qualification", r.qualification},
-          {"expected", r.expected},
-          {"evidence", ev},
-          {"command", "rotcheck prove " + c.id}};
+  if (!c.command.empty()) std::printf("  evidence from: %s\n", c.command.c_str());
 }
 
 }  // namespace
@@ -782,13 +504,16 @@ void add_prove_command(CLI::App& app, Context& ctx) {
     bool list = false, all = false, json = false;
     int cases = 0;
     long long seed = -1;
+    std::string evidence = ROT_DEFAULT_EVIDENCE_DIR;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("prove", "Run the properties behind a lecture claim (C1-C29) and print the verdict with worked instances");
   cmd->add_option("claim", opt->claim, "the claim, e.g. C11");
   cmd->add_flag("--list", opt->list, "list C1-C29 with the properties or studies behind each");
   cmd->add_flag("--all", opt->all, "prove every claim");
-  cmd->add_flag("--json", opt->json, "print the claims.json list (API.md) instead of text");
+  cmd->add_flag("--json", opt->json, "print the claims.json list instead of text: per claim the verdict, the rule, every number used with its source file and row");
+  cmd->add_option("--evidence", opt->evidence, "the folder of study outputs the rules read (drift_fits.csv, accuracy.csv, bench.json, ...)")
+      ->capture_default_str();
   cmd->add_option("--cases", opt->cases, "RapidCheck cases per property and scalar type (RC_PARAMS max_success; default RapidCheck's 100; 10000 or more is the thorough profile, MPFR-256 included)")
       ->check(CLI::Range(1, 100000000));
   cmd->add_option("--seed", opt->seed, "RapidCheck seed (default 20261214, so that the output is reproducible)")->check(CLI::NonNegativeNumber);
@@ -799,11 +524,11 @@ void add_prove_command(CLI::App& app, Context& ctx) {
       print_list();
       return;
     }
-    std::vector<const Claim*> todo;
+    std::vector<const ledger::Claim*> todo;
     if (opt->all) {
-      for (const auto& c : claims()) todo.push_back(&c);
+      for (const auto& c : ledger::claims()) todo.push_back(&c);
     } else {
-      const Claim* c = find_claim(opt->claim);
+      const ledger::Claim* c = ledger::find_claim(opt->claim);
       if (!c) throw usage_error("prove: unknown claim '" + opt->claim + "': the lecture's claims are C1 to C29 (rotcheck prove --list)");
       todo.push_back(c);
     }
@@ -814,27 +539,43 @@ void add_prove_command(CLI::App& app, Context& ctx) {
     r.seed = opt->seed >= 0 ? static_cast<unsigned long long>(opt->seed) : 20261214ULL;
     std::vector<std::string> tests;
     std::set<std::string> seen;
-    for (const Claim* c : todo)
-      for (const auto& t : all_tests(*c))
+    for (const ledger::Claim* c : todo)
+      for (const auto& t : ledger::all_tests(*c))
         if (seen.insert(t).second) tests.push_back(t);
     if (!tests.empty()) {
       r.discover();
       r.run(tests);
     }
+    // The study outputs: a missing folder is not an error (every claim that reads one is then
+    // "not measured"), but it is said once on stderr.
+    const rot::reports::Dataset data = rot::reports::load_dataset(opt->evidence);
+    if (!fs::is_directory(opt->evidence))
+      std::fprintf(stderr, "prove: the evidence folder %s does not exist: the claims that read study outputs are not measured (make report writes them)\n",
+                   opt->evidence.c_str());
     nlohmann::json out = nlohmann::json::array();
     bool all_expected = true;
-    for (const Claim* c : todo) {
-      const Result res = prove_one(*c, r);
-      all_expected = all_expected && res.expected;
-      if (opt->json) out.push_back(to_json(res));
-      else {
-        print_result(res, !opt->all || !res.expected);
+    for (const ledger::Claim* c : todo) {
+      const ledger::Entry e = ledger::decide(*c, data, outcomes(*c, r));
+      all_expected = all_expected && e.laws_as_expected;
+      std::vector<std::string> instances;
+      try {
+        instances = worked(c->id);
+      } catch (const std::exception& ex) {
+        instances.push_back(std::string("worked instance failed: ") + ex.what());
+        all_expected = false;
+      }
+      if (opt->json) {
+        auto j = ledger::to_json(e, opt->evidence);
+        j["worked_instances"] = instances;
+        out.push_back(std::move(j));
+      } else {
+        print_entry(e, instances, !opt->all || !e.laws_as_expected);
         if (opt->all) std::printf("\n");
       }
     }
     if (opt->json) std::printf("%s\n", out.dump(1).c_str());
     else if (opt->all) {
-      std::printf("%zu claims; %s\n", todo.size(), all_expected ? "every verdict is the one the suite expects" : "SOME VERDICTS ARE NOT THE EXPECTED ONES (see above)");
+      std::printf("%zu claims; %s\n", todo.size(), all_expected ? "every law gave its expected result" : "SOME LAWS DID NOT GIVE THEIR EXPECTED RESULT (see above)");
     }
     ctx.exit_code = all_expected ? 0 : 1;
   });

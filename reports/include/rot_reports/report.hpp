@@ -35,15 +35,18 @@ struct DriftRow {
   std::string scalar, representation, policy, generator, metric;
   long long seed = 0;
   double step = 0, value = 0;
+  std::size_t line = 0;  // the line of the CSV file it was read from (1 = the header)
 };
 struct DriftFitRow {
   std::string scalar, representation, policy, generator, metric;
   double seeds = 0, exponent = 0, exponent_min = 0, exponent_max = 0;
   double c_sqrtN = 0, c_sqrtN_min = 0, c_sqrtN_max = 0;
+  std::size_t line = 0;  // the line of the CSV file it was read from (1 = the header)
 };
 struct AccuracyRow {
   std::string scalar, operation, algorithm, regime, metric;
   double value = 0;
+  std::size_t line = 0;  // the line of the CSV file it was read from (1 = the header)
 };
 struct SweepRow {
   std::string scalar, operation, algorithm, singularity, metric;
@@ -52,16 +55,19 @@ struct SweepRow {
 struct LectureRow {
   std::string figure, method, metric;
   double t = 0, value = 0;
+  std::size_t line = 0;  // the line of the CSV file it was read from (1 = the header)
 };
 struct GimbalRow {
   std::string sequence, metric;
   double middle_angle = 0, value = 0;
+  std::size_t line = 0;  // the line of the CSV file it was read from (1 = the header)
 };
 
 // blend_summary.csv (study blend): per (pair, weight, method, joint) summaries.
 struct BlendSummaryRow {
   std::string pair, method, joint, metric;
   double weight = 0, value = 0;
+  std::size_t line = 0;  // the line of the CSV file it was read from (1 = the header)
 };
 // blend_artefact_pose.csv (study blend): joint positions, front view, of the poses source-a,
 // source-b, euler, slerp at the frame of the largest artefact of each (pair, weight).

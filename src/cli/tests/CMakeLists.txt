@@ -11,6 +11,7 @@ rot_add_test(rotcheck_prove_test
   SOURCES prove_test.cpp
   LABELS cli
   LIBS nlohmann_json::nlohmann_json)
-target_compile_definitions(rotcheck_prove_test PRIVATE ROTCHECK_BINARY="$<TARGET_FILE:rotcheck>")
+target_compile_definitions(rotcheck_prove_test PRIVATE ROTCHECK_BINARY="$<TARGET_FILE:rotcheck>"
+  ROT_REPORT_FIXTURES="${PROJECT_SOURCE_DIR}/reports/tests/fixtures/study")
 add_dependencies(rotcheck_prove_test rotcheck rot_properties_algebra rot_properties_rotation
                  rot_properties_euler rot_properties_slerp rot_properties_regressions)
