@@ -12,6 +12,7 @@ add_library(rot_reports STATIC
   src/dataset.cpp
   src/figure.cpp
   src/render.cpp
+  src/readme.cpp
   src/baseline.cpp)
 target_include_directories(rot_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rot_reports

@@ -185,7 +185,7 @@ struct ClaimInfo {
   const char* text;
   const char* section;  // where the report shows the evidence of a study
 };
-// Short statements of C1–C29 (/work/shared/lecture-claims.md); the report shows the text
+// Short statements of C1–C29 (docs/lecture-claims.md); the report shows the text
 // from claims.json when present, this one otherwise.
 constexpr ClaimInfo kClaims[] = {
     {"C1", "A rotation is three successive rotations: precession about Oz, nutation about the line of nodes, spin about Oz' (intrinsic z-x-z).", "gimbal"},

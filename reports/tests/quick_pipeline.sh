@@ -17,10 +17,9 @@ if "$R" study lecture --help >/dev/null 2>&1; then
   "$R" study lecture --out "$W/studies" || { echo "FAIL: study lecture"; exit 1; }
 fi
 if "$R" study blend --help >/dev/null 2>&1; then
-  # The character-animation study (one pair, one weight: ~1 s); it needs the CMU clips, and
-  # the page says so when they are absent.
+  # The character-animation study (one pair, one weight: ~1 s) on the CMU clips of data/mocap.
   "$R" study blend --pairs 131_01+131_02 --weights 0.5 --out "$W/studies" >/dev/null ||
-    echo "NOTE: study blend did not run (are the CMU clips in ../shared/data/mocap?)"
+    { echo "FAIL: study blend (the CMU clips are in data/mocap)"; exit 1; }
 fi
 if "$R" opcount --help >/dev/null 2>&1; then
   "$R" opcount --json > "$W/studies/opcount.json.tmp" && mv "$W/studies/opcount.json.tmp" "$W/studies/opcount.json" ||

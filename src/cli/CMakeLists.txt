@@ -2,7 +2,7 @@
 add_executable(rotcheck main.cpp convert.cpp opcount.cpp study_drift.cpp)
 target_link_libraries(rotcheck PRIVATE rot::rot rot_project_options CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 # `rotcheck report` (reports/README.md)
-target_sources(rotcheck PRIVATE report.cpp)
+target_sources(rotcheck PRIVATE report.cpp readme.cpp)
 target_link_libraries(rotcheck PRIVATE rot_reports)
 target_link_libraries(rotcheck PRIVATE rot_studies)
 # `rotcheck blend` and `rotcheck study blend` (studies/blend/README.md)

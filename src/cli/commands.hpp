@@ -32,4 +32,5 @@ void add_study_lecture_command(CLI::App& study, Context& ctx);  // study_lecture
 void add_report_command(CLI::App& app, Context& ctx);
 void add_prove_command(CLI::App& app, Context& ctx);  // prove.cpp
 void add_peers_command(CLI::App& app, Context& ctx);  // peers.cpp
+void add_readme_command(CLI::App& app, Context& ctx);  // readme.cpp
 }  // namespace rotcheck::cli

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   rotcheck::cli::add_report_command(app, ctx);
   rotcheck::cli::add_prove_command(app, ctx);
   rotcheck::cli::add_peers_command(app, ctx);
+  rotcheck::cli::add_readme_command(app, ctx);
 
   try {
     app.parse(argc, argv);

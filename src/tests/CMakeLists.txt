@@ -27,12 +27,12 @@ rot_add_test(rot_known_answer_conversions
   LIBS rot::multiprecision)
 
 # BVH reader/writer, forward kinematics and clip blending (issue 9) on the real CMU clips in
-# ../shared/data/mocap (the tests skip with a message if the folder is absent).
+# data/mocap (in the repository; a missing clip fails the test).
 rot_add_test(rot_known_answer_bvh
   SOURCES bvh_test.cpp
   LABELS known-answer
   LIBS rot::multiprecision)
-target_compile_definitions(rot_known_answer_bvh PRIVATE ROT_MOCAP_DIR="${CMAKE_SOURCE_DIR}/../shared/data/mocap")
+target_compile_definitions(rot_known_answer_bvh PRIVATE ROT_MOCAP_DIR="${PROJECT_SOURCE_DIR}/data/mocap")
 rot_add_test(rot_known_answer_distance
   SOURCES distance_test.cpp
   LABELS known-answer

@@ -44,9 +44,9 @@ fs::path mocap(const std::string& name) { return fs::path(ROT_MOCAP_DIR) / name;
 
 #define REQUIRE_MOCAP(name)                                                                          \
   if (!fs::exists(mocap(name)))                                                                      \
-  GTEST_SKIP() << "motion-capture clip " << mocap(name)                                              \
-               << " is absent (ROT_MOCAP_DIR = ../shared/data/mocap): the known answers on the real " \
-                  "clips were not checked"
+  FAIL() << "motion-capture clip " << mocap(name)                                                   \
+         << " is absent (ROT_MOCAP_DIR, data/mocap in the repository): the known answers on the real " \
+            "clips cannot be checked"
 
 const Clip& clip(const std::string& name) {
   static std::map<std::string, Clip> cache;

@@ -1,5 +1,5 @@
 # The blending study's sources, added to the studies library rot_studies (studies/CMakeLists.txt).
-# ROT_MOCAP_DIR: the default folder of the CMU clips (../shared/data/mocap next to the tree).
+# ROT_MOCAP_DIR: the default folder of the CMU clips (data/mocap in the repository).
 target_sources(rot_studies PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/blend.cpp)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/blend.cpp TARGET_DIRECTORY rot_studies
-  PROPERTIES COMPILE_DEFINITIONS "ROT_MOCAP_DIR=\"${CMAKE_SOURCE_DIR}/../shared/data/mocap\"")
+  PROPERTIES COMPILE_DEFINITIONS "ROT_MOCAP_DIR=\"${PROJECT_SOURCE_DIR}/data/mocap\"")

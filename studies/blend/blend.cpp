@@ -22,7 +22,7 @@
 #include "common/study_io.hpp"
 
 #ifndef ROT_MOCAP_DIR
-#define ROT_MOCAP_DIR "../shared/data/mocap"
+#define ROT_MOCAP_DIR "data/mocap"
 #endif
 
 namespace rot::studies::blend {

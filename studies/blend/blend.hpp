@@ -28,7 +28,7 @@ struct Config {
 };
 
 // The default: the three pairs of the three clips at weights 0.25, 0.5, 0.75; mocap_dir is
-// the build's ROT_MOCAP_DIR (../shared/data/mocap).
+// the build's ROT_MOCAP_DIR (data/mocap in the repository).
 Config default_config();
 std::filesystem::path default_mocap_dir();
 // "131_01+131_02,131_01+131_03" → pairs; throws config_error naming the bad text.

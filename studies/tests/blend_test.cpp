@@ -43,7 +43,7 @@ bool have_clips() {
 }
 
 #define REQUIRE_CLIPS() \
-  if (!have_clips()) GTEST_SKIP() << "CMU clips absent from " << sb::default_mocap_dir() << ": blend study not run"
+  if (!have_clips()) FAIL() << "CMU clips absent from " << sb::default_mocap_dir() << " (data/mocap in the repository): blend study not run"
 
 const fs::path& quick_run() {
   static const fs::path dir = [] {

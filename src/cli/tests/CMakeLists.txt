@@ -15,3 +15,10 @@ target_compile_definitions(rotcheck_prove_test PRIVATE ROTCHECK_BINARY="$<TARGET
   ROT_REPORT_FIXTURES="${PROJECT_SOURCE_DIR}/reports/tests/fixtures/study")
 add_dependencies(rotcheck_prove_test rotcheck rot_properties_algebra rot_properties_rotation
                  rot_properties_euler rot_properties_slerp rot_properties_regressions)
+# The numbers of the study READMEs against the study outputs they name (rotcheck readme): a
+# result that changes without its README failing here, both values side by side.
+add_test(NAME readme.numbers_come_from_the_data
+  COMMAND rotcheck readme --root ${PROJECT_SOURCE_DIR}
+          ${PROJECT_SOURCE_DIR}/studies/lecture/README.md
+          ${PROJECT_SOURCE_DIR}/studies/blend/README.md)
+set_tests_properties(readme.numbers_come_from_the_data PROPERTIES LABELS report)

@@ -1,0 +1,466 @@
+// Generated README text (readme.hpp): blocks and inline values recomputed from a study folder.
+// Like the rest of the report it selects and formats what the studies wrote; the only
+// arithmetic is taking a maximum over rows and converting units the study states.
+#include "rot_reports/readme.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace rot::reports {
+namespace {
+
+using Json = nlohmann::json;
+
+std::string g3(double x) { return fmt::format("{:.3g}", x); }
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : s) {
+    if (c == sep) {
+      out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+// ---- accuracy ----------------------------------------------------------------------------
+struct Worst {
+  double max_u = -1;
+  std::string regime;
+  long long nan = 0;
+  bool present = false;
+};
+
+// Per (scalar, operation, algorithm): the largest max_u over the regimes (the aggregate "all"
+// excluded), its regime and the NaN count over the regimes.
+std::map<std::tuple<std::string, std::string, std::string>, Worst> worst_by_key(const Dataset& d) {
+  std::map<std::tuple<std::string, std::string, std::string>, Worst> w;
+  for (const auto& r : d.accuracy) {
+    if (r.regime == "all") continue;
+    auto& x = w[{r.scalar, r.operation, r.algorithm}];
+    if (r.metric == "max_u" && (!x.present || r.value > x.max_u)) x.max_u = r.value, x.regime = r.regime, x.present = true;
+    if (r.metric == "nan_count") x.nan += static_cast<long long>(r.value);
+  }
+  return w;
+}
+
+// Operations and their algorithms in the order of accuracy.csv.
+std::vector<std::pair<std::string, std::vector<std::string>>> ops_in_order(const Dataset& d) {
+  std::vector<std::pair<std::string, std::vector<std::string>>> ops;
+  for (const auto& r : d.accuracy) {
+    auto it = std::find_if(ops.begin(), ops.end(), [&](const auto& p) { return p.first == r.operation; });
+    if (it == ops.end()) {
+      ops.push_back({r.operation, {}});
+      it = ops.end() - 1;
+    }
+    if (std::find(it->second.begin(), it->second.end(), r.algorithm) == it->second.end()) it->second.push_back(r.algorithm);
+  }
+  return ops;
+}
+
+const Json* goal_of(const Dataset& d, const std::string& op, const std::string& alg) {
+  if (!d.sidecars.count("accuracy")) return nullptr;
+  const Json* per = json_path(d.sidecars.at("accuracy"), "goal.per_operation");
+  if (!per || !per->is_array()) return nullptr;
+  for (const auto& g : *per)
+    if (g.value("operation", std::string()) == op && g.value("algorithm", std::string()) == alg) return &g;
+  return nullptr;
+}
+
+const char* const kScalars[] = {"float", "double", "long-double"};
+const char* const kEulerFamilies[] = {"quaternion_to_euler", "matrix_to_euler", "euler_to_quaternion", "euler_to_matrix"};
+
+std::string cell(const std::map<std::tuple<std::string, std::string, std::string>, Worst>& w, const std::string& s, const std::string& op,
+                 const std::string& alg) {
+  const auto it = w.find({s, op, alg});
+  if (it == w.end() || !it->second.present) return "–";
+  std::string c = g3(it->second.max_u);
+  if (s == "double") c += " (" + it->second.regime + ")";
+  if (it->second.nan) c += fmt::format(", NaN {}", it->second.nan);
+  return c;
+}
+
+std::string accuracy_summary(const Dataset& d) {
+  if (!d.sidecars.count("accuracy")) throw std::runtime_error("accuracy.json is missing");
+  const Json& a = d.sidecars.at("accuracy");
+  const Json* build = json_path(a, "build");
+  const Json* cfg = json_path(a, "configuration");
+  std::string when = a.value("start_time", std::string("?"));
+  const std::string git = build && build->is_object() ? build->value("git_revision", std::string("?")) : "?";
+  const std::string compiler = build && build->is_object() ? build->value("compiler", std::string("?")) : "?";
+  const std::string flags = build && build->is_object() ? build->value("flags", std::string("?")) : "?";
+  const Json* cpu = json_path(a, "build.machine.cpu");
+  const Json* cpus = json_path(a, "build.machine.logical_cpus");
+  long long nan_lib = 0;
+  for (const auto& r : d.accuracy)
+    if (r.metric == "nan_count" && r.regime != "all" && r.algorithm == "rot") nan_lib += static_cast<long long>(r.value);
+  return fmt::format(
+      "Run of {} (git {}, {}, {}{}): preset {}, {} operations × {} scalars × {} inputs per operation and scalar; {:.0f} s wall. "
+      "The 4u goal (double, max over regimes, no NaN) is met by **{} of {}** library algorithms; the library's algorithms returned "
+      "{} NaN over all regimes and scalars.",
+      when, git, compiler, flags,
+      cpu && cpu->is_string() ? fmt::format(", {} × {}", cpus && cpus->is_number() ? cpus->dump() : "?", cpu->get<std::string>()) : "",
+      cfg && cfg->is_object() ? cfg->value("preset", std::string("?")) : "?", a.value("operations", 0),
+      cfg && cfg->is_object() && cfg->contains("scalars") ? (*cfg)["scalars"].size() : 0, a.value("inputs_per_operation_per_scalar", 0),
+      a.value("run_time_seconds", 0.0), a.contains("goal") ? a["goal"].value("met", 0) : 0, a.contains("goal") ? a["goal"].value("of", 0) : 0,
+      nan_lib);
+}
+
+std::string accuracy_table(const Dataset& d) {
+  const auto w = worst_by_key(d);
+  std::string out =
+      "| operation | algorithm | float max u | double max u (worst regime) | long double max u | double floor | 4u met |\n"
+      "|---|---|---|---|---|---|---|\n";
+  for (const auto& [op, algs] : ops_in_order(d)) {
+    if (op.rfind("peers_", 0) == 0) continue;
+    if (std::any_of(std::begin(kEulerFamilies), std::end(kEulerFamilies), [&](const char* f) { return op.rfind(std::string(f) + "_", 0) == 0; })) continue;
+    for (const auto& alg : algs) {
+      if (alg == "correctly-rounded") continue;
+      const Json* g = goal_of(d, op, alg);
+      std::string floor = "–";
+      if (g && g->contains("correctly_rounded_max_u")) floor = g3((*g)["correctly_rounded_max_u"].get<double>());
+      else if (const auto it = w.find({"double", op, "correctly-rounded"}); it != w.end() && it->second.present) floor = g3(it->second.max_u);
+      const std::string met = g ? ((*g).value("met", false) ? "yes" : "no") : "";
+      out += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", op, alg, cell(w, "float", op, alg), cell(w, "double", op, alg),
+                         cell(w, "long-double", op, alg), floor, met);
+    }
+  }
+  return out;
+}
+
+std::string accuracy_euler_table(const Dataset& d) {
+  const auto w = worst_by_key(d);
+  std::string out =
+      "| operation (intrinsic sequences) | float max u | double max u | long double max u | double floor | 4u met in double |\n"
+      "|---|---|---|---|---|---|\n";
+  for (const char* fam : kEulerFamilies) {
+    std::map<std::string, double> worst;
+    double floor = 0;
+    std::vector<std::string> met, all;
+    for (const auto& [op, algs] : ops_in_order(d)) {
+      if (op.rfind(std::string(fam) + "_", 0) != 0) continue;
+      const std::string seq = op.substr(std::string(fam).size() + 1);
+      all.push_back(seq);
+      for (const char* s : kScalars)
+        if (const auto it = w.find({s, op, "rot"}); it != w.end() && it->second.present) worst[s] = std::max(worst[s], it->second.max_u);
+      if (const Json* g = goal_of(d, op, "rot")) {
+        floor = std::max(floor, g->value("correctly_rounded_max_u", 0.0));
+        if (g->value("met", false)) met.push_back(seq);
+      }
+    }
+    if (all.empty()) continue;
+    std::string list;
+    for (const auto& m : met) list += (list.empty() ? "" : ", ") + m;
+    const auto show = [&](const char* s) { return worst.count(s) ? g3(worst[s]) : std::string("–"); };
+    out += fmt::format("| {} | {} | {} | {} | {} | {}/{} ({}) |\n", fam, show("float"), show("double"), show("long-double"), g3(floor), met.size(), all.size(),
+                       list.empty() ? "none" : list);
+  }
+  return out;
+}
+
+std::string accuracy_peers_table(const Dataset& d) {
+  const auto w = worst_by_key(d);
+  // The floor of a peers_ op: its own correctly-rounded rows, else those of the library op
+  // whose inputs it shares (studies/accuracy/ops_peers.cpp).
+  static const std::map<std::string, std::string> shares = {
+      {"peers_quaternion_to_matrix", "quaternion_to_matrix"}, {"peers_matrix_to_quaternion", "matrix_to_quaternion"},
+      {"peers_slerp", "slerp"}, {"peers_rotate_axis_angle", "rotate_rodrigues"}, {"peers_rotate_fast", "rotate_fast"},
+      {"peers_quaternion_to_euler_ZYX", "quaternion_to_euler_ZYX"}, {"peers_matrix_to_euler_XYZ", "matrix_to_euler_XYZ"}};
+  std::string out =
+      "| operation | float: rot / Eigen / glm | double: rot / Eigen / glm (worst regime) | long double: rot / Eigen / glm | double floor |\n"
+      "|---|---|---|---|---|\n";
+  for (const auto& [op, algs] : ops_in_order(d)) {
+    if (op.rfind("peers_", 0) != 0) continue;
+    std::vector<std::string> cells;
+    for (const char* s : kScalars) {
+      std::string c;
+      for (const char* alg : {"rot", "eigen", "glm"}) c += (c.empty() ? "" : " / ") + cell(w, s, op, alg);
+      cells.push_back(c);
+    }
+    auto it = w.find({"double", op, "correctly-rounded"});
+    if ((it == w.end() || !it->second.present) && shares.count(op)) it = w.find({"double", shares.at(op), "correctly-rounded"});
+    out += fmt::format("| {} | {} | {} | {} | {} |\n", op, cells[0], cells[1], cells[2], it != w.end() && it->second.present ? g3(it->second.max_u) : "–");
+  }
+  return out;
+}
+
+// ---- blend -------------------------------------------------------------------------------
+std::string blend_table(const Dataset& d) {
+  if (!d.sidecars.count("blend")) throw std::runtime_error("blend.json is missing");
+  const Json& b = d.sidecars.at("blend");
+  const auto worst = [&](const char* key) {
+    std::map<std::string, std::string> m;
+    if (b.contains(key) && b[key].is_array())
+      for (const auto& x : b[key])
+        m[x.value("pair", std::string("?"))] = fmt::format("{}, {}: {:.1f}°", x.value("joint", std::string("?")), x.value("frame", -1), x.value("deviation_deg", std::nan("")));
+    return m;
+  };
+  const auto all = worst("largest_euler_artefact_at_weight_0_5"), smooth = worst("largest_euler_artefact_at_weight_0_5_smooth_sources");
+  // The largest position gap per pair at weight 0.5 (blend_summary.csv), in CMU length units
+  // and metres (blend.json's definitions: 1 unit = 0.056444 m).
+  std::map<std::string, std::pair<const BlendSummaryRow*, double>> gap;
+  for (const auto& r : d.blend_summary)
+    if (r.weight == 0.5 && r.method == "euler" && r.metric == "position_gap_max" && (!gap[r.pair].first || r.value > gap[r.pair].first->value))
+      gap[r.pair].first = &r;
+  for (const auto& r : d.blend_summary)
+    if (r.weight == 0.5 && r.method == "euler" && r.metric == "position_gap_argmax_frame" && gap.count(r.pair) && gap[r.pair].first &&
+        gap[r.pair].first->joint == r.joint)
+      gap[r.pair].second = r.value;
+  std::string out = "| pair | all joints | joints with smooth sources | largest position gap |\n| --- | --- | --- | --- |\n";
+  for (const auto& [pair, text] : all) {
+    std::string g = "–";
+    if (gap.count(pair) && gap.at(pair).first)
+      g = fmt::format("{}, {:.0f}: {:.1f} units ({:.2f} m)", gap.at(pair).first->joint, gap.at(pair).second, gap.at(pair).first->value,
+                      gap.at(pair).first->value * 0.056444);
+    out += fmt::format("| {} | {} | {} | {} |\n", pair, text, smooth.count(pair) ? smooth.at(pair) : "–", g);
+  }
+  return out;
+}
+
+// ---- lecture -----------------------------------------------------------------------------
+std::string lecture_summary(const Dataset& d) {
+  if (!d.sidecars.count("lecture")) throw std::runtime_error("lecture.json is missing");
+  const Json& l = d.sidecars.at("lecture");
+  const auto num = [&](const std::string& path) {
+    const Json* v = json_path(l, path);
+    if (!v || !v->is_number()) throw std::runtime_error("lecture.json has no number at " + path);
+    return v->get<double>();
+  };
+  return fmt::format(
+      "Run of {} ({:.1f} s): SLERP speed {:.4f} rad per unit t, constant to {} relative (max/min − 1); Euler-lerp speed from {:.3g} to {:.3g} "
+      "(max/min {:.3g}); NLERP {:.3g} to {:.3g} (max/min {:.3g}, same path as SLERP, not constant speed); the two rotated axes separate by up to "
+      "{:.3g} rad mid-way (same ends); the half-turn blend has det = {:.3g} at t = {:.3g} and an orthonormality defect of {:.4g} there, the "
+      "quarter-turn blend det ≥ {:.3g} and defect ≤ {:.4g}; σ_min/d = {:.7f} at d = {:.3g} for ZXZ and {:.7f} at d = {:.3g} for ZYX (closed form "
+      "1/√2 = {:.7f}), σ_min = {:.3g} at the lower lock of ZXZ and {:.3g} for ZYX.",
+      l.value("start_time", std::string("?")), l.value("run_time_seconds", 0.0), num("summary.c20_angular_speed.slerp.min"),
+      g3(num("summary.c20_angular_speed.slerp.max_over_min") - 1), num("summary.c20_angular_speed.euler-lerp.min"),
+      num("summary.c20_angular_speed.euler-lerp.max"), num("summary.c20_angular_speed.euler-lerp.max_over_min"),
+      num("summary.c20_angular_speed.nlerp.min"), num("summary.c20_angular_speed.nlerp.max"), num("summary.c20_angular_speed.nlerp.max_over_min"),
+      num("summary.c2_max_axis_separation_rad"), num("summary.c5_matrix_lerp.half-turn.det_min"), num("summary.c5_matrix_lerp.half-turn.det_min_at_t"),
+      num("summary.c5_matrix_lerp.half-turn.ortho_defect_max"), num("summary.c5_matrix_lerp.quarter-turn.det_min"),
+      num("summary.c5_matrix_lerp.quarter-turn.ortho_defect_max"), num("summary.c3_gimbal.ZXZ.sigma_min_over_distance_at_smallest_distance"),
+      num("summary.c3_gimbal.ZXZ.smallest_distance"), num("summary.c3_gimbal.ZYX.sigma_min_over_distance_at_smallest_distance"),
+      num("summary.c3_gimbal.ZYX.smallest_distance"), 1 / std::sqrt(2.0), num("summary.c3_gimbal.ZXZ.sigma_min_at_lower_lock"),
+      num("summary.c3_gimbal.ZYX.sigma_min_at_lower_lock"));
+}
+
+// ---- inline values -----------------------------------------------------------------------
+std::string inline_value(const std::string& spec, const Dataset& d) {
+  std::string key = spec, format = ".3g";
+  if (const auto bar = spec.find('|'); bar != std::string::npos) key = spec.substr(0, bar), format = spec.substr(bar + 1);
+  const auto f = split(key, ':');
+  const auto show = [&](double v) { return fmt::format(fmt::runtime("{:" + format + "}"), v); };
+  if (f[0] == "acc" && (f.size() == 5 || f.size() == 6)) {
+    // acc:METRIC:SCALAR:OP:ALG[:REGIME]
+    std::optional<double> best;
+    for (const auto& r : d.accuracy)
+      if (r.metric == f[1] && r.scalar == f[2] && r.operation == f[3] && r.algorithm == f[4] &&
+          (f.size() == 6 ? r.regime == f[5] : r.regime != "all") && (!best || r.value > *best))
+        best = r.value;
+    if (!best) throw std::runtime_error("no accuracy.csv row for " + key);
+    return show(*best);
+  }
+  if (f[0] == "accregime" && f.size() == 4) {
+    const auto w = worst_by_key(d);
+    const auto it = w.find({f[1], f[2], f[3]});
+    if (it == w.end() || !it->second.present) throw std::runtime_error("no accuracy.csv row for " + key);
+    return it->second.regime;
+  }
+  if (f[0] == "json" && f.size() == 3) {
+    if (!d.sidecars.count(f[1])) throw std::runtime_error(f[1] + ".json is missing");
+    const Json* v = json_path(d.sidecars.at(f[1]), f[2]);
+    if (!v) throw std::runtime_error(f[1] + ".json has no " + f[2]);
+    if (v->is_number()) return show(v->get<double>());
+    if (v->is_string()) return v->get<std::string>();
+    return v->dump();
+  }
+  if (f[0] == "fit" && f.size() == 6) {
+    for (const auto& r : d.drift_fits)
+      if (r.scalar == f[1] && r.representation == f[2] && r.policy == f[3] && r.metric == f[4]) {
+        const double v = f[5] == "exponent" ? r.exponent : f[5] == "exponent_min" ? r.exponent_min : f[5] == "exponent_max" ? r.exponent_max
+                         : f[5] == "c_sqrtN" ? r.c_sqrtN : f[5] == "c_sqrtN_min" ? r.c_sqrtN_min : f[5] == "c_sqrtN_max" ? r.c_sqrtN_max
+                         : throw std::runtime_error("drift_fits.csv has no field " + f[5]);
+        return show(v);
+      }
+    throw std::runtime_error("no drift_fits.csv row for " + key);
+  }
+  if (f[0] == "blend" && f.size() == 5) {
+    std::optional<double> best;
+    for (const auto& r : d.blend_summary)
+      if (r.method == f[1] && r.joint == f[2] && r.metric == f[3] && r.weight == std::stod(f[4]) && (!best || r.value > *best)) best = r.value;
+    if (!best) throw std::runtime_error("no blend_summary.csv row for " + key);
+    return show(*best);
+  }
+  throw std::runtime_error("unknown inline key '" + key + "'");
+}
+
+// The first number in `text` that reads as a measurement: with a decimal point or an exponent,
+// followed by a unit (u, x, ×, %, s, ms, ns, µs, °, deg, rad, MB, min), or of two digits or more
+// (counts); not a digit inside a name (q0, atan2, C22), nor a year (1900–2099). Single digits in
+// formulas (2·atan, 1 − cos, w = 0) are not measurements.
+std::string typed_measurement(const std::string& text) {
+  static const std::regex number(R"((\d+(?:\.\d+)?(?:[eE][+-]?\d+)?))");
+  static const std::regex unit(R"(^\s?(u\b|x\b|×|%|s\b|ms\b|ns\b|µs\b|°|deg\b|rad\b|MB\b|KB\b|min\b))");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), number); it != std::sregex_iterator(); ++it) {
+    const auto pos = static_cast<std::size_t>(it->position());
+    const std::string tok = it->str();
+    if (pos > 0) {
+      const unsigned char before = static_cast<unsigned char>(text[pos - 1]);
+      if (std::isalpha(before) || before == '_' || before == '.' || before == '-' || before == '/') continue;
+    }
+    const std::string after = text.substr(pos + tok.size());
+    if (!after.empty() && (std::isalpha(static_cast<unsigned char>(after[0])) && after[0] != 'x' && after[0] != 'u')) continue;
+    const bool decimal = tok.find_first_of(".eE") != std::string::npos;
+    const bool year = tok.size() == 4 && (tok.rfind("19", 0) == 0 || tok.rfind("20", 0) == 0);
+    if (decimal || std::regex_search(after, unit) || (tok.size() >= 2 && !year)) return tok;
+  }
+  return "";
+}
+
+std::string lower(std::string s) {
+  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+}  // namespace
+
+std::string render_readme_block(const std::string& name, const Dataset& data) {
+  if (name == "accuracy-summary") return accuracy_summary(data);
+  if (name == "accuracy-table") return accuracy_table(data);
+  if (name == "accuracy-euler-table") return accuracy_euler_table(data);
+  if (name == "accuracy-peers-table") return accuracy_peers_table(data);
+  if (name == "blend-table") return blend_table(data);
+  if (name == "lecture-summary") return lecture_summary(data);
+  throw std::invalid_argument("unknown generated block '" + name + "'");
+}
+
+ReadmeCheck regenerate_readme(const std::string& text, const std::string& file, const std::filesystem::path& root) {
+  ReadmeCheck out;
+  static const std::regex data_decl(R"(<!-- readme data: (\S+) -->)");
+  std::smatch m;
+  if (!std::regex_search(text, m, data_decl)) {
+    out.text = text;
+    out.problems.push_back(file + ": no '<!-- readme data: DIR -->' line: the README names no data folder");
+    return out;
+  }
+  const Dataset d = load_dataset(root / m[1].str());
+  // Bad content of a file the folder has (a folder holds one study's outputs: the absence of the
+  // others is not a problem; a block or value that needs a missing file says so itself).
+  for (const auto& diag : d.diagnostics) {
+    const auto it = d.present.find(diag.file);
+    if (diag.level == Diagnostic::Level::error && it != d.present.end() && it->second)
+      out.problems.push_back(file + ": data folder " + m[1].str() + ": " + to_string(diag));
+  }
+  if (!std::filesystem::is_directory(root / m[1].str())) out.problems.push_back(file + ": the data folder " + m[1].str() + " does not exist");
+
+  std::vector<std::string> lines;
+  {
+    std::istringstream in(text);
+    std::string l;
+    while (std::getline(in, l)) lines.push_back(l);
+  }
+  static const std::regex begin(R"(^<!-- generated: ([a-z0-9-]+) -->$)"), end(R"(^<!-- end generated -->$)");
+  static const std::regex value(R"(<!--=([^>]*?)-->(.*?)<!--/-->)");
+  static const std::regex heading(R"(^#+ )");
+  std::vector<std::string> result;
+  bool last_run_section = false, fenced = false;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::string& l = lines[i];
+    const std::string where = fmt::format("{}:{}", file, i + 1);
+    if (std::regex_search(l, m, begin)) {
+      const std::string name = m[1];
+      std::size_t j = i + 1;
+      while (j < lines.size() && !std::regex_search(lines[j], end)) ++j;
+      if (j == lines.size()) {
+        out.problems.push_back(where + ": generated block '" + name + "' has no '<!-- end generated -->'");
+        result.insert(result.end(), lines.begin() + static_cast<std::ptrdiff_t>(i), lines.end());
+        break;
+      }
+      std::vector<std::string> fresh;
+      try {
+        std::istringstream in(render_readme_block(name, d));
+        std::string x;
+        while (std::getline(in, x)) fresh.push_back(x);
+      } catch (const std::exception& e) {
+        out.problems.push_back(where + ": generated block '" + name + "': " + e.what());
+        fresh.assign(lines.begin() + static_cast<std::ptrdiff_t>(i) + 1, lines.begin() + static_cast<std::ptrdiff_t>(j));
+      }
+      const std::vector<std::string> old(lines.begin() + static_cast<std::ptrdiff_t>(i) + 1, lines.begin() + static_cast<std::ptrdiff_t>(j));
+      if (old != fresh) {
+        for (std::size_t k = 0; k < std::max(old.size(), fresh.size()); ++k) {
+          const std::string a = k < old.size() ? old[k] : "(no line)", b = k < fresh.size() ? fresh[k] : "(no line)";
+          if (a != b) {
+            out.stale.push_back(fmt::format("{}:{}: block '{}' is stale:\n    README has:   {}\n    the data give: {}", file, i + 2 + k, name, a, b));
+            break;  // the first differing line of the block is enough to read
+          }
+        }
+      }
+      result.push_back(l);
+      result.insert(result.end(), fresh.begin(), fresh.end());
+      result.push_back(lines[j]);
+      i = j;
+      continue;
+    }
+    if (std::regex_search(l, heading)) {
+      const std::string h = lower(l);
+      last_run_section = h.find("last run") != std::string::npos || h.find("last measured") != std::string::npos ||
+                         h.find("last default run") != std::string::npos;
+      result.push_back(l);
+      continue;
+    }
+    if (l.rfind("```", 0) == 0 || l.rfind("    ", 0) == 0) {
+      if (l.rfind("```", 0) == 0) fenced = !fenced;
+      result.push_back(l);
+      continue;
+    }
+    // Inline values.
+    std::string rebuilt, rest = l, stripped;
+    while (std::regex_search(rest, m, value)) {
+      std::string fresh = m[2];
+      try {
+        fresh = inline_value(m[1], d);
+      } catch (const std::exception& e) {
+        out.problems.push_back(where + ": inline value '" + m[1].str() + "': " + e.what());
+      }
+      if (fresh != m[2].str())
+        out.stale.push_back(fmt::format("{}: value {} is stale: README has {}, the data give {}", where, m[1].str(), m[2].str(), fresh));
+      rebuilt += m.prefix().str() + "<!--=" + m[1].str() + "-->" + fresh + "<!--/-->";
+      stripped += m.prefix().str();
+      rest = m.suffix();
+    }
+    rebuilt += rest;
+    stripped += rest;
+    result.push_back(rebuilt);
+    if (last_run_section && !fenced) {
+      // A typed number in a last-run section: digits outside code spans and inline values.
+      std::string plain;
+      bool code = false;
+      for (char c : stripped) {
+        if (c == '`') code = !code;
+        else if (!code) plain += c;
+      }
+      if (const std::string n = typed_measurement(plain); !n.empty())
+        out.problems.push_back(where + ": a number typed in a last-run section (\"" + n + "\": make it an inline value or a generated block): " + l);
+    }
+  }
+  std::string joined;
+  for (const auto& r : result) joined += r + "\n";
+  out.text = joined;
+  out.changed = joined != text;
+  return out;
+}
+
+}  // namespace rot::reports
