@@ -12,7 +12,7 @@ rot_add_test(rotcheck_prove_test
   LABELS cli
   LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(rotcheck_prove_test PRIVATE ROTCHECK_BINARY="$<TARGET_FILE:rotcheck>"
-  ROT_REPORT_FIXTURES="${PROJECT_SOURCE_DIR}/reports/tests/fixtures/study")
+  ROT_REPORT_FIXTURES="${PROJECT_SOURCE_DIR}/reports/tests/fixtures/study" ROT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(rotcheck_prove_test rotcheck rot_properties_algebra rot_properties_rotation
                  rot_properties_euler rot_properties_slerp rot_properties_regressions)
 # The numbers of the study READMEs against the study outputs they name (rotcheck readme): a

@@ -306,4 +306,47 @@ TEST_F(ProveEvidence, withoutAnEvidenceFolderTheStudyClaimsAreNotMeasured) {
   EXPECT_NE(c.at("qualification").get<std::string>().find("rotcheck study drift"), std::string::npos) << c.dump();
 }
 
+// rotcheck readme: a README whose data changed fails the check with both values; --update
+// rewrites it; a number typed in a last-run section is refused.
+TEST(Readme, aChangedResultFailsTheCheckWithBothValuesAndUpdateRewritesIt) {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::path(::testing::TempDir()) / ("rotcheck_readme_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root / "studies/blend");
+  fs::copy(ROT_SOURCE_DIR "/studies/blend/last-run", root / "studies/blend/last-run");
+  fs::copy_file(ROT_SOURCE_DIR "/studies/blend/README.md", root / "studies/blend/README.md");
+  const std::string readme = (root / "studies/blend/README.md").string();
+  const Result same = run({"readme", "--root", root.string(), readme});
+  EXPECT_EQ(same.exit_code, 0) << same.out << same.err;
+  // The right shoulder's largest Euler deviation, doctored in every pair to 12.5 degrees.
+  {
+    std::ifstream in(root / "studies/blend/last-run/blend_summary.csv");
+    std::string text, line;
+    int changed = 0;
+    while (std::getline(in, line)) {
+      if (line.find(",0.5,euler,RightShoulder,deviation_max_deg,") != std::string::npos) {
+        line = line.substr(0, line.rfind(',') + 1) + "12.5";
+        ++changed;
+      }
+      text += line + "\n";
+    }
+    ASSERT_GT(changed, 0);
+    std::ofstream(root / "studies/blend/last-run/blend_summary.csv", std::ios::trunc) << text;
+  }
+  const Result stale = run({"readme", "--root", root.string(), readme});
+  EXPECT_EQ(stale.exit_code, 1);
+  EXPECT_NE(stale.err.find("value blend:euler:RightShoulder:deviation_max_deg:0.5 is stale"), std::string::npos) << stale.err;
+  EXPECT_NE(stale.err.find("the data give 12.5"), std::string::npos) << stale.err;
+  const Result update = run({"readme", "--update", "--root", root.string(), readme});
+  EXPECT_EQ(update.exit_code, 0) << update.out << update.err;
+  EXPECT_NE(slurp(readme).find("-->12.5<!--/-->° at the shoulder"), std::string::npos);
+  EXPECT_EQ(run({"readme", "--root", root.string(), readme}).exit_code, 0);
+  // A typed measurement in the last-run section.
+  { std::ofstream(readme, std::ios::app) << "\nThe hips blend took 3.5 s.\n"; }
+  const Result typed = run({"readme", "--root", root.string(), readme});
+  EXPECT_EQ(typed.exit_code, 1);
+  EXPECT_NE(typed.err.find("a number typed in a last-run section (\"3.5\""), std::string::npos) << typed.err;
+  fs::remove_all(root);
+}
+
 }  // namespace
