@@ -525,3 +525,26 @@ TEST(Opcount, textNamesEveryDifferenceFromTheLecture) {
 }
 
 }  // namespace
+
+// The exit status is the same for every subcommand (main.cpp): 0 ok, 1 a failing check or bad
+// values, 2 usage; an unknown command names itself; --version names the build.
+TEST(ExitStatus, usageErrorsAre2AndNameWhatWasWrong) {
+  const Result unknown = run({"frobnicate"});
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("unknown command 'frobnicate'"), std::string::npos) << unknown.err;
+  const Result unknown_study = run({"study", "nosuch"});
+  EXPECT_EQ(unknown_study.exit_code, 2);
+  EXPECT_NE(unknown_study.err.find("unknown command 'nosuch'"), std::string::npos) << unknown_study.err;
+  const Result missing = run({"convert", "--to", "euler:ZXZ", "1", "0", "0", "0"});
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("--from is required"), std::string::npos) << missing.err;
+  const Result range = run({"prove", "--cases", "0", "C1"});
+  EXPECT_EQ(range.exit_code, 2);
+  EXPECT_NE(range.err.find("--cases"), std::string::npos) << range.err;
+  const Result bad_value = run({"convert", "--from", "quat", "--to", "matrix", "0", "0", "0", "0"});
+  EXPECT_EQ(bad_value.exit_code, 1) << bad_value.err;
+  const Result version = run({"--version"});
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_NE(version.out.find("rotcheck "), std::string::npos) << version.out;
+  EXPECT_NE(version.out.find("(git "), std::string::npos) << version.out;
+}
