@@ -19,6 +19,6 @@ add_dependencies(rotcheck_prove_test rotcheck rot_properties_algebra rot_propert
 # result that changes without its README failing here, both values side by side.
 add_test(NAME readme.numbers_come_from_the_data
   COMMAND rotcheck readme --root ${PROJECT_SOURCE_DIR}
-          ${PROJECT_SOURCE_DIR}/studies/lecture/README.md
+          ${PROJECT_SOURCE_DIR}/studies/accuracy/README.md ${PROJECT_SOURCE_DIR}/studies/lecture/README.md
           ${PROJECT_SOURCE_DIR}/studies/blend/README.md)
 set_tests_properties(readme.numbers_come_from_the_data PROPERTIES LABELS report)
