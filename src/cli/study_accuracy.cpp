@@ -12,6 +12,7 @@
 #include "common/interrupt.hpp"
 #include "common/progress.hpp"
 #include "common/study_io.hpp"
+#include "staged_output.hpp"
 
 namespace rotcheck::cli {
 
@@ -94,6 +95,7 @@ void add_study_accuracy_command(CLI::App& study, Context& ctx) {
     }
     if (opts->out.empty()) throw usage_error("study accuracy: --out DIR is required");
     const std::string start = rot::studies::utc_now_iso8601();
+    StagedOutput staged(opts->out, "accuracy");
     std::unique_ptr<rot::studies::Progress> bar;
     std::size_t last = 0;
     rot::studies::InterruptScope interrupt;
@@ -103,15 +105,19 @@ void add_study_accuracy_command(CLI::App& study, Context& ctx) {
       last = done;
     });
     if (bar) bar->finish();
-    acc::write(r, config, opts->out, start);
+    acc::write(r, config, staged.dir(), start);
     std::size_t met = 0;
     for (const auto& g : r.goals) met += g.met ? 1 : 0;
     if (r.interrupted) {
-      std::fprintf(stderr, "rotcheck: study accuracy: interrupted: wrote the finished tasks to %s (accuracy.json says interrupted: true)\n",
-                   opts->out.c_str());
+      const auto partial = staged.keep_partial("interrupted");
+      std::fprintf(stderr,
+                   "rotcheck: study accuracy: interrupted: %s keeps the previous results; the finished tasks are in %s "
+                   "(accuracy.json says interrupted: true)\n",
+                   opts->out.c_str(), partial.c_str());
       ctx.exit_code = 130;
       return;
     }
+    staged.commit();
     std::printf("study accuracy: %zu operations x %zu scalars, %llu inputs each, in %s; 4u goal (double) met by %zu of %zu; written to %s\n",
                 r.operations, config.scalars.size(), static_cast<unsigned long long>(r.inputs_per_operation),
                 rot::studies::format_duration(r.seconds).c_str(), met, r.goals.size(), opts->out.c_str());

@@ -7,6 +7,7 @@
 #include "blend/blend.hpp"
 #include "commands.hpp"
 #include "common/progress.hpp"
+#include "staged_output.hpp"
 
 namespace rotcheck::cli {
 
@@ -36,15 +37,17 @@ void add_study_blend_command(CLI::App& study, Context& ctx) {
     } catch (const sb::config_error& e) {
       throw usage_error(std::string("study blend: ") + e.what());
     }
+    StagedOutput staged(o->out, "blend");
+    c.out = staged.dir();
     const sb::RunSummary s = sb::run(c);
+    staged.commit();
     for (const auto& w : s.worst_deviation)
       std::printf("study blend: %s weight %g: largest Euler deviation from SLERP %.3f deg at %s, frame %zu\n",
                   w.pair.c_str(), w.weight, w.value, w.joint.c_str(), w.frame);
     for (const auto& w : s.worst_smooth)
       std::printf("study blend: %s weight %g: among joints with smooth sources: %.3f deg at %s, frame %zu\n",
                   w.pair.c_str(), w.weight, w.value, w.joint.c_str(), w.frame);
-    std::printf("study blend: done in %s, written to %s\n", rot::studies::format_duration(s.seconds).c_str(),
-                c.out.string().c_str());
+    std::printf("study blend: done in %s, written to %s\n", rot::studies::format_duration(s.seconds).c_str(), o->out.c_str());
     ctx.exit_code = 0;
   });
 }

@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "common/study_io.hpp"
+#include "staged_output.hpp"
 #include "lecture/lecture.hpp"
 
 namespace rotcheck::cli {
@@ -22,7 +23,9 @@ void add_study_lecture_command(CLI::App& study, Context& ctx) {
     const std::string start = rot::studies::utc_now_iso8601();
     const lec::Config config;
     const lec::Result r = lec::run(config);
-    lec::write(r, config, *out, start);
+    StagedOutput staged(*out, "lecture");
+    lec::write(r, config, staged.dir(), start);
+    staged.commit();
     std::printf("study lecture: %zu lecture rows, %zu gimbal rows in %.2f s, written to %s\n", r.lecture.size(),
                 r.gimbal.size(), r.seconds, out->c_str());
     ctx.exit_code = 0;

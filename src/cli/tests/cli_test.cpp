@@ -548,3 +548,38 @@ TEST(ExitStatus, usageErrorsAre2AndNameWhatWasWrong) {
   EXPECT_NE(version.out.find("rotcheck "), std::string::npos) << version.out;
   EXPECT_NE(version.out.find("(git "), std::string::npos) << version.out;
 }
+
+// An interrupted rerun keeps the previous complete results (StagedOutput): the partial outputs
+// go to OUT/partial-accuracy-<time>/ with a file INTERRUPTED, and the exit status is 130.
+TEST(StagedOutput, anInterruptedRerunKeepsThePreviousResults) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(::testing::TempDir()) / ("rotcheck_staged_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const Result first = run({"study", "accuracy", "--preset", "quick", "--only", "slerp", "--out", dir.string()});
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  const auto read = [](const fs::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    std::ostringstream s;
+    s << f.rdbuf();
+    return s.str();
+  };
+  const std::string before = read(dir / "accuracy.csv");
+  ASSERT_GT(before.size(), 100u);
+  const std::string cmd = "timeout --preserve-status -s INT 2 '" ROTCHECK_BINARY "' study accuracy --preset default --no-progress --out '" + dir.string() +
+                          "' > /dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_EQ(read(dir / "accuracy.csv"), before) << "the interrupted run replaced the previous accuracy.csv";
+  int partial = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string n = e.path().filename().string();
+    EXPECT_NE(n.rfind(".staging-", 0), 0u) << "staging folder left behind: " << n;
+    if (n.rfind("partial-accuracy-", 0) == 0) {
+      ++partial;
+      EXPECT_TRUE(fs::exists(e.path() / "INTERRUPTED")) << n;
+    }
+  }
+  EXPECT_EQ(partial, 1);
+  fs::remove_all(dir);
+}
