@@ -17,3 +17,11 @@ rot_add_property(rot_properties_slerp
   SOURCES slerp_test.cpp counterexamples_test.cpp uniform_test.cpp)
 rot_add_property(rot_properties_regressions
   SOURCES regressions_test.cpp)
+
+# law-power: every law run against a broken implementation (broken/), expected to be falsified
+# for its own reason; double only, a few seconds. Not a rot_properties_* executable: `rotcheck
+# prove` reads only those.
+rot_add_test(rot_law_power
+  SOURCES law_power_test.cpp
+  LABELS law-power
+  LIBS rapidcheck rot_property_support)

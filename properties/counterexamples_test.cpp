@@ -15,17 +15,17 @@ using namespace rot_props::counterexamples;
 // C11
 TYPED_TEST(CounterExamples, multiplicationCommutes) {
   ROT_PROPERTY_PROFILE_GUARD(TypeParam);
-  ROT_EXPECT_FALSIFIED(&multiplicationCommutes<TypeParam>);
+  ROT_EXPECT_FALSIFIED(&multiplicationCommutes<TypeParam>, "[C11 counterexample]");
 }
 // C5
 TYPED_TEST(CounterExamples, elementwiseMatrixBlendStaysOrthonormal) {
   ROT_PROPERTY_PROFILE_GUARD(TypeParam);
-  ROT_EXPECT_FALSIFIED(&elementwiseMatrixBlendStaysOrthonormal<TypeParam>);
+  ROT_EXPECT_FALSIFIED(&elementwiseMatrixBlendStaysOrthonormal<TypeParam>, "[C5 counterexample]");
 }
 // C2
 TYPED_TEST(CounterExamples, linearEulerInterpolationIsTheGeodesic) {
   ROT_PROPERTY_PROFILE_GUARD(TypeParam);
-  ROT_EXPECT_FALSIFIED(&linearEulerInterpolationIsTheGeodesic<TypeParam>);
+  ROT_EXPECT_FALSIFIED(&linearEulerInterpolationIsTheGeodesic<TypeParam>, "[C2 counterexample]");
 }
 
 }  // namespace

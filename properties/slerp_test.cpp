@@ -37,5 +37,10 @@ TYPED_TEST(Slerp, powerAndSineFormsAgree) {
   ROT_PROPERTY_PROFILE_GUARD(TypeParam);
   ROT_CHECK_PROPERTY(&powerAndSineFormsAgree<TypeParam>);
 }
+// NLERP
+TYPED_TEST(Slerp, nlerpIsTheNormalizedChordOnTheShorterArc) {
+  ROT_PROPERTY_PROFILE_GUARD(TypeParam);
+  ROT_CHECK_PROPERTY(&nlerpIsTheNormalizedChordOnTheShorterArc<TypeParam>);
+}
 
 }  // namespace

@@ -1,11 +1,14 @@
 // SLERP (C18–C21): exact endpoints, unit norm, accuracy against the oracle over every regime
 // (nearly identical and antipodal endpoints included), the power and sine forms agree,
-// constant speed about a fixed axis, the shorter arc, q0 = q1 without NaN, symmetry.
+// constant speed about a fixed axis, the shorter arc, q0 = q1 without NaN, symmetry; NLERP.
+// Every law takes the implementation under test as Impl (support/impl.hpp); in the 90°-apart
+// regime, where either arc is the shorter to rounding, each law checks what holds on both.
 #pragma once
 
 #include <rot/slerp.hpp>
 
 #include "../support/generators.hpp"
+#include "../support/impl.hpp"
 #include "../support/require.hpp"
 #include "../support/tolerances.hpp"
 
@@ -70,95 +73,163 @@ bool arc_is_ambiguous(const ref::Q& A, const ref::Q& B) {
   return ref::in_u<S>(abs(ref::qdot(A, B))) <= 4.0;
 }
 
+// The error of s against the oracle's geodesic point at T: on the shorter arc, or, where the
+// arc is ambiguous, on whichever of the two arcs s is nearer (computed without the oracle's
+// own shortest-path choice).
+template <class S>
+ref::O geodesic_error(const Quaternion<S>& s, const ref::Q& A, const ref::Q& B, const ref::O& T) {
+  if (!arc_is_ambiguous<S>(A, B)) return ref::diff(s, ref::slerp(A, B, T));
+  return std::min(ref::diff(s, ref::slerp(A, B, T, false)), ref::diff(s, ref::slerp(A, ref::scale(ref::O(-1), B), T, false)));
+}
+
+// (d0 + d1)/2 with d = | |q|² − 1 | in ε: how far the generated endpoints are from unit norm
+// (the oracle normalizes them; the lecture's forms do not).
+template <class S>
+double endpoint_defect(const Quaternion<S>& q0, const Quaternion<S>& q1) {
+  return (ref::in_u<S>(abs(ref::norm2(ref::promote(q0)) - 1)) + ref::in_u<S>(abs(ref::norm2(ref::promote(q1)) - 1))) / 2;
+}
+
 // C18, C20, C21: slerp agrees with the oracle's q0 (q0* q1')^t on the shorter arc, for every
 // regime, with no NaN (glm#901, qvm#20, hlslpp#68, scikit-robot#807, spatialmath#193).
-template <class S>
+template <class S, class Impl = RotImpl>
 void slerpMatchesTheGeodesic() {
   const auto c = *gen_slerp_case<S>();
   RC_TAG(c.regime);
   const ref::Q A = ref::promote(c.q0), B = ref::promote(c.q1);
   const ref::O T = rot_props::promote(c.t);
-  const Quaternion<S> s = rot::slerp(c.q0, c.q1, c.t);
+  const Quaternion<S> s = Impl::slerp(c.q0, c.q1, c.t);
   require(rot::is_finite(s.w) && rot::is_finite(s.x) && rot::is_finite(s.y) && rot::is_finite(s.z), "slerp returned NaN/inf");
-  ref::O err = ref::diff(s, ref::slerp(A, B, T));
-  // Either arc, computed without the oracle's own shortest-path choice.
-  if (arc_is_ambiguous<S>(A, B)) err = std::min(ref::diff(s, ref::slerp(A, B, T, false)), ref::diff(s, ref::slerp(A, ref::scale(ref::O(-1), B), T, false)));
-  require_within<S>(ref::in_u<S>(err), tol::slerp, "slerp against the oracle");
+  require_within<S>(ref::in_u<S>(geodesic_error(s, A, B, T)), tol::slerp, "slerp against the oracle");
   require_within<S>(ref::in_u<S>(abs(ref::norm(ref::promote(s)) - 1)), tol::slerp_norm, "|slerp| - 1");
 }
 
 // C18, C21: s(0) = q0 and s(1) = ±q1 exactly; s(t) = q0 for q1 = q0 (no 0/0).
-template <class S>
+template <class S, class Impl = RotImpl>
 void slerpHasExactEndpoints() {
   const auto c = *gen_slerp_case<S>();
   RC_TAG(c.regime);
-  require(rot::slerp(c.q0, c.q1, S(0)) == c.q0, "slerp(q0, q1, 0) != q0");
-  const Quaternion<S> e = rot::slerp(c.q0, c.q1, S(1));
+  require(Impl::slerp(c.q0, c.q1, S(0)) == c.q0, "slerp(q0, q1, 0) != q0");
+  const Quaternion<S> e = Impl::slerp(c.q0, c.q1, S(1));
   require(e == c.q1 || e == Quaternion<S>(-c.q1), "slerp(q0, q1, 1) != +-q1");
-  require(rot::slerp(c.q0, c.q0, c.t) == c.q0, "slerp(q, q, t) != q");
-  const Quaternion<S> anti = rot::slerp(c.q0, Quaternion<S>(-c.q0), c.t);
+  require(Impl::slerp(c.q0, c.q0, c.t) == c.q0, "slerp(q, q, t) != q");
+  const Quaternion<S> anti = Impl::slerp(c.q0, Quaternion<S>(-c.q0), c.t);
   require(anti == c.q0, "slerp(q, -q, t) != q (the same rotation: shortest path is to stay)");
 }
 
 // C20: constant speed — d(s(t1), s(t2)) = |t2 − t1|·d(q0, q1) — about a fixed axis — the
 // vector part of s(t) q0* is parallel to that of q1' q0* — along the shorter arc:
-// s(t)·q0 ≥ 0, so the rotation angle travelled is ≤ π.
-template <class S>
+// s(t)·q0 ≥ 0, so the rotation angle travelled is ≤ π. Where the arc is ambiguous (90°
+// apart on S³) all three still hold for either arc: both arcs have the same length, the
+// same axis up to sign (q1 q0* and −q1 q0*) and s(t)·q0 = cos(tπ/2) ≥ 0. For q1 = ±q0
+// exactly (no axis) the path stays at q0: the vector part of s q0* is zero to rounding.
+template <class S, class Impl = RotImpl>
 void slerpTurnsAboutAFixedAxisAtConstantSpeed() {
   const auto c = *gen_slerp_case<S>();
   RC_TAG(c.regime);
   const int k2 = *rc::gen::inRange(0, 1025);
   const S t2 = ldexp_s(S(k2), -10);
   const ref::Q A = ref::promote(c.q0), B = ref::promote(c.q1);
-  const ref::Q s1 = ref::promote(rot::slerp(c.q0, c.q1, c.t)), s2 = ref::promote(rot::slerp(c.q0, c.q1, t2));
+  const ref::Q s1 = ref::promote(Impl::slerp(c.q0, c.q1, c.t)), s2 = ref::promote(Impl::slerp(c.q0, c.q1, t2));
   const ref::O total = ref::distance(A, B);
   const ref::O dt = abs(rot_props::promote(t2) - rot_props::promote(c.t));
   // The distance between two outputs, each within tol::slerp: ≤ 2·2·tol::slerp (the angle
   // is twice the S³ arc).
   require_within<S>(ref::in_u<S>(abs(ref::distance(s1, s2) - dt * total)), 4 * tol::slerp, "constant speed");
-  if (!arc_is_ambiguous<S>(A, B)) require(ref::qdot(s1, A) >= -ref::O(tol::slerp) * rot_props::promote(std::numeric_limits<S>::epsilon()), "slerp left the shorter arc");
+  require(ref::qdot(s1, A) >= -ref::O(tol::slerp) * rot_props::promote(std::numeric_limits<S>::epsilon()), "slerp left the shorter arc");
   // Fixed axis: |V(s q0*) × N| ≤ error of s (the vector part has length ≤ 1).
   const ref::Q Bp = ref::qdot(A, B) < 0 ? ref::scale(ref::O(-1), B) : B;
   const ref::Q rel = ref::mul(Bp, ref::conj(A));
   const ref::V N{rel.x, rel.y, rel.z};
   const ref::O nN = ref::vnorm(N);
-  if (nN == 0 || arc_is_ambiguous<S>(A, B)) return;
   const ref::Q srel = ref::mul(s1, ref::conj(A));
+  if (nN == 0) {
+    RC_TAG("no axis: q1 = +-q0");
+    require_within<S>(ref::in_u<S>(ref::vnorm(ref::V{srel.x, srel.y, srel.z})), 2 * tol::slerp, "fixed axis (q1 = +-q0: the path stays at q0)");
+    return;
+  }
   const ref::V cr = ref::vcross(ref::V{srel.x, srel.y, srel.z}, ref::vscale(1 / nN, N));
   require_within<S>(ref::in_u<S>(ref::vnorm(cr)), 2 * tol::slerp, "fixed axis");
 }
 
-// slerp(a, b, t) = slerp(b, a, 1 − t) (the same rotation: up to sign).
-template <class S>
+// slerp(a, b, t) = slerp(b, a, 1 − t) (the same rotation: up to sign). Where the arc is
+// ambiguous each call may take either arc, so what is checked there is that both results
+// lie on one of the two arcs at the right parameter (slerp(b, a, 1 − t) on the arc from b to
+// ±a is the point slerp(a, ±b, t), up to sign).
+template <class S, class Impl = RotImpl>
 void slerpIsSymmetric() {
   const auto c = *gen_slerp_case<S>();
   RC_TAG(c.regime);
   const ref::Q A = ref::promote(c.q0), B = ref::promote(c.q1);
-  if (arc_is_ambiguous<S>(A, B)) return;
-  const Quaternion<S> s = rot::slerp(c.q0, c.q1, c.t);
-  const Quaternion<S> r = rot::slerp(c.q1, c.q0, S(S(1) - c.t));  // 1 − k/1024 is exact
+  const Quaternion<S> s = Impl::slerp(c.q0, c.q1, c.t);
+  const Quaternion<S> r = Impl::slerp(c.q1, c.q0, S(S(1) - c.t));  // 1 − k/1024 is exact
+  if (arc_is_ambiguous<S>(A, B)) {
+    RC_TAG("ambiguous arc: each result on one of the two arcs");
+    const ref::O T = rot_props::promote(c.t);
+    const ref::Q on_plus = ref::slerp(A, B, T, false), on_minus = ref::slerp(A, ref::scale(ref::O(-1), B), T, false);
+    const ref::O es = std::min(ref::diff_up_to_sign(s, on_plus), ref::diff_up_to_sign(s, on_minus));
+    const ref::O er = std::min(ref::diff_up_to_sign(r, on_plus), ref::diff_up_to_sign(r, on_minus));
+    require_within<S>(ref::in_u<S>(std::max(es, er)), tol::slerp, "slerp(a,b,t) vs slerp(b,a,1-t) (ambiguous arc: either arc)");
+    return;
+  }
   require_within<S>(ref::in_u<S>(ref::diff_up_to_sign(s, ref::promote(r))), 2 * tol::slerp, "slerp(a,b,t) vs slerp(b,a,1-t)");
 }
 
-// C18 = C19: the power form (r q⁻¹)^t q and the sine form agree with the geodesic, within the
-// conditioning of their formulas (1/sin θ).
-template <class S>
+// C18 = C19: the power form (r q⁻¹)^t q and the sine form (sin((1−t)θ) q + sin(tθ) r)/sin θ
+// agree with the geodesic, each within its own bound (tolerances.hpp: slerp_power, slerp_sine;
+// neither grows like 1/sin θ). The sine form's θ = acos(q·r) collapses to 0 when q·r rounds
+// to 1 (θ below √(2(D + 2.5)ε), D the endpoints' norm defect: the documented floor of C19);
+// there it returns q0 exactly, which is what is required in that regime (its error is then
+// the distance tθ to s(t), which no bound in ε covers).
+template <class S, class Impl = RotImpl>
 void powerAndSineFormsAgree() {
   const auto c = *gen_slerp_case<S>();
   RC_TAG(c.regime);
   const ref::Q A = ref::promote(c.q0), B = ref::promote(c.q1);
-  if (arc_is_ambiguous<S>(A, B)) return;
-  const ref::Q exact = ref::slerp(A, B, rot_props::promote(c.t));
-  const ref::O cth = abs(ref::qdot(A, B));
-  const ref::O sth = sqrt(1 - std::min(cth * cth, ref::O(1)));
-  const double inv_sin = sth == 0 ? 1e300 : static_cast<double>(1 / sth);
-  const double bound = tol::slerp_form + tol::slerp_form_conditioning * std::min(inv_sin, 1e300);
-  const Quaternion<S> p = rot::slerp_power(c.q0, c.q1, c.t), s = rot::slerp_sine(c.q0, c.q1, c.t);
-  require(rot::is_finite(p.w) && rot::is_finite(s.w), "a lecture form returned NaN");
-  // The sine form's acos cannot resolve θ below √(2u): for nearly identical endpoints
-  // it falls back to q0 — an error of up to θ, allowed here by the 1/sin θ term.
-  require_within<S>(ref::in_u<S>(ref::diff(p, exact)), bound, "slerp_power (C18)");
-  require_within<S>(ref::in_u<S>(ref::diff(s, exact)), bound + static_cast<double>(ref::in_u<S>(acos(std::min(cth, ref::O(1))))), "slerp_sine (C19)");
+  const ref::O T = rot_props::promote(c.t);
+  const Quaternion<S> p = Impl::slerp_power(c.q0, c.q1, c.t), s = Impl::slerp_sine(c.q0, c.q1, c.t);
+  require(rot::is_finite(p.w) && rot::is_finite(p.x) && rot::is_finite(p.y) && rot::is_finite(p.z) && rot::is_finite(s.w) && rot::is_finite(s.x) &&
+              rot::is_finite(s.y) && rot::is_finite(s.z),
+          "a lecture form returned NaN");
+  const double defect = endpoint_defect(c.q0, c.q1);
+  require_within<S>(ref::in_u<S>(geodesic_error(p, A, B, T)), tol::slerp_power_for<S>() + tol::slerp_form_defect * defect, "slerp_power (C18) against the oracle");
+  const double sine_bound = tol::slerp_sine_for<S>() + tol::slerp_form_defect * defect;
+  const ref::O theta = acos(std::min(abs(ref::qdot(ref::unit(A), ref::unit(B))), ref::O(1)));
+  const ref::O floor = sqrt(2 * (ref::O(defect) + ref::O(2.5)) * rot_props::promote(std::numeric_limits<S>::epsilon()));
+  const double err = ref::in_u<S>(geodesic_error(s, A, B, T));
+  if (theta <= floor) {
+    RC_TAG("sine form: acos floor (theta <= sqrt(2(D + 2.5) eps))");
+    if (!(s == c.q0)) require_within<S>(err, sine_bound, "slerp_sine (C19) against the oracle, acos floor: neither q0 nor within the bound");
+    return;
+  }
+  require_within<S>(err, sine_bound, "slerp_sine (C19) against the oracle");
+}
+
+// NLERP: nlerp(q0, q1, t) is the normalized chord point unit((1 − t) q0 + t q1') on the
+// shorter arc (q1' = ±q1, q0·q1' ≥ 0): the same path as slerp, at another speed; exact
+// endpoints q0 and ±q1; unit norm. The oracle normalizes the endpoints first.
+template <class S, class Impl = RotImpl>
+void nlerpIsTheNormalizedChordOnTheShorterArc() {
+  const auto c = *gen_slerp_case<S>();
+  RC_TAG(c.regime);
+  const ref::Q A = ref::unit(ref::promote(c.q0)), B = ref::unit(ref::promote(c.q1));
+  const ref::O T = rot_props::promote(c.t);
+  const Quaternion<S> n = Impl::nlerp(c.q0, c.q1, c.t);
+  require(rot::is_finite(n.w) && rot::is_finite(n.x) && rot::is_finite(n.y) && rot::is_finite(n.z), "nlerp returned NaN/inf");
+  auto chord = [&](const ref::Q& b) { return ref::unit(ref::add(ref::scale(1 - T, A), ref::scale(T, b))); };
+  const ref::Q Bm = ref::scale(ref::O(-1), B);
+  ref::O err;
+  if (arc_is_ambiguous<S>(A, B)) {
+    RC_TAG("ambiguous arc: either chord");
+    err = std::min(ref::diff(n, chord(B)), ref::diff(n, chord(Bm)));
+  } else {
+    err = ref::diff(n, chord(ref::qdot(A, B) < 0 ? Bm : B));
+  }
+  const double defect = endpoint_defect(c.q0, c.q1);
+  require_within<S>(ref::in_u<S>(err), tol::nlerp + tol::nlerp_defect * defect, "nlerp against the oracle's normalized chord");
+  require_within<S>(ref::in_u<S>(abs(ref::norm(ref::promote(n)) - 1)), tol::nlerp_norm, "|nlerp| - 1");
+  require(Impl::nlerp(c.q0, c.q1, S(0)) == c.q0, "nlerp(q0, q1, 0) != q0");
+  const Quaternion<S> e = Impl::nlerp(c.q0, c.q1, S(1));
+  require(e == c.q1 || e == Quaternion<S>(-c.q1), "nlerp(q0, q1, 1) != +-q1");
 }
 
 }  // namespace rot_props::slerp

@@ -8,6 +8,9 @@
 
 #include <rapidcheck.h>
 
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -23,12 +26,7 @@ struct Outcome {
   std::string failure;      // the description of the failing assertion
 };
 
-template <class Fn>
-Outcome run_property(const std::string& id, Fn&& fn) {
-  rc::detail::TestMetadata metadata;
-  metadata.id = id;
-  metadata.description = id;
-  const auto result = rc::detail::checkTestable(std::forward<Fn>(fn), metadata);
+inline Outcome outcome_of(const rc::detail::TestResult& result) {
   Outcome out;
   std::ostringstream ss;
   rc::detail::printResultMessage(result, ss);
@@ -46,6 +44,30 @@ Outcome run_property(const std::string& id, Fn&& fn) {
   return out;
 }
 
+template <class Fn>
+Outcome run_property(const std::string& id, Fn&& fn) {
+  rc::detail::TestMetadata metadata;
+  metadata.id = id;
+  metadata.description = id;
+  return outcome_of(rc::detail::checkTestable(std::forward<Fn>(fn), metadata));
+}
+
+// With explicit parameters (the law-power tests: a fixed seed, more cases, no shrinking).
+template <class Fn>
+Outcome run_property(const std::string& id, Fn&& fn, const rc::detail::TestParams& params) {
+  rc::detail::TestMetadata metadata;
+  metadata.id = id;
+  metadata.description = id;
+  return outcome_of(rc::detail::checkTestable(std::forward<Fn>(fn), metadata, params));
+}
+
+// The falsification is the law's own: RapidCheck found a counterexample and the failing
+// assertion is the one whose message contains `reason` — not an exception, and not another
+// assertion (a NaN caught elsewhere, a broken precondition).
+inline bool falsified_for(const Outcome& out, const std::string& reason) {
+  return out.falsified && out.failure.find(reason) != std::string::npos;
+}
+
 }  // namespace rot_props
 
 // In a TYPED_TEST: the property must hold for every case.
@@ -59,12 +81,16 @@ Outcome run_property(const std::string& id, Fn&& fn) {
   } while (0)
 
 // In a TYPED_TEST: a lecture counter-example — the test passes only when RapidCheck finds
-// a counterexample; the shrunk counterexample is printed.
-#define ROT_EXPECT_FALSIFIED(fn)                                                            \
+// a counterexample for the stated reason: the failing assertion's message contains `reason`
+// (the law's tag for a finite result breaking the claim by its stated margin), so that an
+// exception or a NaN does not count as the counterexample. The shrunk one is printed.
+#define ROT_EXPECT_FALSIFIED(fn, reason)                                                    \
   do {                                                                                      \
     const auto* info_ = ::testing::UnitTest::GetInstance()->current_test_info();           \
     const auto out_ = ::rot_props::run_property(                                            \
         std::string(info_->test_suite_name()) + "." + info_->name(), fn);                  \
     std::cout << "expected to be falsified; RapidCheck says:\n" << out_.message << std::endl; \
     EXPECT_TRUE(out_.falsified) << "no counterexample found:\n" << out_.message;           \
+    EXPECT_TRUE(::rot_props::falsified_for(out_, reason))                                   \
+        << "falsified, but not for the stated reason \"" << (reason) << "\":\n" << out_.failure; \
   } while (0)

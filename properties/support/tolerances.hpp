@@ -163,12 +163,61 @@ namespace rot_props::tol {
 inline constexpr double slerp = 20.0;
 // |slerp| − 1: implied by the above (≤ the component bound times 2).
 inline constexpr double slerp_norm = 40.0;
-// The lecture's forms (C18 power form, C19 sine form) are accurate only relative to the
-// conditioning of their formula: the sine form divides by sin θ with θ = acos(q·r), whose
-// absolute error is ≤ (2ε + 1ε)/sin θ; the power form's log/pow carries a similar 1/sin θ.
-// The bound is ((20 + 6) + 6/sin θ)ε.
-inline constexpr double slerp_form = 26.0;
-inline constexpr double slerp_form_conditioning = 6.0;
+// The lecture's forms (C18 power form, C19 sine form) against the oracle, per component,
+// with r = ±q1 exact, θ ∈ [0, π/2] the S³ angle between q0 and r, t = k/1024 ∈ [0, 1].
+// Neither bound grows like 1/sin θ: an error Δθ in the angle moves the sine form's output
+// by |∂s/∂θ|·Δθ, and |∂s/∂θ| = |((1 − t) sin tθ, t cos tθ − sin tθ cot θ)| (in the basis
+// q0, n of the arc) ≤ 0.41·θ for θ ≤ π/2 (the first ≤ t(1 − t)θ ≤ θ/4; the second is
+// ∫₀^θ (1 − t²) sin φ sin tφ dφ / sin θ ≤ (1 − t²)t·θ²·π/6 ≤ 0.32θ), which cancels the
+// 1/sin θ of acos; likewise the power form's axis error ε/sin θ is multiplied by
+// sin tθ ≤ sin θ.
+//
+// slerp_sine: c = q·r (γ_4 = 2ε absolute), θ = acos c (|Δθ| ≤ 2ε/sin θ + acos's 1ε·θ),
+// through |∂s/∂θ| ≤ 0.41θ: 0.41·(π/2)·2ε + 0.41·(π/2)²·1ε ≤ 2.3ε; the weights
+// sin((1−t)θ)/sin θ, sin(tθ)/sin θ from θ: the products (1−t)θ, tθ (0.5ε), sin (1ε
+// relative, faithful), sin θ (1ε) and the quotient (0.5ε): 3ε relative; the blend
+// a q + b r (γ_2 = 1ε of |a| + |b| ≤ cos((1/2 − t)θ)/cos(θ/2) ≤ √2): (3 + 1)·√2 = 5.66ε.
+// Total 7.96ε → 8.0ε. Below the acos floor (q·r rounds to 1: θ ≤ √(2(D + 2.5)ε), D below)
+// θ is 0 and the form returns q0 (its documented limitation, C19): the law requires q0
+// exactly there, or the bound.
+// For cpp_bin_float_50 (sin, cos up to 2.5ε, acos budgeted like its atan2 at 3.2ε): the
+// weights 6ε relative, acos 0.41·(π/2)²·3.2ε = 3.3ε: 1.3 + 3.3 + (6 + 1)·√2 = 14.5ε.
+inline constexpr double slerp_sine = 8.0;
+inline constexpr double slerp_sine_bin_float = 14.5;
+// slerp_power: (r q⁻¹)^t q. inverse(q) is q*/|q|² with a factor common to all components
+// (3.55ε, tol::inverse) and 0.5ε per component; a common factor σ scales r q⁻¹ by 1 + σ,
+// which pow turns into 1 + tσ: a scale, ≤ 3.55ε. The product r·q⁻¹: γ_4·|r||q⁻¹| = 2ε per
+// component (‖·‖₂ ≤ 4ε) plus the per-component 0.5ε: ‖Δ‖₂ ≤ 4.5ε, which the map
+// x ↦ x^t (t ∈ [0, 1], angle ≤ π/2) does not amplify: ≤ 4.5ε. pow's own rounding: φ =
+// atan2(|V|, w) (|V| 2.5ε relative: ≤ 1.25ε in φ; atan2 1ε·φ ≤ 1.6ε), tφ (0.8ε): ≤ 3.6ε
+// along the arc; cos 1ε; sin(tφ)/|V|·V (sin 1ε, |V| 2.5ε, ÷ 0.5ε, ·r 0.5ε, ·v 0.5ε): 5ε;
+// r = |x|^t (norm 2.5ε·t, pow 1ε): 3.5ε relative. The product with q (γ_4: 2ε):
+// 3.55 + 4.5 + 3.6 + 1 + 5 + 3.5 + 2 = 23.2ε (observed ≈ 3ε in double: most terms are
+// scalings, which the bound adds as if they rotated).
+// For cpp_bin_float_50 (sin, cos 2.5ε, atan2 3.2ε): + 1.5 + 1.5 + 2.2·(π/2) = 29.7ε.
+inline constexpr double slerp_power = 23.2;
+inline constexpr double slerp_power_bin_float = 29.7;
+// Both forms work on the generated endpoints as given, |q|² = 1 + d·ε (the oracle normalizes
+// them); with D = (d0 + d1)/2: the dot q·r is off by ≤ Dε, moving θ's contribution above by
+// 0.65·D, and the output scales by ≤ (1 + d/2·ε) through |a| + |b| ≤ √2: 0.71·D.
+inline constexpr double slerp_form_defect = 1.4;
+template <class S>
+double slerp_sine_for() {
+  return std::is_same_v<S, rot_props::bin_float_50> ? slerp_sine_bin_float : slerp_sine;
+}
+template <class S>
+double slerp_power_for() {
+  return std::is_same_v<S, rot_props::bin_float_50> ? slerp_power_bin_float : slerp_power;
+}
+// nlerp(q0, q1, t) = normalize((1 − t) q0 + t r) against unit((1 − t) Q0 + t R) of the unit
+// endpoints: each blended component (two products and a sum) ≤ 1ε of (1 − t)|q0_i| + t|r_i|
+// ≤ 1, ‖Δ‖₂ ≤ 2ε, turned into a direction error ≤ ‖Δ‖₂/m by the normalization, m = |blend|
+// ≥ cos(θ/2) ≥ cos(π/4) (θ ≤ π/2 on the shorter arc): 2.83ε; normalize's own 2.55ε: 5.4ε.
+// The endpoints' defect D (as above) moves the blend by ≤ Dε (2-norm): /m = 1.42·D.
+inline constexpr double nlerp = 5.4;
+inline constexpr double nlerp_defect = 1.42;
+// |nlerp| − 1: four components, each within normalize's 2.55ε of the unit vector: ≤ 2·2.55ε.
+inline constexpr double nlerp_norm = 5.1;
 }  // namespace rot_props::tol
 
 namespace rot_props::tol {
