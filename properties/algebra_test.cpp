@@ -67,5 +67,10 @@ TYPED_TEST(QuaternionAlgebra, accurateCrossIsAccurateForNearlyParallelVectors) {
   ROT_PROPERTY_PROFILE_GUARD(TypeParam);
   ROT_CHECK_PROPERTY(&accurateCrossIsAccurateForNearlyParallelVectors<TypeParam>);
 }
+// C13
+TYPED_TEST(QuaternionAlgebra, rescaleFirstOrderRestoresTheNormToSecondOrder) {
+  ROT_PROPERTY_PROFILE_GUARD(TypeParam);
+  ROT_CHECK_PROPERTY(&rescaleFirstOrderRestoresTheNormToSecondOrder<TypeParam>);
+}
 
 }  // namespace

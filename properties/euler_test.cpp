@@ -28,6 +28,12 @@ TYPED_TEST(EulerAngles, eulerAnglesAreInRangeAndReproduceTheRotation) {
   ROT_CHECK_PROPERTY(&eulerAnglesAreInRangeAndReproduceTheRotation<TypeParam>);
 }
 
+// C2: the blend of the angles itself (that it is not the geodesic is CounterExamples')
+TYPED_TEST(EulerAngles, lerpEulerBlendsEachAngle) {
+  ROT_PROPERTY_PROFILE_GUARD(TypeParam);
+  ROT_CHECK_PROPERTY(&lerpEulerBlendsEachAngle<TypeParam>);
+}
+
 template <class S>
 class GimbalLock : public ::testing::Test {};
 TYPED_TEST_SUITE(GimbalLock, rot_props::ScalarTypes, rot_props::ScalarNames);

@@ -43,4 +43,15 @@ TYPED_TEST(Rotation, angularDistanceIsAccurateRelativeToTheAngle) {
   ROT_CHECK_PROPERTY(&angularDistanceIsAccurateRelativeToTheAngle<TypeParam>);
 }
 
+// C16: the nearest rotation to a drifted matrix
+TYPED_TEST(Rotation, nearestRotationIsTheClosestRotation) {
+  ROT_PROPERTY_PROFILE_GUARD(TypeParam);
+  ROT_CHECK_PROPERTY(&nearestRotationIsTheClosestRotation<TypeParam>);
+}
+// C16: Gram-Schmidt re-orthonormalization
+TYPED_TEST(Rotation, gramSchmidtOrthonormalizesTheColumnsInOrder) {
+  ROT_PROPERTY_PROFILE_GUARD(TypeParam);
+  ROT_CHECK_PROPERTY(&gramSchmidtOrthonormalizesTheColumnsInOrder<TypeParam>);
+}
+
 }  // namespace

@@ -7,6 +7,7 @@
 #include <rot/convert.hpp>
 
 #include "../support/generators.hpp"
+#include "../support/impl.hpp"
 #include "../support/require.hpp"
 #include "../support/tolerances.hpp"
 
@@ -28,19 +29,19 @@ inline const char* pivot_name(const ref::Q& q) {
 // C16, C4: quaternion → matrix → quaternion returns ±q/|q|, with the canonical w ≥ 0
 // (pytorch3d#1703), through every branch of Shepperd's method (trace −1 and negative traces:
 // graphene#287, rbdl#107).
-template <class S>
+template <class S, class Impl = RotImpl>
 void quaternionToMatrixToQuaternionIsIdentity() {
   const auto q = *gen_rotation<S>();
   const ref::Q Q = ref::promote(q.q);
   RC_TAG(q.regime);
   RC_TAG(pivot_name(Q));
-  const Quaternion<S> back = rot::to_quaternion(rot::to_matrix(q.q));
+  const Quaternion<S> back = Impl::to_quaternion(Impl::to_matrix(q.q));
   require(!(back.w < S(0)), "to_quaternion returned w < 0");
   require_within<S>(ref::in_u<S>(ref::diff_up_to_sign(back, ref::unit(Q))), tol::quaternion_round_trip, "to_quaternion(to_matrix(q))");
 }
 
 // C4: matrix → quaternion → matrix reproduces a rotation matrix.
-template <class S>
+template <class S, class Impl = RotImpl>
 void matrixToQuaternionToMatrixIsIdentity() {
   const auto q = *gen_rotation<S>();
   RC_TAG(q.regime);
@@ -48,19 +49,19 @@ void matrixToQuaternionToMatrixIsIdentity() {
   Mat3<S> r;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) r.m[i][j] = static_cast<S>(exact.m[i][j]);
-  const Mat3<S> back = rot::to_matrix(rot::to_quaternion(r));
+  const Mat3<S> back = Impl::to_matrix(Impl::to_quaternion(r));
   require_within<S>(ref::in_u<S>(ref::diff(back, ref::promote(r))), tol::matrix_round_trip, "to_matrix(to_quaternion(R))");
 }
 
 // C15, C16: q = |q|(cos Φ + sin Φ N) — to_axis_angle gives N and 2Φ ∈ [0, π] with the angle
 // accurate relative to itself (tiny angles keep their digits: no acos; glm#638, #820), and
 // back to the same rotation; angles above π are reduced (ceres#66).
-template <class S>
+template <class S, class Impl = RotImpl>
 void axisAngleRoundTripReturnsTheRotation() {
   const auto q = *gen_rotation<S>();
   RC_TAG(q.regime);
   const ref::Q Q = ref::promote(q.q);
-  const rot::AxisAngle<S> aa = rot::to_axis_angle(q.q);
+  const rot::AxisAngle<S> aa = Impl::to_axis_angle(q.q);
   const ref::O exact = ref::angle(Q);
   const ref::O got = rot_props::promote(aa.angle);
   // [0, π] in S: π rounded to S may lie above π (float, long double), and is allowed.
@@ -78,7 +79,7 @@ void axisAngleRoundTripReturnsTheRotation() {
     if (P.w == 0) err = std::min(err, ref::diff(aa.axis, ref::vscale(ref::O(-1), n)));
     require_within<S>(ref::in_u<S>(err), tol::axis_angle_axis, "to_axis_angle axis");
   }
-  const Quaternion<S> back = rot::to_quaternion(aa);
+  const Quaternion<S> back = Impl::to_quaternion(aa);
   const double th = static_cast<double>(aa.angle);
   // Back: the angle's relative error through sin, cos of θ/2 (≤ 3.55ε·θ/2), the axis
   // (3ε), the trig budget of θ/2 and the products (u).
@@ -88,12 +89,12 @@ void axisAngleRoundTripReturnsTheRotation() {
 
 // C23: the rotation vector θN keeps full relative accuracy down to θ = 1e-300 and up to π,
 // and round-trips to the same rotation.
-template <class S>
+template <class S, class Impl = RotImpl>
 void rotationVectorRoundTripReturnsTheRotation() {
   const auto q = *gen_rotation<S>();
   RC_TAG(q.regime);
   const ref::Q Q = ref::promote(q.q);
-  const rot::RotationVector<S> rv = rot::to_rotation_vector(q.q);
+  const rot::RotationVector<S> rv = Impl::to_rotation_vector(q.q);
   const ref::Q P = Q.w < 0 ? ref::scale(ref::O(-1), Q) : Q;
   const ref::V vp{P.x, P.y, P.z};
   const ref::O nv = ref::vnorm(vp);
@@ -106,7 +107,7 @@ void rotationVectorRoundTripReturnsTheRotation() {
     if (P.w == 0) err = std::min(err, ref::diff(rv.v, ref::vscale(ref::O(-1), exact)));
     require_within<S>(ref::in_u<S>(err / theta), tol::rotation_vector, "to_rotation_vector relative");
   }
-  const Quaternion<S> back = rot::to_quaternion(rv);
+  const Quaternion<S> back = Impl::to_quaternion(rv);
   const double th = static_cast<double>(theta);
   // |v| (2.5ε), sin(θ/2)/θ (trig budget + u), ·v (u): the vector part relative to |V|
   // carries the rotation vector's 7.5ε plus 4.5ε + trig; w = cos(θ/2) carries θ's absolute
@@ -119,7 +120,7 @@ void rotationVectorRoundTripReturnsTheRotation() {
 // C16, C25: Rodrigues' formula agrees with the oracle's rotation, with off-diagonal entries
 // accurate relative to the angle for tiny angles (ceres#135: a wrong sign in the small-angle
 // branch is invisible in absolute terms), and rotate(AxisAngle, v) agrees as well.
-template <class S>
+template <class S, class Impl = RotImpl>
 void rodriguesMatchesTheRotation() {
   const auto a = *gen_angle<S>();
   const Ints4 ai = *gen_axis_ints(4);
@@ -130,7 +131,7 @@ void rodriguesMatchesTheRotation() {
   const ref::V N = ref::vscale(1 / ref::vnorm(N0), N0);
   const ref::O t = rot_props::promote(a.angle);
   const ref::M exact = ref::matrix(ref::Q{cos(t / 2), sin(t / 2) * N.x, sin(t / 2) * N.y, sin(t / 2) * N.z});
-  const Mat3<S> r = rot::to_matrix(rot::AxisAngle<S>{n, a.angle});
+  const Mat3<S> r = Impl::to_matrix(rot::AxisAngle<S>{n, a.angle});
   const double th = std::abs(static_cast<double>(a.angle));
   const double bound = tol::rodrigues + tol::trig<S>(th) + 2 * tol::trig<S>(th / 2);
   const ref::O scale = abs(t) < 1 ? abs(t) : ref::O(1);  // in the oracle: θ can be below double's range
@@ -148,9 +149,9 @@ void rodriguesMatchesTheRotation() {
   const ref::O nv = ref::vnorm(ref::promote(v.v));
   if (nv == 0) return;
   const ref::V ev = ref::mvec(exact, ref::promote(v.v));
-  require_within<S>(ref::in_u<S>(ref::diff(rot::rotate(rot::AxisAngle<S>{n, a.angle}, v.v), ev) / nv), bound + tol::matrix_rotate, "rotate(AxisAngle, v)");
+  require_within<S>(ref::in_u<S>(ref::diff(Impl::rotate(rot::AxisAngle<S>{n, a.angle}, v.v), ev) / nv), bound + tol::matrix_rotate, "rotate(AxisAngle, v)");
   // The rotation vector form of the same rotation.
-  const Mat3<S> rv = rot::to_matrix(rot::RotationVector<S>{Vec3<S>{S(a.angle * n.x), S(a.angle * n.y), S(a.angle * n.z)}});
+  const Mat3<S> rv = Impl::to_matrix(rot::RotationVector<S>{Vec3<S>{S(a.angle * n.x), S(a.angle * n.y), S(a.angle * n.z)}});
   require_within<S>(ref::in_u<S>(ref::diff(rv, exact)), bound + 2 * tol::trig<S>(th), "to_matrix(RotationVector)");
 }
 

@@ -8,6 +8,7 @@
 #include <rot/euler.hpp>
 
 #include "../support/generators.hpp"
+#include "../support/impl.hpp"
 #include "../support/require.hpp"
 #include "../support/tolerances.hpp"
 
@@ -105,20 +106,20 @@ double trig3(const EulerAngles<S>& e) {
 
 // C1: the three successive rotations give the oracle's matrix, in the order of conventions.hpp,
 // and to_quaternion gives the same rotation.
-template <class S>
+template <class S, class Impl = RotImpl>
 void eulerAnglesComposeTheThreeRotations() {
   const auto c = *gen_euler<S>(true);
   RC_TAG(c.regime);
   RC_TAG(rot::to_string(c.e.seq));
   const ref::M exact = euler_matrix(c.e.seq, rot_props::promote(c.e.a), rot_props::promote(c.e.b), rot_props::promote(c.e.c));
   const double bound = tol::euler_forward + 2 * trig3(c.e);
-  require_within<S>(ref::in_u<S>(ref::diff(rot::to_matrix(c.e), exact)), bound, "to_matrix(EulerAngles)");
-  require_within<S>(ref::in_u<S>(ref::diff(rot::to_matrix(rot::to_quaternion(c.e)), exact)), bound + tol::to_matrix + 4 * tol::product, "to_matrix(to_quaternion(EulerAngles))");
+  require_within<S>(ref::in_u<S>(ref::diff(Impl::to_matrix(c.e), exact)), bound, "to_matrix(EulerAngles)");
+  require_within<S>(ref::in_u<S>(ref::diff(Impl::to_matrix(Impl::to_quaternion(c.e)), exact)), bound + tol::to_matrix + 4 * tol::product, "to_matrix(to_quaternion(EulerAngles))");
 }
 
 // C1: Euler → matrix → Euler returns the same angles away from gimbal lock, within the
 // backward bound over the conditioning sin(distance to lock); the quaternion path as well.
-template <class S>
+template <class S, class Impl = RotImpl>
 void eulerMatrixEulerReturnsTheAngles() {
   const auto c = *gen_euler<S>(false);
   RC_TAG(c.regime);
@@ -126,7 +127,7 @@ void eulerMatrixEulerReturnsTheAngles() {
   const double cond = static_cast<double>(1 / sin(dist));
   const double bound = (tol::euler_angles + 2 * trig3(c.e)) * cond;
   for (int path = 0; path < 2; ++path) {
-    const EulerAngles<S> back = path == 0 ? rot::to_euler(rot::to_matrix(c.e), c.e.seq) : rot::to_euler(rot::to_quaternion(c.e), c.e.seq);
+    const EulerAngles<S> back = path == 0 ? Impl::to_euler(Impl::to_matrix(c.e), c.e.seq) : Impl::to_euler(Impl::to_quaternion(c.e), c.e.seq);
     const char* name = path == 0 ? "to_euler(to_matrix(e))" : "to_euler(to_quaternion(e))";
     require(!back.gimbal_lock, std::string(name) + " flagged gimbal lock away from it");
     require(back.seq == c.e.seq, "to_euler changed the sequence");
@@ -137,12 +138,12 @@ void eulerMatrixEulerReturnsTheAngles() {
 }
 
 // conventions.hpp ranges, and matrix → Euler → matrix reproduces every rotation (all regimes).
-template <class S>
+template <class S, class Impl = RotImpl>
 void eulerAnglesAreInRangeAndReproduceTheRotation() {
   const auto q = *gen_rotation<S>();
   const EulerSequence seq = *gen_sequence();
   RC_TAG(q.regime);
-  const EulerAngles<S> e = rot::to_euler(q.q, seq);
+  const EulerAngles<S> e = Impl::to_euler(q.q, seq);
   RC_CLASSIFY(e.gimbal_lock, "flagged gimbal lock");
   const ref::O pi = ref::pi();
   const ref::O a = rot_props::promote(e.a), b = rot_props::promote(e.b), c = rot_props::promote(e.c);
@@ -153,12 +154,12 @@ void eulerAnglesAreInRangeAndReproduceTheRotation() {
   if (rot::is_proper(seq)) require(b >= 0 && b <= hi, "proper middle angle outside [0, pi]");
   else require(b >= -hi / 2 && b <= hi / 2, "Tait-Bryan middle angle outside [-pi/2, pi/2]");
   const ref::M exact = ref::matrix(ref::promote(q.q));
-  require_within<S>(ref::in_u<S>(ref::diff(rot::to_matrix(e), exact)), tol::euler_backward + 2 * trig3(e), "to_matrix(to_euler(q))");
+  require_within<S>(ref::in_u<S>(ref::diff(Impl::to_matrix(e), exact)), tol::euler_backward + 2 * trig3(e), "to_matrix(to_euler(q))");
 }
 
 // C3, C28: at the singular middle angle θ*, R(a, θ*, c) depends only on a ± c: shifting a by
 // d and c by ∓d leaves the library's matrix unchanged (to rounding).
-template <class S>
+template <class S, class Impl = RotImpl>
 void atGimbalLockOnlyTheCombinationMatters() {
   const EulerSequence seq = *gen_sequence();
   const int which = *rc::gen::inRange(0, 2);
@@ -179,19 +180,21 @@ void atGimbalLockOnlyTheCombinationMatters() {
   // Each matrix within the forward bound of the oracle at the rounded angles; θ* rounded to
   // S is ε/2·|θ*| off the lock, which moves R by ≤ that times |d|·2.
   const double bound = 2 * (tol::euler_forward + 2 * (trig3(e0) + trig3(e1)) / 2) + 2 * 2 * std::abs(static_cast<double>(d)) + 4;
-  require_within<S>(ref::in_u<S>(ref::diff(rot::to_matrix(e1), ref::promote(rot::to_matrix(e0)))), bound, "R(a + d, lock, c -+ d) vs R(a, lock, c)");
+  require_within<S>(ref::in_u<S>(ref::diff(Impl::to_matrix(e1), ref::promote(Impl::to_matrix(e0)))), bound, "R(a + d, lock, c -+ d) vs R(a, lock, c)");
 }
 
-// The 3×3 Jacobian of the angles → rotation map (columns: the angular velocity of each angle,
-// ω_i = axial(Rᵀ ∂R/∂angle_i)), by central differences in the oracle.
-inline std::array<ref::V, 3> euler_jacobian(const EulerSequence& seq, const ref::O& a, const ref::O& b, const ref::O& c) {
+// The 3×3 Jacobian of an angles → rotation map (columns: the angular velocity of each angle,
+// ω_i = axial(Rᵀ ∂R/∂angle_i)), by central differences in the oracle's precision; matrix_of
+// maps (a, b, c) to the matrix.
+template <class MatrixOf>
+std::array<ref::V, 3> euler_jacobian(const MatrixOf& matrix_of, const ref::O& a, const ref::O& b, const ref::O& c) {
   const ref::O h = ref::O(1e-60);
-  const ref::M r = euler_matrix(seq, a, b, c);
+  const ref::M r = matrix_of(a, b, c);
   const ref::M rt{{{r.m[0][0], r.m[1][0], r.m[2][0]}, {r.m[0][1], r.m[1][1], r.m[2][1]}, {r.m[0][2], r.m[1][2], r.m[2][2]}}};
   std::array<ref::V, 3> j;
   for (int i = 0; i < 3; ++i) {
     const ref::O da = i == 0 ? h : ref::O(0), db = i == 1 ? h : ref::O(0), dc = i == 2 ? h : ref::O(0);
-    const ref::M p = euler_matrix(seq, a + da, b + db, c + dc), m = euler_matrix(seq, a - da, b - db, c - dc);
+    const ref::M p = matrix_of(a + da, b + db, c + dc), m = matrix_of(a - da, b - db, c - dc);
     ref::M d;
     for (int x = 0; x < 3; ++x)
       for (int y = 0; y < 3; ++y) d.m[x][y] = (p.m[x][y] - m.m[x][y]) / (2 * h);
@@ -228,10 +231,11 @@ inline std::array<ref::O, 3> singular_values(const std::array<ref::V, 3>& j) {
 
 // C3, C28: the Euler-angle Jacobian has rank 2 at lock (σ_min = 0, σ_2 > 0) and rank 3
 // elsewhere, with σ_min vanishing like the distance δ to lock: σ_min(δ)/σ_min(δ/2) → 2.
-// The library's map equals the oracle's (eulerAnglesComposeTheThreeRotations), so this is
-// the library's Jacobian too. The unit quaternion map has no such point: its angular
+// The map is the library's own to_matrix(EulerAngles), evaluated in the oracle's type (the
+// library is scalar-generic), so that the central differences at h = 1e-60 resolve it (that
+// it is the oracle's map is eulerAnglesComposeTheThreeRotations). The unit quaternion map has no such point: its angular
 // velocity Jacobian is 2·I for every q (the columns 2 q*·(q·(0, e_i)) = 2 e_i).
-template <class S>
+template <class S, class Impl = RotImpl>
 void eulerJacobianLosesRankOnlyAtLock() {
   const EulerSequence seq = *gen_sequence();
   const int which = *rc::gen::inRange(0, 2);
@@ -241,11 +245,19 @@ void eulerJacobianLosesRankOnlyAtLock() {
   const ref::O lock = lock_angle(seq, which);
   const ref::O inward = (which == 0) ? ref::O(1) : ref::O(-1);
   const ref::O delta = ldexp(ref::O(1), -e);
-  const auto s0 = singular_values(euler_jacobian(seq, a, lock, c));
+  auto matrix_of = [&seq](const ref::O& x, const ref::O& y, const ref::O& z) {
+    EulerAngles<ref::O> angles;
+    angles.seq = seq;
+    angles.a = x;
+    angles.b = y;
+    angles.c = z;
+    return ref::M(Impl::to_matrix(angles));
+  };
+  const auto s0 = singular_values(euler_jacobian(matrix_of, a, lock, c));
   require(s0[0] < ref::O(1e-50), "Jacobian is not rank-deficient at lock");
   require(s0[1] > ref::O(0.5), "Jacobian lost more than one rank at lock");
-  const auto s1 = singular_values(euler_jacobian(seq, a, lock + inward * delta, c));
-  const auto s2 = singular_values(euler_jacobian(seq, a, lock + inward * delta / 2, c));
+  const auto s1 = singular_values(euler_jacobian(matrix_of, a, lock + inward * delta, c));
+  const auto s2 = singular_values(euler_jacobian(matrix_of, a, lock + inward * delta / 2, c));
   require(s1[0] > 0, "Jacobian rank-deficient away from lock");
   const ref::O ratio = s1[0] / s2[0];
   require(abs(ratio - 2) < ref::O(1e-2), "sigma_min does not vanish linearly with the distance to lock");
@@ -266,7 +278,7 @@ void eulerJacobianLosesRankOnlyAtLock() {
 // C3, C28: matrix → Euler → matrix reproduces the rotation at gimbal lock, with the lock
 // flagged, the middle angle exactly singular and the third angle 0 (dm_control#555: 180° off
 // for ZYX/XZY/YZX; nalgebra#1482: wrong sign at lock; kornia#3993: atan2(0, 0)).
-template <class S>
+template <class S, class Impl = RotImpl>
 void matrixToEulerAtLockIsFlaggedAndReproducesTheRotation() {
   const EulerSequence seq = *gen_sequence();
   const int which = *rc::gen::inRange(0, 2);
@@ -280,7 +292,7 @@ void matrixToEulerAtLockIsFlaggedAndReproducesTheRotation() {
   Mat3<S> r;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) r.m[i][j] = static_cast<S>(exact.m[i][j]);
-  const EulerAngles<S> e = rot::to_euler(r, seq);
+  const EulerAngles<S> e = Impl::to_euler(r, seq);
   const double offset_u = ref::in_u<S>(offset);
   if (exact_lock) {
     require(e.gimbal_lock, "gimbal lock not flagged at lock");
@@ -293,7 +305,47 @@ void matrixToEulerAtLockIsFlaggedAndReproducesTheRotation() {
   // Reproduced rotation: the backward bound, plus at a flagged lock the neglected offset
   // (its effect on R is ≤ 2·offset).
   const double bound = tol::euler_backward + 2 * trig3(e) + (e.gimbal_lock ? 2 * offset_u : 0.0);
-  require_within<S>(ref::in_u<S>(ref::diff(rot::to_matrix(e), exact)), bound + 0.5, "to_matrix(to_euler(R)) at lock");
+  require_within<S>(ref::in_u<S>(ref::diff(Impl::to_matrix(e), exact)), bound + 0.5, "to_matrix(to_euler(R)) at lock");
+}
+
+// lerp_euler(e0, e1, t) blends each angle, (1 − t)·e0 + t·e1 (the lecture's C2 blend, which is
+// not the geodesic: CounterExamples), for t = k/1024: each angle within 1ε of the sizes of its
+// two terms, exactly e0 at t = 0 and e1 at t = 1, the sequence kept; two different sequences
+// are rejected.
+template <class S, class Impl = RotImpl>
+void lerpEulerBlendsEachAngle() {
+  const auto c0 = *gen_euler<S>(true), c1 = *gen_euler<S>(true);
+  EulerAngles<S> e1 = c1.e;
+  e1.seq = c0.e.seq;
+  const int k = *rc::gen::inRange(0, 1025);
+  const S t = ldexp_s(S(k), -10);
+  RC_TAG(k == 0 ? "t = 0" : k == 1024 ? "t = 1" : "0 < t < 1");
+  const EulerAngles<S> m = Impl::lerp_euler(c0.e, e1, t);
+  require(m.seq == c0.e.seq, "lerp_euler changed the sequence");
+  const ref::O T = rot_props::promote(t), U = 1 - T;
+  const S* got[3] = {&m.a, &m.b, &m.c};
+  const S* x0[3] = {&c0.e.a, &c0.e.b, &c0.e.c};
+  const S* x1[3] = {&e1.a, &e1.b, &e1.c};
+  for (int i = 0; i < 3; ++i) {
+    const ref::O a0 = rot_props::promote(*x0[i]), a1 = rot_props::promote(*x1[i]);
+    const ref::O exact = U * a0 + T * a1, size = abs(U * a0) + abs(T * a1);
+    const ref::O err = abs(rot_props::promote(*got[i]) - exact);
+    if (size == 0) require(err == 0, "lerp_euler: angle blend of zeros is not 0");
+    else require_within<S>(ref::in_u<S>(err / size), tol::lerp_euler, "lerp_euler: angle against (1 - t) a0 + t a1");
+  }
+  if (k == 0) require(m.a == c0.e.a && m.b == c0.e.b && m.c == c0.e.c, "lerp_euler(e0, e1, 0) != e0");
+  if (k == 1024) require(m.a == e1.a && m.b == e1.b && m.c == e1.c, "lerp_euler(e0, e1, 1) != e1");
+  EulerAngles<S> other = e1;
+  const auto all = rot::all_euler_sequences();
+  const std::size_t pick = static_cast<std::size_t>(*rc::gen::inRange(0, 24));
+  other.seq = all[pick] == c0.e.seq ? all[(pick + 1) % 24] : all[pick];
+  bool threw = false;
+  try {
+    (void)Impl::lerp_euler(c0.e, other, t);
+  } catch (const rot::invalid_rotation&) {
+    threw = true;
+  }
+  require(threw, "lerp_euler accepted two different sequences");
 }
 
 }  // namespace rot_props::euler

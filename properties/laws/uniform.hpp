@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "../support/generators.hpp"
+#include "../support/impl.hpp"
 #include "../support/require.hpp"
 
 namespace rot_props::uniform {
@@ -21,14 +22,14 @@ struct SampleStats {
   int n = 0;
 };
 
-template <class S>
+template <class S, class Impl = RotImpl>
 SampleStats sample(std::uint64_t seed, int n) {
   std::mt19937_64 rng(seed);
   std::vector<double> angles;
   angles.reserve(static_cast<std::size_t>(n));
   double sum_w = 0;
   for (int i = 0; i < n; ++i) {
-    const rot::Quaternion<S> q = rot::random_rotation<S>(rng);
+    const rot::Quaternion<S> q = Impl::template random_rotation<S>(rng);
     const long double w = static_cast<long double>(q.w), x = static_cast<long double>(q.x), y = static_cast<long double>(q.y), z = static_cast<long double>(q.z);
     const long double nv = std::sqrt(x * x + y * y + z * z);
     angles.push_back(static_cast<double>(2 * std::atan2(nv, std::fabs(w))));
@@ -56,11 +57,11 @@ inline double sd_abs_w() { return std::sqrt(0.25 - 16.0 / (9.0 * std::numbers::p
 // of |w| is within 5 standard errors of 4/(3π). (The per-case levels are small so that the
 // quick and the thorough profile have false-alarm rates of 1e-4 and 1e-2 at most over all
 // cases; the fixed-seed test with n = 200,000 at α = 0.001 in uniform_test.cpp is the sharp one.)
-template <class S>
+template <class S, class Impl = RotImpl>
 void randomRotationsAreUniform() {
   const std::uint64_t seed = *rc::gen::arbitrary<std::uint64_t>();
   const int n = std::is_floating_point_v<S> ? 2000 : 400;
-  const SampleStats s = sample<S>(seed, n);
+  const SampleStats s = sample<S, Impl>(seed, n);
   const double crit = ks_critical(1e-6, n);
   std::ostringstream os;
   os << "seed " << seed << ", n = " << n << ": KS D = " << s.ks << " (critical " << crit << " at alpha = 1e-6), mean |w| = " << s.mean_abs_w

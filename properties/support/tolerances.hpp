@@ -36,6 +36,13 @@ inline constexpr double norm_of_product = 6.55;
 // scale by a power of two, exactly, or not at all), √|q/m|² (γ_4/2 + u = 3u), ÷ (u): 5u.
 // (float works in double: 0.5u plus 2^-29 u.)
 inline constexpr double normalize = 2.55;
+// rescale_first_order(q) = q·2/(1 + n), n = |q|² ≤ 1.14 here: n (γ_4 = 2ε relative, i.e.
+// ≤ 2ε·n/(1 + n) ≤ 1.07ε relative to 1 + n), 1 + n (0.5ε), 2/(1 + n) (0.5ε), ·q (0.5ε): a
+// factor common to all components, 2.57ε relative; absolute with |q_i| ≤ 1.07: 2.75ε.
+inline constexpr double rescale_first_order = 2.8;
+// | |r|² − 1 | beyond its exact value: r_i = R_i(1 + η), |η| ≤ 2.57ε, so |r|² = |R|²(1 + 2η + η²)
+// with |R|² ≤ 1: 5.14ε, and the final rounding of each r_i (inside η): 5.2ε.
+inline constexpr double rescale_first_order_norm2 = 5.2;
 // inverse(q), each component relative to |q|⁻¹: q/m (u), |q/m|² (γ_4), ·m (u), ÷ (u): 7u.
 inline constexpr double inverse = 3.55;
 // inverse(pq) against (pq)⁻¹: the input perturbation δ = ‖Δ‖/|pq| ≤ 4ε passes through the
@@ -253,4 +260,47 @@ inline constexpr double angular_distance_floor = 4.0;
 // on a vector of size 2 sin θ, halved by the atan2's factor 2), c = tr R − 1 (3·4.5ε + γ_3·3,
 // again halved): ≤ 8ε + 9ε, and atan2 1ε·θ: 17ε + π·1ε.
 inline constexpr double matrix_rotation_angle = 20.2;
+}  // namespace rot_props::tol
+
+namespace rot_props::tol {
+// ---- re-orthonormalization (orthonormalize.hpp) -------------------------------------------------
+// The inputs are near-rotations M = 2^j (R + E), ‖E‖_F ≤ 3/8 (properties: σ_min ≥ 5/8·2^j).
+// Observed over 5000 cases (double): nearest_rotation 1.05ε against the oracle, 2.7ε / 2.2ε
+// orthogonality / det; gram_schmidt ≤ 1.5ε per column, 3.7ε / 2.7ε.
+//
+// nearest_rotation (Higham's scaled Newton iteration, stopped at a step ≤ 4ε): at the fixed
+// point X = Q(I + S) the step ½(X + X^{−T}) damps the symmetric part S and leaves only its own
+// rounding: X^{−T} = cof(X)/det X (cross products γ_2 = 1ε, det ≈ 3ε, ÷ 0.5ε: 4.5ε per
+// entry), the sum and ½ (0.5ε): ≤ ½·4.5ε + 0.5ε = 2.75ε per entry of S. ‖XᵀX − I‖_F ≤ 2‖S‖_F
+// ≤ 2·3·2.75ε = 16.5ε; det X − 1 ≈ tr S ≤ 3·2.75ε = 8.25ε.
+inline constexpr double nearest_rotation_orthogonality = 16.5;
+inline constexpr double nearest_rotation_determinant = 8.3;
+// Against the oracle's polar factor: a rounding error ΔX of an iterate moves the polar factor
+// by ≤ 2‖ΔX‖_F/(σ_min + σ_mid) of that iterate (Higham, "Functions of Matrices", 2008, Thm
+// 8.9); only rounding that rotates counts — the factors γ, 1/γ and 1/det are common to all
+// entries and scale X — so per step the cross products (1ε) and the sum (0.5ε): ≤ 1.5ε per
+// entry, ‖·‖_F ≤ 4.5ε relative to ‖X‖_F/√3, through the conditioning 2(‖X‖_F/√3)/(σ_min +
+// σ_mid) ≤ that of M (the law's factor, ≥ 1; the scaling only improves it); ≤ 7 steps from
+// ‖E‖_F ≤ 3/8 (the scaled iteration reaches the 1/100 step in ≤ 3 and then converges
+// quadratically); the max-entry error is ≤ ‖·‖_F: 7·4.5ε = 31.5ε · conditioning.
+inline constexpr double nearest_rotation = 31.5;
+// gram_schmidt: each column r/|r| with |r| (2.5ε relative, as norm) and the division (0.5ε):
+// |e|² − 1 ≤ 6ε; after the second pass ("twice is enough") e_i·e_j is the last pass's
+// rounding, the dot (γ_3 = 1.5ε) and the subtraction (1ε): ≤ 2.5ε, +0.5ε for the pass
+// against the other column: 3ε. ‖GᵀG − I‖_F ≤ √(3·6² + 6·3²) = 12.7ε; det G − 1 ≈ tr(GᵀG − I)/2
+// ≤ 9ε.
+inline constexpr double gram_schmidt_orthogonality = 12.8;
+inline constexpr double gram_schmidt_determinant = 9.05;
+// Column 0, c0/|c0|: 3ε per component (norm 2.5ε, ÷ 0.5ε).
+inline constexpr double gram_schmidt_column0 = 3.05;
+// Column k against the exact Gram–Schmidt column: the rejection r_k is orthogonal to the
+// computed previous columns, whose errors tilt it by |Δe|₂·|c_k|/|r_k|, and carries the
+// first pass's rounding (the dot γ_3 = 1.5ε|c_k|, the subtraction 1ε|c_k|) through the same
+// ratio κ_k = |c_k|/|r_k|; then the normalization (3ε). Column 1: |Δe0|₂ ≤ √3·3ε = 5.2ε:
+// 3 + (5.2 + 2.5)κ_1 = 3 + 7.7κ_1. Column 2: |Δe0|₂ + |Δe1|₂ ≤ 5.2 + √3(3 + 7.7κ_1):
+// 3 + (7.7 + √3(3 + 7.7κ_1))κ_2 (the properties compute κ_k in the oracle).
+inline constexpr double gram_schmidt_rejection = 7.7;
+// lerp_euler, each angle against (1 − t)a0 + t·a1 (t = k/1024, so 1 − t is exact): the two
+// products (0.5ε relative each) and the sum (0.5ε of the result): ≤ 1ε of |(1 − t)a0| + |t a1|.
+inline constexpr double lerp_euler = 1.01;
 }  // namespace rot_props::tol
