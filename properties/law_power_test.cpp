@@ -6,8 +6,8 @@
 // counter-examples (CounterExamples) the broken variants are falsifiers that throw, return
 // NaN or are not false at all: each must NOT be accepted as the counterexample.
 //
-// Fixed seed (RC_PARAMS="seed=..." overrides it), up to 2000 cases, no shrinking: the first
-// failing case is printed as found.
+// Fixed seed (RC_PARAMS="seed=..." overrides it), up to 2000 cases (20000 for one rare
+// regime), no shrinking: the first failing case is printed as found.
 #include "broken/algebra.hpp"
 #include "broken/counterexamples.hpp"
 #include "broken/euler.hpp"
@@ -32,11 +32,11 @@ namespace {
 
 using namespace rot_props;
 
-rc::detail::TestParams law_power_params() {
+rc::detail::TestParams law_power_params(int max_cases = 2000) {
   rc::detail::TestParams p = rc::detail::configuration().testParams;
   const char* env = std::getenv("RC_PARAMS");
   if (!(env && std::strstr(env, "seed="))) p.seed = 20261216;  // deterministic unless asked
-  p.maxSuccess = 2000;
+  p.maxSuccess = max_cases;
   p.disableShrinking = true;
   return p;
 }
@@ -50,8 +50,8 @@ std::string test_id() {
 // of the law's assertions that this bug breaks (which of them fires first depends on the
 // case drawn; any other failure does not count).
 template <class Fn>
-void expect_caught(Fn law, const std::vector<std::string>& reasons) {
-  const Outcome out = run_property(test_id(), law, law_power_params());
+void expect_caught(Fn law, const std::vector<std::string>& reasons, int max_cases = 2000) {
+  const Outcome out = run_property(test_id(), law, law_power_params(max_cases));
   std::cout << (out.falsified ? "caught after " + std::to_string(out.cases) + " passing cases: " + out.failure : "NOT caught:\n" + out.message) << std::endl;
   EXPECT_TRUE(out.falsified) << "the broken variant passed the law:\n" << out.message;
   const bool for_its_reason = std::any_of(reasons.begin(), reasons.end(), [&](const std::string& r) { return falsified_for(out, r); });
@@ -59,8 +59,8 @@ void expect_caught(Fn law, const std::vector<std::string>& reasons) {
                               << out.failure;
 }
 template <class Fn>
-void expect_caught(Fn law, const char* reason) {
-  expect_caught(law, std::vector<std::string>{std::string(reason)});
+void expect_caught(Fn law, const char* reason, int max_cases = 2000) {
+  expect_caught(law, std::vector<std::string>{std::string(reason)}, max_cases);
 }
 
 // An expected-falsified law (a lecture counter-example) run with a bad falsifier: its
@@ -95,7 +95,9 @@ TEST(LawPower, powerAndSineFormsAgree_sineReturnsQ0) {
   expect_caught(&slerp::powerAndSineFormsAgree<double, broken::SineFormReturnsQ0>, "slerp_sine (C19) against the oracle");
 }
 TEST(LawPower, powerAndSineFormsAgree_sineEarlyFallback) {
-  expect_caught(&slerp::powerAndSineFormsAgree<double, broken::SineFormEarlyFallback>, "slerp_sine (C19) against the oracle");
+  // Only arcs with 1 − q·r < 1e-3 above the acos floor expose it; the SLERP generator draws
+  // them about once in 400 cases (its tiny rotations are mostly far below √ε), hence 20000.
+  expect_caught(&slerp::powerAndSineFormsAgree<double, broken::SineFormEarlyFallback>, "slerp_sine (C19) against the oracle", 20000);
 }
 TEST(LawPower, powerAndSineFormsAgree_sineSwappedWeights) {
   expect_caught(&slerp::powerAndSineFormsAgree<double, broken::SineFormSwappedWeights>, "slerp_sine (C19) against the oracle");

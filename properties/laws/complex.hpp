@@ -43,8 +43,11 @@ void multiplicationByUnitComplexRotates() {
   require_within<S>(ref::in_u<S>(abs(rot_props::promote(r.imag()) - s)), tol::trig<S>(static_cast<double>(theta.angle)), "sin of rotation2d");
   const ref::O x = rot_props::promote(z.real()), y = rot_props::promote(z.imag());
   const ref::O nz = sqrt(x * x + y * y);
-  if (nz == 0) return;
   const std::complex<S> rz = Impl::rotate2d(r, z);
+  if (nz == 0) {  // zero stays zero, exactly
+    require(rz == std::complex<S>(S(0), S(0)), "e^{i theta} 0 != 0");
+    return;
+  }
   const ref::O ex = c * x - s * y, ey = s * x + c * y;
   const ref::O err = std::max(abs(rot_props::promote(rz.real()) - ex), abs(rot_props::promote(rz.imag()) - ey));
   // rotate2d's own error plus the entries' trig budget beyond 1ε through |x| + |y| ≤ √2|z|.

@@ -146,13 +146,17 @@ void rodriguesMatchesTheRotation() {
         require(d == 0, "Rodrigues off-diagonal of the zero angle is not 0");
       }
     }
-  const ref::O nv = ref::vnorm(ref::promote(v.v));
-  if (nv == 0) return;
-  const ref::V ev = ref::mvec(exact, ref::promote(v.v));
-  require_within<S>(ref::in_u<S>(ref::diff(Impl::rotate(rot::AxisAngle<S>{n, a.angle}, v.v), ev) / nv), bound + tol::matrix_rotate, "rotate(AxisAngle, v)");
   // The rotation vector form of the same rotation.
   const Mat3<S> rv = Impl::to_matrix(rot::RotationVector<S>{Vec3<S>{S(a.angle * n.x), S(a.angle * n.y), S(a.angle * n.z)}});
   require_within<S>(ref::in_u<S>(ref::diff(rv, exact)), bound + 2 * tol::trig<S>(th), "to_matrix(RotationVector)");
+  const ref::O nv = ref::vnorm(ref::promote(v.v));
+  const Vec3<S> rotated = Impl::rotate(rot::AxisAngle<S>{n, a.angle}, v.v);
+  if (nv == 0) {  // the zero vector stays zero, exactly
+    require(rotated == Vec3<S>{}, "rotate(AxisAngle, 0) != 0");
+    return;
+  }
+  const ref::V ev = ref::mvec(exact, ref::promote(v.v));
+  require_within<S>(ref::in_u<S>(ref::diff(rotated, ev) / nv), bound + tol::matrix_rotate, "rotate(AxisAngle, v)");
 }
 
 }  // namespace rot_props::conversions

@@ -36,7 +36,14 @@ void rotationFormsAgreeAndPreserveNorm() {
   RC_TAG(q.regime);
   const ref::V exact = ref::rotate(ref::promote(q.q), ref::promote(v.v));
   const ref::O nv = ref::vnorm(ref::promote(v.v));
-  if (nv == 0) return;
+  if (nv == 0) {  // the zero vector: every form gives zero, exactly
+    RC_TAG("zero vector");
+    const Vec3<S> zero{};
+    require(Impl::rotate_sandwich(q.q, v.v) == zero && Impl::rotate_fast(q.q, v.v) == zero && Impl::rotate(q.q, v.v) == zero &&
+                Vec3<S>(Impl::to_matrix(q.q) * v.v) == zero,
+            "a rotation of the zero vector is not 0");
+    return;
+  }
   const double defect = unit_defect_eps(q.q);
   require_within<S>(ref::in_u<S>(ref::diff(Impl::rotate_sandwich(q.q, v.v), exact) / nv), tol::rotate_sandwich + tol::unit_defect_sandwich * defect, "rotate_sandwich");
   require_within<S>(ref::in_u<S>(ref::diff(Impl::rotate_fast(q.q, v.v), exact) / nv), tol::rotate_fast + tol::unit_defect_fast * defect, "rotate_fast");
@@ -72,9 +79,12 @@ void compositionAppliesTheRightFactorFirst() {
   require(Impl::compose(Impl::to_matrix(q2.q), Impl::to_matrix(q1.q)) == Mat3<S>(Impl::to_matrix(q2.q) * Impl::to_matrix(q1.q)), "compose(A, B) != A*B");
   // Rotating twice equals rotating by the composition.
   const ref::O nv = ref::vnorm(ref::promote(v.v));
-  if (nv == 0) return;
-  const ref::V ev = ref::mvec(exact, ref::promote(v.v));
   const Vec3<S> twice = Impl::rotate(q2.q, Impl::rotate(q1.q, v.v));
+  if (nv == 0) {  // the zero vector stays zero, exactly
+    require(twice == Vec3<S>{}, "rotate(q2, rotate(q1, 0)) != 0");
+    return;
+  }
+  const ref::V ev = ref::mvec(exact, ref::promote(v.v));
   require_within<S>(ref::in_u<S>(ref::diff(twice, ev) / nv), 2 * tol::rotate_fast + tol::unit_defect_fast * (d1 + d2) + 0.01, "rotate(q2, rotate(q1, v))");
 }
 
