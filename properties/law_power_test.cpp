@@ -262,6 +262,15 @@ TEST(LawPower, randomRotationsAreUniform_fromTheCube) {
   expect_caught(&uniform::randomRotationsAreUniform<double, broken::RandomRotationFromTheCube>, "is not (theta - sin theta)/pi");
 }
 
+// The fixed-seed large sample of uniform_test.cpp (not a RapidCheck law): the cube method's
+// angle distribution fails its KS test at n = 200,000, α = 0.001.
+TEST(LawPower, largeSampleMatchesTheHaarAngleDistribution_fromTheCube) {
+  const int n = 200000;
+  const uniform::SampleStats s = uniform::sample<double, broken::RandomRotationFromTheCube>(20261214, n);
+  std::cout << "cube method, n = " << n << ": KS D = " << s.ks << " (critical " << uniform::ks_critical(1e-3, n) << ")" << std::endl;
+  EXPECT_GT(s.ks, uniform::ks_critical(1e-3, n));
+}
+
 // ---- CounterExamples (laws/counterexamples.hpp): bad falsifiers are not accepted ----------------
 TEST(LawPower, multiplicationCommutes_productThrows) {
   expect_not_accepted(&counterexamples::multiplicationCommutes<double, broken::ProductThrows>, "[C11 counterexample]");

@@ -178,8 +178,9 @@ void slerpIsSymmetric() {
 // agree with the geodesic, each within its own bound (tolerances.hpp: slerp_power, slerp_sine;
 // neither grows like 1/sin θ). The sine form's θ = acos(q·r) collapses to 0 when q·r rounds
 // to 1 (θ below √(2(D + 2.5)ε), D the endpoints' norm defect: the documented floor of C19);
-// there it returns q0 exactly, which is what is required in that regime (its error is then
-// the distance tθ to s(t), which no bound in ε covers).
+// there it returns q0 exactly, which is what is required in that regime (q0 or the ε
+// bound): its error is then the distance from q0 to s(t), ≤ tθ ≤ θ_floor (3.9e-8 in double,
+// with D = 1): a bound in √ε, stated by the regime, not added to the others.
 template <class S, class Impl = RotImpl>
 void powerAndSineFormsAgree() {
   const auto c = *gen_slerp_case<S>();
