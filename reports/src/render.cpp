@@ -294,6 +294,18 @@ void ledger_section(Document& doc, const Dataset& d) {
   if (d.claims)
     for (const auto& c : *d.claims)
       if (c.is_object() && c.contains("claim") && c["claim"].is_string()) by_id[c["claim"]] = &c;
+  // First the one-line-per-claim view (claim, verdict, the rule that decided it), then the
+  // details: the qualification with its numbers, the evidence, the command.
+  Table glance{"ledger-glance", "Claim → verdict at a glance (the details follow)", "", {"claim", "statement", "verdict", "decided by"}, {}};
+  for (const ClaimInfo& info : kClaims) {
+    const auto it = by_id.find(info.id);
+    const std::string verdict = it == by_id.end() ? std::string("no evidence yet") : it->second->value("verdict", std::string("no evidence yet"));
+    Cell v{verdict_label(verdict), verdict_class(verdict)};
+    v.href = std::string("#ledger-table-") + info.id;
+    std::string rule = it == by_id.end() ? std::string("—") : it->second->value("rule", std::string("—"));
+    if (rule.size() > 160) rule = rule.substr(0, rule.rfind(' ', 157)) + " …";
+    glance.rows.push_back({{info.id, "rowhead"}, {info.text}, v, {rule}});
+  }
   Table t{"ledger-table", "Verdicts from `rotcheck prove --all --json` (claims.json)", "",
           {"claim", "statement", "verdict", "qualification", "evidence", "reproduce"}, {}};
   std::map<std::string, int> tally;
@@ -338,6 +350,7 @@ void ledger_section(Document& doc, const Dataset& d) {
                    "the report never supplies a verdict of its own. Each verdict is computed by `rotcheck prove` from a rule over the laws "
                    "and the study outputs (the rule and every number it used, with its file and line, are in claims.json); a verdict "
                    "links to the section with the study's data.");
+  doc.table(s, std::move(glance));
   doc.table(s, std::move(t));
   doc.sections.push_back(std::move(s));
 }
@@ -1504,7 +1517,8 @@ std::string render_html(const Document& doc, const std::vector<Diagnostic>& prob
         for (const auto& c : t.head) h += "<th>" + html(c) + "</th>";
         h += "</tr></thead>\n<tbody>\n";
         for (const auto& row : t.rows) {
-          h += "<tr>";
+          // The rows of the ledger's details can be linked to: <tr id="ledger-table-C7">.
+          h += t.id == "ledger-table" && !row.empty() ? "<tr id=\"ledger-table-" + html(row[0].text) + "\">" : std::string("<tr>");
           for (const auto& c : row) {
             h += "<td" + (c.cls.empty() ? "" : " class=\"" + c.cls + "\"") + (c.title.empty() ? "" : " title=\"" + html(c.title) + "\"") + ">";
             h += c.href.empty() ? html(c.text) : "<a href=\"" + html(c.href) + "\">" + html(c.text) + "</a>";
@@ -1572,8 +1586,8 @@ std::string render_markdown(const Document& doc, const std::vector<Diagnostic>& 
 ReportResult render_report(const Dataset& data, const ReportOptions& options) {
   std::filesystem::create_directories(options.out);
   Document doc;
-  header_section(doc, data, options);
   ledger_section(doc, data);
+  header_section(doc, data, options);
   drift_section(doc, data);
   accuracy_section(doc, data);
   interpolation_section(doc, data);

@@ -189,7 +189,7 @@ const std::vector<Claim>& claims() {
                 "EulerAngles.eulerAnglesAreInRangeAndReproduceTheRotation"},
                "Intrinsic ZXZ as in conventions.hpp; the angles are unique only away from theta = 0, pi (C3).")},
       {"C2", "Interpolating the three Euler angles linearly gives a path that is not quite the geodesic.",
-       {}, {"CounterExamples.linearEulerInterpolationIsTheGeodesic"}, {}, {"lecture.csv"},
+       {"EulerAngles.lerpEulerBlendsEachAngle"}, {"CounterExamples.linearEulerInterpolationIsTheGeodesic"}, {}, {"lecture.csv"},
        "holds iff the law 'Euler lerp is the geodesic' is falsified; qualified when the measured path leaves the geodesic by more than 0.1 rad (then 'not quite' understates it)",
        "rotcheck study lecture --out DIR",
        [](Evidence& e) {
@@ -468,7 +468,9 @@ const std::vector<Claim>& claims() {
                                       : "and to_euler of a rotation at the lock is not flagged.")};
        }},
       {"C29", "Quaternions are useful for interpolating between two rotations.",
-       {"Slerp.slerpTurnsAboutAFixedAxisAtConstantSpeed", "Slerp.slerpMatchesTheGeodesic", "Slerp.slerpIsSymmetric"}, {}, {}, {"lecture.csv"},
+       {"Slerp.slerpTurnsAboutAFixedAxisAtConstantSpeed", "Slerp.slerpMatchesTheGeodesic", "Slerp.slerpIsSymmetric",
+        "Slerp.nlerpIsTheNormalizedChordOnTheShorterArc"},
+       {}, {}, {"lecture.csv"},
        "holds iff the laws pass and SLERP's measured speed is constant (1e-9 relative) where the Euler lerp's is not; qualified when SLERP's midpoints for endpoints 0.2 deg apart on either side of the half turn are more than 90 deg apart (measured: the shortest path is ambiguous there)",
        "rotcheck study lecture --out DIR; rotcheck study blend --out DIR",
        [](Evidence& e) {

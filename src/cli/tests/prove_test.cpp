@@ -73,7 +73,8 @@ TEST(Prove, c2PrintsTheCounterexample) {
   const Result r = run({"prove", "C2", "--cases", "20"});
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("Falsifiable after"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("from the geodesic midpoint (C2)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("[C2 counterexample] Euler midpoint"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("from the geodesic midpoint"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("from the SLERP midpoint"), std::string::npos) << r.out;  // worked instance
 }
 
