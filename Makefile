@@ -43,6 +43,7 @@ build: configure
 test: build
 	ctest --preset $(PRESET) -j $(JOBS)
 	@tools/show-regimes.sh $(BUILD_DIR)
+	@tools/skip-summary.sh $(BUILD_DIR)
 
 report: build
 	$(ROTCHECK) study drift --preset default --out $(STUDY_DIR)

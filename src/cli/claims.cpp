@@ -385,7 +385,7 @@ const std::vector<Claim>& claims() {
                                      fmt::format("{:.0f}%", 100 * err))};
        }},
       {"C22", "In pose blending, interpolating Euler angles makes visible artefacts (the right arm) that quaternion interpolation avoids.",
-       {}, {}, {}, {"blend_summary.csv"},
+       {"EulerAngles.lerpEulerBlendsEachAngle"}, {}, {}, {"blend_summary.csv"},
        "holds iff the Euler blend leaves SLERP by more than 5 deg on a right-arm joint (blend study, weight 0.5, largest over the clip pairs); qualified when SLERP itself turns a joint whose sources move smoothly faster than either source ever does",
        "rotcheck study blend --out DIR",
        [](Evidence& e) {
