@@ -8,6 +8,8 @@
 // quaternion, matrix), otherwise through the quaternion. Converting a representation to
 // itself canonicalizes it through the quaternion (angle in [0, π], |rotvec| ≤ π, Euler angles
 // in their ranges); a matrix to a matrix is the input's nearest rotation.
+#include <fmt/format.h>
+
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -174,7 +176,18 @@ Rotation parse_rotation(const Rep& rep, std::string_view text, bool degrees) {
                       std::to_string(toks.size()));
   std::array<double, 9> v{};
   for (std::size_t i = 0; i < want; ++i) v[i] = parse_number(toks[i]);
-  const auto angle = [&](double a) { return degrees ? to_radians(a) : a; };
+  // An angle of 2^50 rad or more is known only to its rounding, ulp/2 >= 1/8 rad (7 deg): its
+  // remainder modulo 2 pi, which is the rotation, is lost. Refused rather than converted into a
+  // rotation that the digits do not determine.
+  constexpr double kAngleMax = 1125899906842624.0;  // 2^50 rad ≈ 1.1e15
+  const auto angle = [&](double a) {
+    const double r = degrees ? to_radians(a) : a;
+    if (std::fabs(r) >= kAngleMax)
+      throw input_error(fmt::format("angle {:g} {} is too large: at 2^50 rad (1.1e15) or more a double is known only to 1/8 rad, so the "
+                                    "rotation (the angle modulo 2 pi) is lost",
+                                    a, degrees ? "deg" : "rad"));
+    return r;
+  };
   switch (rep.kind) {
     case Kind::quat: {
       const Quat q{v[0], v[1], v[2], v[3]};
@@ -201,8 +214,7 @@ Rotation parse_rotation(const Rep& rep, std::string_view text, bool degrees) {
       return AxisAngle{axis, angle(v[3])};  // the library normalizes the axis
     }
     case Kind::rotvec: {
-      const rot::Vec3<double> r{v[0], v[1], v[2]};
-      if (degrees) return RotVec{{to_radians(r.x), to_radians(r.y), to_radians(r.z)}};
+      const rot::Vec3<double> r{angle(v[0]), angle(v[1]), angle(v[2])};  // each component is an angle's share
       return RotVec{r};
     }
     case Kind::euler: {
@@ -377,6 +389,7 @@ struct Options {
   std::string from, to;
   bool degrees = false;
   bool json = false;
+  bool keep_going = false;  // stream mode: report every bad line and go on
 };
 
 // One input (a line, or the command line's values) → its output line, or input_error.
@@ -444,22 +457,32 @@ int run_convert(const Options& opt, const std::vector<std::string>& values) {
     return 0;
   }
 
-  // Stream mode: one rotation per line; output flushed in large blocks. Conversion stops at
-  // the first bad line (its error names the line); the lines before it have been written.
+  // Stream mode: one rotation per line; output flushed in large blocks. Blank lines and lines
+  // starting with '#' are skipped. Conversion stops at the first bad line (its error names the
+  // line; the lines before it have been written), or with --keep-going reports each bad line
+  // on stderr, writes the good ones and exits 1 at the end.
   constexpr std::size_t kFlush = 1 << 16;
   std::string pending;
   std::vector<char> chunk(1 << 16);
-  std::size_t line_no = 0, locked_count = 0, first_locked = 0;
+  std::size_t line_no = 0, locked_count = 0, first_locked = 0, bad_lines = 0;
   const auto process = [&](std::string_view line) {
     ++line_no;
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string_view::npos || line[first] == '#') return;  // blank or a comment
     bool locked = false;
     try {
       convert_text(line, from, to, opt, out, locked);
     } catch (const input_error& e) {
-      write_all(out);
-      out.clear();
-      std::fflush(stdout);
-      throw input_error("line " + std::to_string(line_no) + ": " + e.what() + " " + quoted_input(line));
+      const std::string msg = "line " + std::to_string(line_no) + ": " + e.what() + " " + quoted_input(line);
+      if (!opt.keep_going) {
+        write_all(out);
+        out.clear();
+        std::fflush(stdout);
+        throw input_error(msg);
+      }
+      std::fprintf(stderr, "rotcheck: convert: %s\n", msg.c_str());
+      ++bad_lines;
+      return;
     }
     if (locked && locked_count++ == 0) first_locked = line_no;
     if (out.size() >= kFlush) {
@@ -480,6 +503,10 @@ int run_convert(const Options& opt, const std::vector<std::string>& values) {
   if (!pending.empty()) process(pending);  // a last line without a newline
   write_all(out);
   if (locked_count > 0) gimbal_notice(locked_count, first_locked, line_no, true, to);
+  if (bad_lines > 0) {
+    std::fprintf(stderr, "rotcheck: convert: %zu bad line(s) of %zu, reported above; the others were converted\n", bad_lines, line_no);
+    return 1;
+  }
   return 0;
 }
 
@@ -489,7 +516,9 @@ void add_convert_command(CLI::App& app, Context& ctx) {
   CLI::App* cmd = app.add_subcommand("convert", "Convert rotations between representations (quat, matrix, axis-angle, rotvec, euler:SEQ)");
   cmd->footer(
       "VALUES: the numbers of one rotation; without VALUES, one rotation per line is read from standard input\n"
-      "and one is written per line (conversion stops at the first bad line, whose number is given).\n"
+      "and one is written per line; blank lines and lines starting with # are skipped; conversion stops at the\n"
+      "first bad line, whose number is given (with --keep-going: every bad line is reported, the rest converted).\n"
+      "Angles of 2^50 rad (1.1e15) or more are refused: their rotation is lost to rounding.\n"
       "REP: quat (w x y z) | matrix (9 numbers, row-major) | axis-angle (x y z angle) | rotvec (x y z, the axis\n"
       "times the angle) | euler:SEQ (3 angles; SEQ is three letters from xyz, upper case intrinsic, lower case\n"
       "extrinsic: euler:ZXZ is the lecture's precession, nutation, spin).\n"
@@ -508,6 +537,8 @@ void add_convert_command(CLI::App& app, Context& ctx) {
   cmd->add_option("--to", opt->to, "Output representation REP")->required();
   cmd->add_flag("--degrees", opt->degrees, "Angles (axis-angle angle, rotvec length, Euler angles) in degrees, in and out");
   cmd->add_flag("--json", opt->json, "Print one JSON object per rotation instead of numbers");
+  cmd->add_flag("--keep-going", opt->keep_going,
+                "Stream mode: report every bad line (number, reason) on stderr, convert the good ones, exit 1 at the end");
   // VALUES are taken from the arguments CLI11 does not recognize, in order: a positional
   // option would stop at values such as "-.5" or "-inf", which CLI11 reads as short options.
   cmd->allow_extras();

@@ -442,7 +442,7 @@ TEST(ConvertInvalid, streamModeGivesTheLineNumberAndKeepsTheLinesBefore) {
   EXPECT_EQ(r.out, "1 0 0 0 1 0 0 0 1\n-1 0 0 0 -1 0 0 0 1\n");  // converted before the bad line
   for (const Invalid& c : std::vector<Invalid>{
            {kQuatToMatrix, "1 0 0 0\nnan 0 0 0\n", 1, {"line 2: \"nan\" is not finite"}},
-           {kQuatToMatrix, "1 0 0 0\n\n", 1, {"line 2: quat takes 4 values", "got 0"}},
+           {kQuatToMatrix, "1 0 0 0\n\n# skipped\n1 0\n", 1, {"line 4: quat takes 4 values", "got 2"}},  // blank and # lines are skipped, but counted
            {kQuatToMatrix, "0 0 0 0\n", 1, {"line 1: quaternion is zero"}},
            {{"convert", "--from", "matrix", "--to", "quat"}, "1 0 0 0 1 0 0 0 1\n2 0 0 0 1 0 0 0 1\n", 1,
             {"line 2: not a rotation matrix"}},
@@ -582,4 +582,29 @@ TEST(StagedOutput, anInterruptedRerunKeepsThePreviousResults) {
   }
   EXPECT_EQ(partial, 1);
   fs::remove_all(dir);
+}
+
+// Stream mode: blank and '#' lines are skipped; --keep-going reports every bad line and converts
+// the rest; an angle whose rotation is lost to rounding is refused.
+TEST(ConvertStream, keepGoingReportsEveryBadLineAndConvertsTheRest) {
+  const Result r = run({"convert", "--from", "quat", "--to", "axis-angle", "--keep-going"}, "1 0 0 0\n\n# a comment\n0 0 0 0\n0 1 0 0\nfoo\n");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.out, "1 0 0 0\n1 0 0 3.1415926535897931\n");
+  EXPECT_NE(r.err.find("line 4: quaternion is zero"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("line 6: quat takes 4 values"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("2 bad line(s) of 6"), std::string::npos) << r.err;
+  const Result plain = run({"convert", "--from", "quat", "--to", "axis-angle"}, "# header\n\n1 0 0 0\n");
+  EXPECT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_EQ(plain.out, "1 0 0 0\n");
+}
+
+TEST(ConvertInvalid, anAngleWhoseRotationIsLostToRoundingIsRefused) {
+  const Result r = run({"convert", "--from", "euler:ZXZ", "--to", "quat", "1e308", "0", "0"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("angle 1e+308 rad is too large"), std::string::npos) << r.err;
+  const Result deg = run({"convert", "--from", "axis-angle", "--to", "quat", "--degrees", "0", "0", "1", "1e20"});
+  EXPECT_EQ(deg.exit_code, 1);
+  EXPECT_NE(deg.err.find("deg is too large"), std::string::npos) << deg.err;
+  const Result ok = run({"convert", "--from", "axis-angle", "--to", "quat", "0", "0", "1", "1e6"});
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
 }
