@@ -383,6 +383,11 @@ Dataset load_dataset(const std::filesystem::path& dir) {
       slot->reset();
     }
   }
+  d.thorough = read_json(d, "properties-thorough.json", true);
+  if (d.thorough && (!d.thorough->is_object() || d.thorough->value("schema", std::string()) != "rotcheck-property-summary/1")) {
+    add(d, Diagnostic::Level::error, "properties-thorough.json", "is not a rotcheck-property-summary/1 (make properties-thorough writes it)");
+    d.thorough.reset();
+  }
   d.peers = read_json(d, "peers.json", true);
   if (d.peers && (!d.peers->is_object() || !d.peers->contains("peers") || !(*d.peers)["peers"].is_array())) {
     add(d, Diagnostic::Level::error, "peers.json", "is not the output of rotcheck peers (no \"peers\" list)");

@@ -93,6 +93,9 @@ struct Dataset {
   // bench.json (-O2) and bench_native.json (-O3 -march=native): Google Benchmark JSON, both
   // optional; peers.json: `rotcheck peers` (API.md), optional.
   std::optional<nlohmann::json> opcount, claims, bench, bench_native, peers;
+  // properties-thorough.json: the summary `make properties-thorough` writes (schema
+  // "rotcheck-property-summary/1", tools/property-summary.sh), optional.
+  std::optional<nlohmann::json> thorough;
   std::vector<Diagnostic> diagnostics;
 };
 
