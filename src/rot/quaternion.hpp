@@ -2,6 +2,7 @@
 // lecture's definitions C10–C15. See conventions.hpp for the library's conventions.
 #pragma once
 
+#include <cfloat>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -132,7 +133,16 @@ inline Quaternion<S> inverse(const Quaternion<S>& q) {
 //  * float: |Q|², 1/|Q| and the products in double, where the squares of floats are exact
 //    and cannot overflow or underflow; one rounding to float at the end (≈ 0.5u per
 //    component, the double roundings before it are 2^-29 of a float ulp).
-//  * double, long double: q_i / √|Q|², as Eigen's normalized(). When |Q|² over- or
+//  * double, long double, near unit norm (||Q|² − 1| < √ε, every chain renormalized
+//    after each product): Q·(1 + c) with c = 1/|Q| − 1 from t = |Q|² − 1 computed without
+//    rounding error that matters (near_unit_normalize): each component is the correctly
+//    rounded q_i/|Q| but within 2^-20 ulp of a tie. q_i / √|Q|² rounded |Q|² and √ to the
+//    coarse grid of doubles around 1 (spacing u below 1, 2u above), so a product off unit
+//    norm by a few u was scaled by one of a few factors 1 + k·u whose rounding is a smooth
+//    function of q: its angle errors added up coherently along a renormalized chain and
+//    doubled the chain's drift (studies/drift/README.md, "Renormalized quaternions"),
+//    and it left |Q| ≈ 1 + u/2 on average.
+//  * double, long double, elsewhere: q_i / √|Q|², as Eigen's normalized(). When |Q|² over- or
 //    underflows, Q is first scaled by a power of two (exact), so the result is the one the
 //    same formula gives without exponent limits (Mascarenhas, "Fast and accurate
 //    normalization of vectors and quaternions", 2016, discusses the issue). The common case
@@ -163,6 +173,43 @@ template <Scalar S>
   const S n = sqrt_no_errno(squared_norm(s));
   return {S(s.w / n), S(s.x / n), S(s.y / n), S(s.z / n)};
 }
+
+// t = |q|² − 1 for an IEEE binary S (p significand bits) with an absolute error below
+// 2^-(p+g−4) (2^-74 for double, g below) when every |q_i| ≤ 1 + 2^-g, as for any q with
+// |t| < √ε — far below u —, and without FMA (a libm call on plain x86-64,
+// whose register spills cost normalize 2×, see above). Each q_i is split exactly as
+// a_i + b_i with a_i = (q_i + C) − C on the grid 2^-g, g = ⌊(p−3)/2⌋ (C = 1.5·2^(p−1−g);
+// Veltkamp/Dekker's splitting with a fixed exponent): a_i has ≤ g + 1 bits, so a_i² and
+// their sum A are exact (on the grid 2^-2g, ≤ 2g + 2 < p bits), and so is A − 1; |b_i| ≤ 2^-g−1
+// is exact too (Sterbenz), and q_i² − a_i² = b_i(a_i + q_i) is a term ≤ 2^-g formed and summed
+// with a few roundings of u·2^-g+2 each. A larger component makes t inexact but keeps it
+// above 2^-g+1 − 2^-p+2 > √ε (or not finite), which the caller's test |t| < √ε refuses.
+// Needs round-to-nearest evaluation in S itself (FLT_EVAL_METHOD 0 for double; x87 long
+// double evaluates in long double).
+template <Scalar S>
+inline S squared_norm_minus_one(const Quaternion<S>& q) {
+  constexpr int p = std::numeric_limits<S>::digits;
+  constexpr int g = (p - 3) / 2;
+  const S big = S(std::ldexp(1.5, p - 1 - g));  // exact: a power of two times 3/2
+  const S aw = S(S(q.w + big) - big), ax = S(S(q.x + big) - big), ay = S(S(q.y + big) - big),
+          az = S(S(q.z + big) - big);
+  const S bw = S(q.w - aw), bx = S(q.x - ax), by = S(q.y - ay), bz = S(q.z - az);
+  const S high = S(S(S(aw * aw + ax * ax) + S(ay * ay + az * az)) - S(1));  // exact
+  const S low = S(S(bw * S(aw + q.w) + bx * S(ax + q.x)) + S(by * S(ay + q.y) + bz * S(az + q.z)));
+  return S(high + low);
+}
+
+// q/|q| for |q|² = 1 + t, |t| < √ε: q_i + q_i·c with c = (1 + t)^(-1/2) − 1 =
+// −t/2 + 3t²/8 − 5t³/16 + …, truncated after t² (the rest ≤ (5/16)|t|³ < ε^(3/2)/3, 2^-p/2 of
+// an ulp of a component ≥ 1/4). c carries a relative error of a few u, i.e. an absolute one
+// of a few u·|t|, and with t's error (above) q_i(1 + c) is known to
+// 2^-20 of an ulp of q_i before its one rounding: each component is the correctly rounded
+// q_i/|q| unless that quotient lies within 2^-20 ulp of a tie.
+template <Scalar S>
+inline Quaternion<S> near_unit_normalize(const Quaternion<S>& q, const S& t) {
+  const S c = S(t * S(S(S(3) / S(8)) * t - S(S(1) / S(2))));
+  return {S(q.w + q.w * c), S(q.x + q.x * c), S(q.y + q.y * c), S(q.z + q.z * c)};
+}
 }  // namespace detail
 
 template <Scalar S>
@@ -176,6 +223,16 @@ inline Quaternion<S> normalize(const Quaternion<S>& q) {
     const double inv = 1.0 / sqrt_no_errno(n2);  // relative error ≤ 2^-52: far below float's u
     return {float(w * inv), float(x * inv), float(y * inv), float(z * inv)};
   } else if constexpr (is_ieee_binary_v<S>) {
+#if defined(FLT_EVAL_METHOD) && (FLT_EVAL_METHOD == 0 || FLT_EVAL_METHOD == 1)
+    {
+      // √ε: see near_unit_normalize for why this bound makes the truncated series exact
+      // enough; a NaN t (non-finite q) fails the test and reaches the checks below.
+      const S t = detail::squared_norm_minus_one(q);
+      using std::abs;
+      if (abs(t) < S(std::ldexp(1.0, -(std::numeric_limits<S>::digits - 1) / 2))) [[likely]]
+        return detail::near_unit_normalize(q, t);
+    }
+#endif
     const S n2 = squared_norm(q);
     // No square lost to underflow is worth ε² relative to n2 ≥ min/ε²; n2 finite means none
     // overflowed.

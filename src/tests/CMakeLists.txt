@@ -9,7 +9,8 @@ rot_add_test(rot_known_answer_core
 # The fast paths of issue 7 against the formulas they replace (fast_paths_test.cpp).
 rot_add_test(rot_known_answer_fast_paths
   SOURCES fast_paths_test.cpp
-  LABELS known-answer)
+  LABELS known-answer
+  LIBS rot::multiprecision)
 
 rot_add_test(rot_known_answer_counted
   SOURCES counted_test.cpp

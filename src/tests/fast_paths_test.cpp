@@ -4,12 +4,17 @@
 //  * to_quaternion(Mat3) without jumps picks the same pivot and sign as Shepperd's method
 //    written with branches;
 //  * normalize of a float, computed in double, is correctly rounded but for double rounding;
-//    of a double, it is q_i / √|q|² (Eigen's formula), also for |q| near the exponent limits.
+//    of a double away from unit norm, it is q_i / √|q|² (Eigen's formula), also for |q| near
+//    the exponent limits; of a double or long double near unit norm (||q|² − 1| < √ε), it is
+//    correctly rounded but within 2^-20 ulp of a tie, and so without the bias of Eigen's
+//    formula there (studies/drift/README.md, "Renormalized quaternions").
 #include <rot/convert.hpp>
 #include <rot/quaternion.hpp>
 #include <rot/random.hpp>
 
 #include <gtest/gtest.h>
+
+#include "scalar_types.hpp"
 
 #include <cmath>
 #include <limits>
@@ -101,7 +106,7 @@ TEST(FastPaths, floatNormalizeIsCorrectlyRoundedButForDoubleRounding) {
       ASSERT_LE(err, 0.5 + std::ldexp(1.0, -27)) << "component " << c << " of input " << i;
     }
   }
-  RecordProperty("worst_ulp", std::to_string(worst));
+  ::testing::Test::RecordProperty("worst_ulp", std::to_string(worst));
 }
 
 TEST(FastPaths, doubleNormalizeIsEigensFormulaAtEveryScale) {
@@ -141,6 +146,69 @@ TEST(FastPaths, doubleNormalizeIsEigensFormulaAtEveryScale) {
   EXPECT_EQ(d, (rot::Quaternion<double>{0, 0, 1, 0}));
   const auto f = rot::normalize(rot::Quaternion<float>{0, std::numeric_limits<float>::denorm_min(), 0, 0});
   EXPECT_EQ(f, (rot::Quaternion<float>{0, 1, 0, 0}));
+}
+
+// Near unit norm. The inputs are what a renormalized chain hands to normalize: the product of
+// two unit quaternions (norm 1 ± a few u), and the same scaled by 1 + k·2^-(p/2 + 14) (k in
+// ±4095, p the significand bits) to reach |q|² − 1 up to 2^-(p/2 + 1), inside the near-unit
+// path's √ε. Each component is checked against q_i/|q| in 256 bits:
+// within ½ ulp + 2^-20 ulp (near_unit_normalize's bound). The mean of (|n| − 1)/u over the
+// products measures the bias that made renormalized chains drift: for correctly rounded
+// components it is a mean of roundings whose positions within the ulp are spread, ≈ 0
+// (standard error ≈ 0.3u/√M = 0.001u for M = 10^5; bound 0.02u); Eigen's formula q_i/√|q|²
+// has +0.44u here (+0.48u along the drift chains: it leaves |q|² = 1 + 2u unchanged, as
+// √(1 + 2u) rounds to 1) and fails it.
+template <class S>
+void expect_near_unit_normalize_correctly_rounded() {
+  using mp = rot_test::mpfr_256;
+  std::mt19937_64 rng(19);
+  const int digits = std::numeric_limits<S>::digits;
+  const mp u = mp(std::ldexp(1.0, -digits));
+  double worst_ulp = 0;
+  mp bias_new(0), bias_div(0);
+  const int samples = 100000;
+  for (int i = 0; i < samples; ++i) {
+    const auto a = rot::random_rotation<S>(rng), b = rot::random_rotation<S>(rng);
+    rot::Quaternion<S> q = rot::compose(a, b);
+    const bool scaled = i % 4 == 3;
+    if (scaled) {
+      const S f = S(1) + S(std::ldexp(double(std::int64_t(rng() % 8191) - 4095), -(digits / 2 + 14)));
+      q = {S(q.w * f), S(q.x * f), S(q.y * f), S(q.z * f)};
+    }
+    const auto n = rot::normalize(q);
+    const mp len = sqrt(mp(q.w) * mp(q.w) + mp(q.x) * mp(q.x) + mp(q.y) * mp(q.y) + mp(q.z) * mp(q.z));
+    const S got[4] = {n.w, n.x, n.y, n.z}, in[4] = {q.w, q.x, q.y, q.z};
+    for (int c = 0; c < 4; ++c) {
+      const mp exact = mp(in[c]) / len;
+      const S mag = std::fabs(got[c]);
+      const S ulp = std::nextafter(mag, std::numeric_limits<S>::infinity()) - mag;
+      const double err = double(mp(abs(mp(got[c]) - exact) / mp(ulp)));
+      worst_ulp = std::max(worst_ulp, err);
+      ASSERT_LE(err, 0.5 + std::ldexp(1.0, -20)) << "component " << c << " of input " << i;
+    }
+    if (scaled) continue;
+    const auto norm_of = [](const rot::Quaternion<S>& r) -> mp {
+      return sqrt(mp(r.w) * mp(r.w) + mp(r.x) * mp(r.x) + mp(r.y) * mp(r.y) + mp(r.z) * mp(r.z));
+    };
+    using std::sqrt;
+    const S d = sqrt(S(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z));
+    bias_new += (norm_of(n) - 1) / u;
+    bias_div += (norm_of(rot::Quaternion<S>{S(q.w / d), S(q.x / d), S(q.y / d), S(q.z / d)}) - 1) / u;
+  }
+  const double m = samples - samples / 4;
+  const double mean_new = double(bias_new) / m, mean_div = double(bias_div) / m;
+  ::testing::Test::RecordProperty("worst_ulp", std::to_string(worst_ulp));
+  ::testing::Test::RecordProperty("mean_norm_change_u", std::to_string(mean_new));
+  ::testing::Test::RecordProperty("mean_norm_change_u_div_sqrt", std::to_string(mean_div));
+  std::printf("near-unit normalize (%d-bit): worst %.6f ulp; mean (|n| - 1)/u %.5f, q/sqrt|q|^2 %.5f\n", digits,
+              worst_ulp, mean_new, mean_div);
+  EXPECT_LT(std::fabs(mean_new), 0.02);
+  EXPECT_GT(mean_div, 0.3);  // the measure sees the bias it is there to exclude
+}
+
+TEST(FastPaths, nearUnitNormalizeIsCorrectlyRoundedAndUnbiased) {
+  expect_near_unit_normalize_correctly_rounded<double>();
+  expect_near_unit_normalize_correctly_rounded<long double>();
 }
 
 }  // namespace
