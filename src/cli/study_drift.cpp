@@ -62,11 +62,11 @@ void add_study_drift_command(CLI::App& study, Context& ctx) {
   auto opts = std::make_shared<DriftOptions>();
   CLI::App* cmd = study.add_subcommand(
       "drift", "Error growth of long chains of compositions (matrix vs quaternion) against a 256-bit MPFR reference");
-  cmd->add_option("--preset", opts->preset, "default (what `make report` runs) or quick (tiny, for tests)")->default_str("default");
+  cmd->add_option("--preset", opts->preset, "default (what `make report` runs), quick (tiny, for tests) or gate (the report gate's 10^5-step sample)")->default_str("default");
   cmd->add_option("--steps", opts->steps, "chain length N (checkpoints at 1, 2, 5 x 10^k and N)");
   cmd->add_option("--reps", opts->reps, "representations: matrix,quaternion");
   cmd->add_option("--scalars", opts->scalars, "scalars: float,double,long-double");
-  cmd->add_option("--policies", opts->policies, "renormalization: none,exact:K,gram-schmidt:K (matrices),rescale");
+  cmd->add_option("--policies", opts->policies, "renormalization: none,exact:K,gram-schmidt:K (matrices),rescale,div-sqrt:K,max-scaled:K (quaternions: earlier normalize formulas)");
   cmd->add_option("--generator", opts->generator, "steps: uniform | small:SCALE (angles in [0, SCALE) rad) | fixed:ANGLE (R^N)");
   cmd->add_option("--seed", opts->seed, "first seed");
   cmd->add_option("--seeds", opts->seeds, "number of seeds K (chains with seeds S, S+1, ..., S+K-1)");

@@ -51,8 +51,10 @@ int policy_rank(Policy::Kind k) {
     case Policy::Kind::exact: return 1;
     case Policy::Kind::gram_schmidt: return 2;
     case Policy::Kind::rescale: return 3;
+    case Policy::Kind::div_sqrt: return 4;
+    case Policy::Kind::max_scaled: return 5;
   }
-  return 4;
+  return 6;
 }
 
 }  // namespace
@@ -74,6 +76,8 @@ std::string Policy::name() const {
     case Kind::exact: return fmt::format("exact:{}", every);
     case Kind::gram_schmidt: return fmt::format("gram-schmidt:{}", every);
     case Kind::rescale: return "rescale";
+    case Kind::div_sqrt: return fmt::format("div-sqrt:{}", every);
+    case Kind::max_scaled: return fmt::format("max-scaled:{}", every);
   }
   return "?";
 }
@@ -122,8 +126,11 @@ std::vector<Policy> parse_policies(std::string_view text) {
       if (colon != std::string_view::npos)
         throw config_error(fmt::format("--policies: '{}' takes no ':K' (it applies at every step)", item));
       p.kind = head == "none" ? Policy::Kind::none : Policy::Kind::rescale;
-    } else if (head == "exact" || head == "gram-schmidt") {
-      p.kind = head == "exact" ? Policy::Kind::exact : Policy::Kind::gram_schmidt;
+    } else if (head == "exact" || head == "gram-schmidt" || head == "div-sqrt" || head == "max-scaled") {
+      p.kind = head == "exact"          ? Policy::Kind::exact
+               : head == "gram-schmidt" ? Policy::Kind::gram_schmidt
+               : head == "div-sqrt"     ? Policy::Kind::div_sqrt
+                                        : Policy::Kind::max_scaled;
       if (colon == std::string_view::npos)
         throw config_error(fmt::format("--policies: '{}' needs ':K' (renormalize every K steps, K >= 1), e.g. {}:1", item, head));
       std::int64_t k = 0;
@@ -134,7 +141,7 @@ std::vector<Policy> parse_policies(std::string_view text) {
       if (k < 1) throw config_error(fmt::format("--policies: '{}': K must be at least 1 (renormalize every K steps), got {}", item, k));
       p.every = k;
     } else {
-      throw config_error(fmt::format("--policies: unknown policy '{}' (accepted: none, exact:K, gram-schmidt:K, rescale)", item));
+      throw config_error(fmt::format("--policies: unknown policy '{}' (accepted: none, exact:K, gram-schmidt:K, rescale, div-sqrt:K, max-scaled:K)", item));
     }
     out.push_back(p);
   }
@@ -203,7 +210,22 @@ Config preset_config(std::string_view name) {
     c.seeds = 2;
     return c;
   }
-  throw config_error(fmt::format("--preset: unknown preset '{}' (accepted: default, quick)", name));
+  if (name == "gate") {
+    // What the report gate runs in `make test` (reports/tests/quick_pipeline.sh): chains long
+    // enough that the fitted constants are steady, so that a change of 1.5× in c_sqrtN or
+    // in an exponent stands out (README, "The report gate"): double, both representations,
+    // none and exact:1, 10^5 steps, 8 seeds, small:0.1 (the default run's setting). Over
+    // 8 seeds the constants of disjoint seed groups agree within 8 %, over 4 within 22 %.
+    c.preset = "gate";
+    c.steps = 100000;
+    c.scalars = {ScalarKind::float64};
+    c.policies = {Policy{Policy::Kind::none, 1}, Policy{Policy::Kind::exact, 1}};
+    c.generator = Generator{Generator::Kind::small, 0.1};
+    c.seed = 1;
+    c.seeds = 8;
+    return c;
+  }
+  throw config_error(fmt::format("--preset: unknown preset '{}' (accepted: default, quick, gate)", name));
 }
 
 void validate(const Config& c) {
@@ -217,12 +239,15 @@ void validate(const Config& c) {
     throw config_error(fmt::format("--shard: {}/{} is not a shard (I must be between 1 and N)", c.shard_index, c.shard_count));
   if (c.out.empty()) throw config_error("--out: an output folder is required");
   for (const Policy& p : c.policies) {
-    if ((p.kind == Policy::Kind::exact || p.kind == Policy::Kind::gram_schmidt) && p.every < 1)
+    if (p.kind != Policy::Kind::none && p.kind != Policy::Kind::rescale && p.every < 1)
       throw config_error(fmt::format("--policies: {}: K must be at least 1", p.name()));
     for (Representation r : c.representations)
       if (!p.applies_to(r))
-        throw config_error(fmt::format("--policies: {} applies to matrices only, but --reps includes quaternion "
-                                       "(normalize quaternions with exact:K or rescale)", p.name()));
+        throw config_error(p.matrices_only()
+                               ? fmt::format("--policies: {} applies to matrices only, but --reps includes quaternion "
+                                             "(normalize quaternions with exact:K or rescale)", p.name())
+                               : fmt::format("--policies: {} applies to quaternions only, but --reps includes matrix "
+                                             "(run it with --reps quaternion)", p.name()));
   }
   if (c.generator.kind != Generator::Kind::uniform && !(c.generator.parameter > 0))
     throw config_error(fmt::format("--generator: {}: the angle must be positive", c.generator.name()));

@@ -25,11 +25,17 @@ enum class Representation { matrix, quaternion };
 enum class ScalarKind { float32, float64, long_double };
 
 struct Policy {
-  enum class Kind { none, exact, gram_schmidt, rescale };
+  // div_sqrt, max_scaled: quaternions only, earlier formulas of rot::normalize kept to
+  // compare them in the same chains (policy.hpp).
+  enum class Kind { none, exact, gram_schmidt, rescale, div_sqrt, max_scaled };
   Kind kind = Kind::none;
-  std::int64_t every = 1;  // K: renormalize after every K-th composition (exact, gram-schmidt)
-  std::string name() const;  // "none", "exact:1", "gram-schmidt:10", "rescale"
-  bool applies_to(Representation r) const { return !(kind == Kind::gram_schmidt && r == Representation::quaternion); }
+  std::int64_t every = 1;  // K: renormalize after every K-th composition (all but none, rescale)
+  std::string name() const;  // "none", "exact:1", "gram-schmidt:10", "rescale", "div-sqrt:1", "max-scaled:1"
+  bool matrices_only() const { return kind == Kind::gram_schmidt; }
+  bool quaternions_only() const { return kind == Kind::div_sqrt || kind == Kind::max_scaled; }
+  bool applies_to(Representation r) const {
+    return r == Representation::quaternion ? !matrices_only() : !quaternions_only();
+  }
   friend bool operator==(const Policy&, const Policy&) = default;
 };
 

@@ -11,6 +11,11 @@
 //                  (Å. Björck & C. Bowie, "An iterative algorithm for computing the best
 //                  estimate of an orthogonal matrix", SIAM J. Numer. Anal. 8(2), 1971), the
 //                  same first-order Newton step toward the polar factor.
+//  div-sqrt:K      quaternions only: q_i/√|q|² every K-th step, rot::normalize's formula of
+//                  5c857c4 (Eigen's normalized()), biased near unit norm (README,
+//                  "Renormalized quaternions").
+//  max-scaled:K    quaternions only: s = q/max|q_i|, then s_i/√|s|², rot::normalize's formula
+//                  before 5c857c4.
 #pragma once
 
 #include <cstdint>
@@ -29,6 +34,22 @@ Mat3<S> bjorck_bowie_step(const Mat3<S>& x) {
 }
 
 template <class S>
+Quaternion<S> normalize_div_sqrt(const Quaternion<S>& q) {
+  using std::sqrt;
+  const S n = S(sqrt(squared_norm(q)));
+  return {S(q.w / n), S(q.x / n), S(q.y / n), S(q.z / n)};
+}
+
+template <class S>
+Quaternion<S> normalize_max_scaled(const Quaternion<S>& q) {
+  using std::sqrt;
+  const S m = detail::max_abs(q);
+  const Quaternion<S> s{S(q.w / m), S(q.x / m), S(q.y / m), S(q.z / m)};
+  const S n = S(sqrt(squared_norm(s)));
+  return {S(s.w / n), S(s.x / n), S(s.y / n), S(s.z / n)};
+}
+
+template <class S>
 void apply_policy(const Policy& p, std::int64_t n, Quaternion<S>& q) {
   switch (p.kind) {
     case Policy::Kind::none: return;
@@ -36,6 +57,12 @@ void apply_policy(const Policy& p, std::int64_t n, Quaternion<S>& q) {
       if (n % p.every == 0) q = normalize(q);
       return;
     case Policy::Kind::rescale: q = rescale_first_order(q); return;
+    case Policy::Kind::div_sqrt:
+      if (n % p.every == 0) q = normalize_div_sqrt(q);
+      return;
+    case Policy::Kind::max_scaled:
+      if (n % p.every == 0) q = normalize_max_scaled(q);
+      return;
     case Policy::Kind::gram_schmidt: return;  // refused by validate() for quaternions
   }
 }
@@ -51,6 +78,8 @@ void apply_policy(const Policy& p, std::int64_t n, Mat3<S>& m) {
       if (n % p.every == 0) m = gram_schmidt(m);
       return;
     case Policy::Kind::rescale: m = bjorck_bowie_step(m); return;
+    case Policy::Kind::div_sqrt:
+    case Policy::Kind::max_scaled: return;  // refused by validate() for matrices
   }
 }
 

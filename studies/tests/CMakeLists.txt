@@ -9,6 +9,13 @@ if(TARGET rotcheck OR EXISTS ${CMAKE_SOURCE_DIR}/src/cli/CMakeLists.txt)
   target_compile_definitions(rot_study_drift_test PRIVATE ROTCHECK_EXE="$<TARGET_FILE:rotcheck>")
   add_dependencies(rot_study_drift_test rotcheck)  # the CLI tests must not run a stale binary
 endif()
+# The per-operation error split of renormalized double quaternion chains, normalize formula
+# by formula (the README's "Renormalized quaternions"): a few seconds, no study run.
+rot_add_test(rot_study_drift_normalize_test
+  SOURCES drift_normalize_test.cpp
+  LABELS study
+  LIBS rot_studies
+  TIMEOUT 120)
 # The accuracy and lecture studies (studies/accuracy, studies/lecture): quick presets and
 # their invariants.
 rot_add_test(rot_study_accuracy_test

@@ -389,6 +389,12 @@ TEST(DriftConfig, InvalidCombinationsAreRefusedWithAClearMessage) {
   c.out = "unused";
   c.policies = drift::parse_policies("gram-schmidt:1");
   EXPECT_NE(message([&] { drift::validate(c); }).find("matrices only"), std::string::npos);
+  c.policies = drift::parse_policies("max-scaled:1,div-sqrt:2");  // earlier normalize formulas
+  EXPECT_EQ(c.policies.front().name(), "div-sqrt:2");
+  EXPECT_NE(message([&] { drift::validate(c); }).find("quaternions only"), std::string::npos);
+  c.representations = drift::parse_representations("quaternion");
+  EXPECT_NO_THROW(drift::validate(c));
+  EXPECT_EQ(drift::preset_config("gate").steps, 100000);
   EXPECT_NE(message([] { drift::preset_config("huge"); }).find("unknown preset"), std::string::npos);
 }
 
