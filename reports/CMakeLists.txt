@@ -42,6 +42,12 @@ add_test(NAME report.quick_studies_gate
           $<TARGET_FILE:rot_report_test> ${CMAKE_CURRENT_SOURCE_DIR}/baseline.json
           ${CMAKE_CURRENT_BINARY_DIR}/quick-pipeline)
 set_tests_properties(report.quick_studies_gate PROPERTIES LABELS report SKIP_RETURN_CODE 77 TIMEOUT 900)
+# The gate fails on a drift constant changed by 1.5x (a doctored drift_fits.csv) and passes
+# the unchanged run (drift_gate_test.sh; one `study drift --preset gate` run).
+add_test(NAME report.drift_gate_sees_1.5x
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/drift_gate_test.sh $<TARGET_FILE:rotcheck>
+          ${CMAKE_CURRENT_BINARY_DIR}/drift-gate-test)
+set_tests_properties(report.drift_gate_sees_1.5x PROPERTIES LABELS report TIMEOUT 300)
 
 # `rotcheck report` on bad input names the file on stderr and still writes the page.
 add_test(NAME report.cli_names_bad_file

@@ -5,10 +5,15 @@
 //    FMA contraction, libm) moves them, by a fraction of an ulp on single inputs. Margin:
 //    5 % relative, at least 0.25 u.
 //  - NaN counts: no margin; any new NaN fails.
-//  - fitted growth exponents of the angle error: deterministic for a fixed seed too, but any
-//    change in the rounding of a step (even a benign one) perturbs the chains like a change
-//    of seed, and the seed-to-seed scatter of a fitted exponent over short chains is about
-//    0.1 (issue 5: 0.46–0.60 across configurations). Margin: 0.15 absolute.
+//  - the drift fits of the angle error (drift_fits.csv, metric angle_u): the exponent and
+//    the constant c of c·√N·u, per (scalar, representation, policy, generator). The gate
+//    runs them on `study drift --preset gate` (10^5 steps, 4 seeds), deterministic for a
+//    fixed seed and build. Two-sided: a constant that moves down beyond the margin fails
+//    too ("changed"), since a deterministic drift constant that moves by half means that
+//    the numerics changed (5c857c4 changed normalize and the gate, seeing a 2000-step
+//    "improvement", let the renormalized quaternion's drift double at 10^6 steps;
+//    studies/drift/README.md). Margins: c_sqrtN kCsqrtNMargin relative, exponent
+//    kExponentMargin relative; their derivation is at the constants below.
 //  - angle error and defects at the largest N, maximum over the seeds: the same perturbation
 //    argument, with a seed-to-seed scatter of 2–3× in a single chain's value; the maximum
 //    over seeds is steadier. Margin: 100 % relative (a doubling fails), at least 2 u of the
@@ -30,6 +35,20 @@ namespace {
 
 using Json = nlohmann::json;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The drift fits' margins (two-sided). The gate's sample is deterministic: the same build
+// gives the same bytes, so a margin only has to absorb a build change (compiler, FMA
+// contraction, libm) that alters some roundings of the steps, which perturbs the chains like
+// a change of seed. Measured (studies/drift/README.md, "The report gate on drift"): over 3
+// disjoint groups of the gate's 8 seeds (seeds 1–24), each group's c_sqrtN lies within 8 % of
+// the 24 seeds' and its exponent within 7 %. 25 % sits three times above that and below the
+// 1.5× change (+50 %, or −33 % for ÷1.5) the gate must catch.
+constexpr double kCsqrtNMargin = 0.25;
+constexpr double kExponentMargin = 0.25;
+constexpr const char* kCsqrtNWhy =
+    "drift constant c_sqrtN: 25 % relative either way; a change of 1.5x fails, disjoint groups of the gate's 8 seeds agree within 8 %";
+constexpr const char* kExponentWhy =
+    "drift exponent: 25 % relative either way; a change of 1.5x fails, disjoint groups of the gate's 8 seeds agree within 7 %";
 
 double unit_roundoff(const std::string& scalar) {
   if (scalar == "float") return std::ldexp(1.0, -24);
@@ -61,7 +80,7 @@ Json configuration(const Dataset& d) {
 bool BaselineCheck::failed() const {
   if (!problems.empty()) return true;
   return std::any_of(lines.begin(), lines.end(),
-                     [](const Line& l) { return l.status == "worse" || l.status == "missing"; });
+                     [](const Line& l) { return l.status == "worse" || l.status == "changed" || l.status == "missing"; });
 }
 
 std::vector<KeyFigure> key_figures(const Dataset& data) {
@@ -82,11 +101,14 @@ std::vector<KeyFigure> key_figures(const Dataset& data) {
     out.push_back({k, v, 0.05, 0.25, "u", "accuracy maximum: deterministic for a fixed seed; 5 % relative, at least 0.25 u"});
   for (const auto& [k, v] : nans) out.push_back({k, v, 0.0, 0.0, "count", "NaN results: none may appear"});
 
-  // fitted exponents of the angle error
+  // fitted exponents and constants of the angle error (angle_rad has the same fit: the
+  // same series divided by u)
   for (const auto& f : data.drift_fits)
-    if (f.metric == "angle_u" || f.metric == "angle_rad")
-      out.push_back({fmt::format("drift.exponent/{}/{}/{}/{}/{}", f.scalar, f.representation, f.policy, f.generator, f.metric),
-                     f.exponent, 0.0, 0.15, "1", "fitted exponent: 0.15 absolute (seed-to-seed scatter of a fit ≈ 0.1)"});
+    if (f.metric == "angle_u") {
+      const std::string tail = fmt::format("{}/{}/{}/{}/{}", f.scalar, f.representation, f.policy, f.generator, f.metric);
+      out.push_back({"drift.exponent/" + tail, f.exponent, kExponentMargin, 0.0, "1", kExponentWhy, true});
+      out.push_back({"drift.c_sqrtN/" + tail, f.c_sqrtN, kCsqrtNMargin, 0.0, "u", kCsqrtNWhy, true});
+    }
 
   // angle error and defects at the largest N of each chain: maximum over the seeds
   std::map<std::tuple<std::string, std::string, std::string, std::string, std::string>, std::map<double, double>> at;
@@ -109,7 +131,8 @@ std::vector<KeyFigure> key_figures(const Dataset& data) {
 nlohmann::json baseline_json(const Dataset& data) {
   Json j;
   j["what"] = "Key figures of the default quick studies for `rotcheck report --check-baseline` (reports/README.md). "
-              "A figure is worse when value > baseline + max(margin_rel * |baseline|, margin_abs); lower is better.";
+              "A figure is worse when value > baseline + max(margin_rel * |baseline|, margin_abs); lower is better, "
+              "except for a two_sided figure, which fails as changed when value < baseline - that margin.";
   j["schema_version"] = 1;
   j["configuration"] = configuration(data);
   Json figures = Json::object();
@@ -120,6 +143,7 @@ nlohmann::json baseline_json(const Dataset& data) {
     f["margin_abs"] = k.margin_abs;
     f["unit"] = k.unit;
     f["why"] = k.why;
+    if (k.two_sided) f["two_sided"] = true;
     figures[k.key] = f;
   }
   j["figures"] = figures;
@@ -168,7 +192,7 @@ BaselineCheck check_baseline(const Dataset& data, const std::filesystem::path& b
     } else {
       line.value = it->second.value;
       if (!(line.value <= line.base + line.allowed)) line.status = "worse";  // NaN is worse
-      else if (line.value < line.base - line.allowed) line.status = "better";
+      else if (line.value < line.base - line.allowed) line.status = f.value("two_sided", false) ? "changed" : "better";
       else line.status = "same";
       now.erase(it);
     }

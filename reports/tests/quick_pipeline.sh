@@ -1,6 +1,9 @@
 #!/bin/sh
 # The report of the quick studies, as `make test` checks it (label report):
 #   quick studies -> rotcheck report --check-baseline -> the page opened in headless Chromium.
+# The drift study runs its `gate` preset (10^5 steps, double, 8 seeds; ~5.5 s CPU, 2.8 s on
+# two idle cores, against 0.1 s for the quick preset's 2000 steps): long enough that the gate
+# sees a 1.5x change of a fitted drift constant (studies/drift/README.md).
 # usage: quick_pipeline.sh ROTCHECK REPORT_TEST_BINARY BASELINE WORKDIR
 # Exit 77 (CTest: skipped) while a stage it needs does not exist yet; otherwise the exit
 # status of the gate, or 1 when a stage fails.
@@ -11,7 +14,7 @@ for s in drift accuracy; do
 done
 [ -f "$BASE" ] || { echo "SKIP: no baseline $BASE yet (make one: rotcheck report --update-baseline)"; exit 77; }
 rm -rf "$W" && mkdir -p "$W/studies" || exit 1
-"$R" study drift --preset quick --out "$W/studies" || { echo "FAIL: study drift --preset quick"; exit 1; }
+"$R" study drift --preset gate --out "$W/studies" || { echo "FAIL: study drift --preset gate"; exit 1; }
 "$R" study accuracy --preset quick --out "$W/studies" || { echo "FAIL: study accuracy --preset quick"; exit 1; }
 if "$R" study lecture --help >/dev/null 2>&1; then
   "$R" study lecture --out "$W/studies" || { echo "FAIL: study lecture"; exit 1; }

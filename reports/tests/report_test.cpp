@@ -10,6 +10,7 @@
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <tuple>
 
 #include <rot_reports/report.hpp>
 
@@ -293,13 +294,26 @@ TEST(Baseline, WorseBeyondTheMarginFailsAndNamesTheFigure) {
   EXPECT_EQ(line_of(check_baseline(data, file), acc_key).status, "better");
   EXPECT_FALSE(check_baseline(data, file).failed());  // improvements are reported, not failures
 
-  // Exponents: absolute margin 0.15.
+  // Drift fits (metric angle_u): exponent and c_sqrtN, 25 % relative, two-sided: a fall
+  // beyond the margin fails too ("changed").
   auto& fit = data.drift_fits.front();
-  const std::string fit_key = "drift.exponent/" + fit.scalar + "/" + fit.representation + "/" + fit.policy + "/" + fit.generator + "/" + fit.metric;
-  fit.exponent += 0.14;
-  EXPECT_EQ(line_of(check_baseline(data, file), fit_key).status, "same");
-  fit.exponent += 0.02;
-  EXPECT_EQ(line_of(check_baseline(data, file), fit_key).status, "worse");
+  ASSERT_EQ(fit.metric, "angle_u");
+  const std::string tail = fit.scalar + "/" + fit.representation + "/" + fit.policy + "/" + fit.generator + "/" + fit.metric;
+  const std::string fit_key = "drift.exponent/" + tail, c_key = "drift.c_sqrtN/" + tail;
+  const double e0 = fit.exponent, c0 = fit.c_sqrtN;
+  for (auto [value, key, base] : {std::tuple{&fit.exponent, fit_key, e0}, std::tuple{&fit.c_sqrtN, c_key, c0}}) {
+    *value = base * 1.24;
+    EXPECT_EQ(line_of(check_baseline(data, file), key).status, "same") << key;
+    *value = base * 1.26;
+    EXPECT_EQ(line_of(check_baseline(data, file), key).status, "worse") << key;
+    *value = base * 0.76;
+    EXPECT_EQ(line_of(check_baseline(data, file), key).status, "same") << key;
+    *value = base / 1.5;
+    BaselineCheck down = check_baseline(data, file);
+    EXPECT_EQ(line_of(down, key).status, "changed") << key;
+    EXPECT_TRUE(down.failed()) << key;
+    *value = base;
+  }
 
   // A new NaN fails at once.
   for (auto& r : data.accuracy)

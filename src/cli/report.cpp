@@ -50,12 +50,12 @@ void add_report_command(CLI::App& app, Context& ctx) {
           ++same;
           continue;
         }
-        worse += l.status == "worse" || l.status == "missing";
+        worse += l.status == "worse" || l.status == "changed" || l.status == "missing";
         better += l.status == "better";
         std::printf("baseline: %-6s %s: baseline %.4g, now %.4g (allowed ±%.3g)\n", l.status.c_str(), l.key.c_str(),
                     l.base, l.value, l.allowed);
       }
-      std::printf("baseline %s: %d worse or missing, %d better, %d within margin (%s)\n",
+      std::printf("baseline %s: %d worse, changed or missing, %d better, %d within margin (%s)\n",
                   c.failed() ? "FAILED" : "passed", worse, better, same, opt->baseline.c_str());
       if (c.failed()) ctx.exit_code = 1;
     }

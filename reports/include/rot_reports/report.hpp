@@ -104,6 +104,9 @@ struct KeyFigure {
   double margin_rel = 0, margin_abs = 0;
   std::string unit;  // "u", "1" (exponent), "count", or the metric's own unit
   std::string why;   // which margin rule applies (printed in the README and the page)
+  // Two-sided: a value below baseline − allowed fails too (status "changed"), for figures
+  // where a large move either way means the numerics changed (the drift fits).
+  bool two_sided = false;
 };
 std::vector<KeyFigure> key_figures(const Dataset& data);
 
@@ -111,11 +114,11 @@ struct BaselineCheck {
   struct Line {
     std::string key;
     double base = 0, value = 0, allowed = 0;
-    std::string status;  // "worse", "better", "same", "missing", "new"
+    std::string status;  // "worse", "better", "same", "missing", "new", "changed" (two-sided, lower)
   };
   std::vector<Line> lines;
   std::vector<std::string> problems;  // the baseline file itself unreadable, config mismatch
-  bool failed() const;                // a worse or missing figure, or a problem
+  bool failed() const;                // a worse, changed or missing figure, or a problem
 };
 nlohmann::json baseline_json(const Dataset& data);
 BaselineCheck check_baseline(const Dataset& data, const std::filesystem::path& baseline_file);
