@@ -33,6 +33,7 @@ namespace {
 // ---- the shared inputs, generated once in double and rounded to each scalar --------------
 struct Inputs {
   std::vector<Quaternion<double>> qa, qb, qn;  // unit, unit, non-unit (norm in [1/2, 2))
+  std::vector<Quaternion<double>> qu;          // qa·qb: near unit (norm 1 ± a few u), as in a chain
   std::vector<Mat3<double>> ma, mb;            // to_matrix(qa), to_matrix(qb)
   std::vector<Vec3<double>> v, axis;           // unit vectors
   std::vector<double> angle, t;                // angle in [−π, π), t in [0, 1)
@@ -54,6 +55,7 @@ const Inputs& inputs() {
       r.angle.push_back(pi<double>() * (2.0 * uniform_01<double>(rng) - 1.0));
       r.t.push_back(uniform_01<double>(rng));
     }
+    for (std::size_t i = 0; i < kPool; ++i) r.qu.push_back(compose(r.qa[i], r.qb[i]));
     return r;
   }();
   return in;
@@ -217,7 +219,7 @@ struct GlmImpl {
 // ---- the pools of one adapter --------------------------------------------------------------
 template <class I, class S>
 struct Pools {
-  std::vector<typename I::Q> qa, qb, qn;
+  std::vector<typename I::Q> qa, qb, qn, qu;
   std::vector<typename I::M> ma, mb;
   std::vector<typename I::V> v;
   std::vector<typename I::AA> aa;
@@ -228,6 +230,7 @@ struct Pools {
       qa.push_back(I::q(in.qa[i]));
       qb.push_back(I::q(in.qb[i]));
       qn.push_back(I::q(in.qn[i]));
+      qu.push_back(I::q(in.qu[i]));
       ma.push_back(I::m(in.ma[i]));
       mb.push_back(I::m(in.mb[i]));
       v.push_back(I::v(in.v[i]));
@@ -392,6 +395,14 @@ void register_impl() {
   });
   add("normalize", in, sn, "latency", [P](benchmark::State& s) {
     unary_chain<I, S>(s, P().qn, [](const Q& x) { return I::normalize(x); });
+  });
+  // The renormalization of a chain: inputs off unit norm by a few u (rot's near-unit path).
+  add("normalize_near_unit", in, sn, "throughput", [P](benchmark::State& s) {
+    const auto& p = P();
+    throughput(s, [&](std::size_t i) { return I::normalize(p.qu[i]); });
+  });
+  add("normalize_near_unit", in, sn, "latency", [P](benchmark::State& s) {
+    unary_chain<I, S>(s, P().qu, [](const Q& x) { return I::normalize(x); });
   });
   add("euler_from_mat", in, sn, "throughput", [P](benchmark::State& s) {
     const auto& p = P();
