@@ -186,16 +186,30 @@ template <Scalar S>
 // above 2^-g+1 − 2^-p+2 > √ε (or not finite), which the caller's test |t| < √ε refuses.
 // Needs round-to-nearest evaluation in S itself (FLT_EVAL_METHOD 0 for double; x87 long
 // double evaluates in long double).
+// The sums pair (w, y) and (x, z), the lanes of the SSE2 form below, so that both give the
+// same bits (Counted<double> takes the generic form).
 template <Scalar S>
 inline S squared_norm_minus_one(const Quaternion<S>& q) {
   constexpr int p = std::numeric_limits<S>::digits;
   constexpr int g = (p - 3) / 2;
+#if defined(__SSE2__)
+  if constexpr (std::is_same_v<S, double>) {  // the same operations, two lanes at a time
+    const __m128d big = _mm_set1_pd(std::ldexp(1.5, p - 1 - g));
+    const __m128d wx = _mm_set_pd(q.x, q.w), yz = _mm_set_pd(q.z, q.y);
+    const __m128d a1 = _mm_sub_pd(_mm_add_pd(wx, big), big), a2 = _mm_sub_pd(_mm_add_pd(yz, big), big);
+    const __m128d b1 = _mm_sub_pd(wx, a1), b2 = _mm_sub_pd(yz, a2);
+    const __m128d hi = _mm_add_pd(_mm_mul_pd(a1, a1), _mm_mul_pd(a2, a2));  // (aw² + ay², ax² + az²)
+    const __m128d lo = _mm_add_pd(_mm_mul_pd(b1, _mm_add_pd(a1, wx)), _mm_mul_pd(b2, _mm_add_pd(a2, yz)));
+    const double high = (_mm_cvtsd_f64(hi) + _mm_cvtsd_f64(_mm_unpackhi_pd(hi, hi))) - 1.0;  // exact
+    return high + (_mm_cvtsd_f64(lo) + _mm_cvtsd_f64(_mm_unpackhi_pd(lo, lo)));
+  }
+#endif
   const S big = S(std::ldexp(1.5, p - 1 - g));  // exact: a power of two times 3/2
   const S aw = S(S(q.w + big) - big), ax = S(S(q.x + big) - big), ay = S(S(q.y + big) - big),
           az = S(S(q.z + big) - big);
   const S bw = S(q.w - aw), bx = S(q.x - ax), by = S(q.y - ay), bz = S(q.z - az);
-  const S high = S(S(S(aw * aw + ax * ax) + S(ay * ay + az * az)) - S(1));  // exact
-  const S low = S(S(bw * S(aw + q.w) + bx * S(ax + q.x)) + S(by * S(ay + q.y) + bz * S(az + q.z)));
+  const S high = S(S(S(aw * aw + ay * ay) + S(ax * ax + az * az)) - S(1));  // exact
+  const S low = S(S(bw * S(aw + q.w) + by * S(ay + q.y)) + S(bx * S(ax + q.x) + bz * S(az + q.z)));
   return S(high + low);
 }
 
@@ -208,6 +222,15 @@ inline S squared_norm_minus_one(const Quaternion<S>& q) {
 template <Scalar S>
 inline Quaternion<S> near_unit_normalize(const Quaternion<S>& q, const S& t) {
   const S c = S(t * S(S(S(3) / S(8)) * t - S(S(1) / S(2))));
+#if defined(__SSE2__)
+  if constexpr (std::is_same_v<S, double>) {  // the same operations, two lanes at a time
+    const __m128d cc = _mm_set1_pd(c);
+    const __m128d wx = _mm_set_pd(q.x, q.w), yz = _mm_set_pd(q.z, q.y);
+    const __m128d rwx = _mm_add_pd(wx, _mm_mul_pd(wx, cc)), ryz = _mm_add_pd(yz, _mm_mul_pd(yz, cc));
+    return {_mm_cvtsd_f64(rwx), _mm_cvtsd_f64(_mm_unpackhi_pd(rwx, rwx)), _mm_cvtsd_f64(ryz),
+            _mm_cvtsd_f64(_mm_unpackhi_pd(ryz, ryz))};
+  }
+#endif
   return {S(q.w + q.w * c), S(q.x + q.x * c), S(q.y + q.y * c), S(q.z + q.z * c)};
 }
 }  // namespace detail
