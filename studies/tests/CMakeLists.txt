@@ -9,6 +9,14 @@ if(TARGET rotcheck OR EXISTS ${CMAKE_SOURCE_DIR}/src/cli/CMakeLists.txt)
   target_compile_definitions(rot_study_drift_test PRIVATE ROTCHECK_EXE="$<TARGET_FILE:rotcheck>")
   add_dependencies(rot_study_drift_test rotcheck)  # the CLI tests must not run a stale binary
 endif()
+# The numbers of studies/drift/README.md's result tables against the committed runs
+# (studies/drift/last-run/): reads files only, no study run.
+rot_add_test(rot_study_drift_readme_test
+  SOURCES drift_readme_test.cpp
+  LABELS study
+  LIBS rot_studies
+  TIMEOUT 60)
+target_compile_definitions(rot_study_drift_readme_test PRIVATE ROT_DRIFT_DIR="${CMAKE_SOURCE_DIR}/studies/drift")
 # The per-operation error split of renormalized double quaternion chains, normalize formula
 # by formula (the README's "Renormalized quaternions"): a few seconds, no study run.
 rot_add_test(rot_study_drift_normalize_test
