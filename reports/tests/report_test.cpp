@@ -117,11 +117,11 @@ void check_in_chromium(const fs::path& report_dir) {
   ASSERT_NE(ledger, std::string::npos);
   const std::string table = d.substr(ledger, d.find("</table>", ledger) - ledger);
   for (int c = 1; c <= 29; ++c) {
-    const std::string head = "<tr><td class=\"rowhead\">C" + std::to_string(c) + "</td>";
+    const std::string head = "<tr id=\"ledger-table-C" + std::to_string(c) + "\"><td class=\"rowhead\">C" + std::to_string(c) + "</td>";
     const std::size_t row_at = table.find(head);
     ASSERT_NE(row_at, std::string::npos) << "C" << c << " is not in the ledger";
     const std::string row = table.substr(row_at, table.find("</tr>", row_at) - row_at);
-    const std::regex row_re("<tr><td class=\"rowhead\">C" + std::to_string(c) +
+    const std::regex row_re("<tr id=\"ledger-table-C" + std::to_string(c) + "\"><td class=\"rowhead\">C" + std::to_string(c) +
                             "</td><td>[^<]*</td><td class=\"verdict [a-z]+\">(<a [^>]*>)?[a-z ]+");
     EXPECT_TRUE(std::regex_search(row, row_re)) << "C" << c << " has no verdict cell: " << row;
   }
