@@ -40,9 +40,16 @@ configure: deps
 build: configure
 	cmake --build --preset $(PRESET) -j $(JOBS)
 
+# The properties run with a fixed seed (ROT_PROPERTY_SEED in the CMake cache, set through
+# CTest in cmake/RotHelpers.cmake) unless RC_PARAMS is set; the regime gate runs after ctest
+# whatever ctest's verdict, and either failing fails the target.
 test: build
-	ctest --preset $(PRESET) -j $(JOBS)
-	@tools/show-regimes.sh $(BUILD_DIR)
+	@if [ -n "$${RC_PARAMS:-}" ]; then echo "property seed: from RC_PARAMS='$$RC_PARAMS' (replay: RC_PARAMS='$$RC_PARAMS')"; \
+	  else seed=$$(sed -n 's/^ROT_PROPERTY_SEED:[A-Z]*=//p' $(BUILD_DIR)/CMakeCache.txt); \
+	  echo "property seed: $$seed (replay: RC_PARAMS=seed=$$seed)"; fi
+	@rm -f $(BUILD_DIR)/property-records/*.tsv
+	@status=0; ctest --preset $(PRESET) -j $(JOBS) || status=$$?; \
+	  tools/show-regimes.sh $(BUILD_DIR) || status=1; exit $$status
 
 report: build
 	$(ROTCHECK) study drift --preset default --out $(STUDY_DIR)
@@ -61,9 +68,17 @@ report: build
 asan:
 	$(MAKE) test PRESET=asan
 
+# 10,000 cases per property, MPFR-256 included, with a random seed (or PROPERTY_SEED=N) that
+# it prints; the summary goes to $(STUDY_DIR)/properties-thorough.json (tools/property-summary.sh
+# gives its schema), then the regime gate runs.
 properties-thorough:
 	$(MAKE) build
-	RC_PARAMS="max_success=10000" ctest --preset $(PRESET) -L property -j $(JOBS)
+	@seed=$${PROPERTY_SEED:-$$(od -An -N8 -tu8 /dev/urandom | tr -d ' ')}; params="seed=$$seed max_success=10000"; \
+	  echo "property seed: $$seed (replay: RC_PARAMS=\"$$params\")"; \
+	  rm -f $(BUILD_DIR)/property-records/*.tsv; started=$$(date -u +%Y-%m-%dT%H:%M:%SZ); t0=$$(date +%s); status=0; \
+	  RC_PARAMS="$$params" ROT_PROPERTY_THOROUGH=1 ctest --preset $(PRESET) -L property -j $(JOBS) || status=$$?; \
+	  tools/property-summary.sh $(BUILD_DIR) $(STUDY_DIR)/properties-thorough.json "$$seed" "$$params" $$status $$started $$(( $$(date +%s) - t0 )) || status=1; \
+	  tools/show-regimes.sh $(BUILD_DIR) || status=1; exit $$status
 
 accuracy-full: build
 	$(ROTCHECK) study accuracy --preset default --samples 1000000 --out $(STUDY_DIR)

@@ -11,6 +11,16 @@ if(ROT_SANITIZE)
   target_link_options(rot_project_options INTERFACE -fsanitize=address,undefined)
 endif()
 
+# The reproducible gate (issue 15): every test that links RapidCheck runs under CTest with
+# RC_PARAMS=seed=ROT_PROPERTY_SEED unless the caller's environment has RC_PARAMS (then the
+# caller's wins: support/scalars.hpp, apply_default_rc_params). `make test` prints the seed;
+# `make properties-thorough` passes a random one of its own. Property runs leave their
+# outcome and regime counts in ROT_PROPERTY_RECORDS_DIR (support/check.hpp, write_record),
+# read by tools/show-regimes.sh and tools/property-summary.sh.
+set(ROT_PROPERTY_SEED "20261216" CACHE STRING "RapidCheck seed of the property tests under CTest (when RC_PARAMS is unset)")
+set(ROT_PROPERTY_RECORDS_DIR "${CMAKE_BINARY_DIR}/property-records")
+file(MAKE_DIRECTORY "${ROT_PROPERTY_RECORDS_DIR}")
+
 # rot_add_test(NAME SOURCES src... LABELS label... [LIBS lib...] [TIMEOUT s])
 # One GoogleTest executable, its tests discovered into CTest with the given labels.
 function(rot_add_test name)
@@ -25,8 +35,15 @@ function(rot_add_test name)
   # -ffast-math does not depend on the optimization level.
   target_compile_options(${name} PRIVATE ${ROT_TEST_COMPILE_OPTIONS})
   target_link_libraries(${name} PRIVATE rot::rot rot_project_options GTest::gtest GTest::gtest_main ${ARG_LIBS})
+  set(env "")
+  if("rapidcheck" IN_LIST ARG_LIBS)
+    # Two properties with one value each: a two-element ENVIRONMENT list does not survive
+    # gtest_discover_tests' re-quoting (its second element is dropped).
+    set(env ENVIRONMENT "ROT_PROPERTY_DEFAULT_RC_PARAMS=seed=${ROT_PROPERTY_SEED}"
+            ENVIRONMENT_MODIFICATION "ROT_PROPERTY_RECORDS=set:${ROT_PROPERTY_RECORDS_DIR}")
+  endif()
   gtest_discover_tests(${name}
-    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT} ${env}
     DISCOVERY_TIMEOUT 120
     DISCOVERY_MODE PRE_TEST)
 endfunction()

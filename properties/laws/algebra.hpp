@@ -59,6 +59,7 @@ void productIsAssociative() {
   const auto p = *gen_quaternion<S>(0, false), q = *gen_quaternion<S>(0, false), r = *gen_quaternion<S>(0, false);
   require(Quaternion<S>((p.q * q.q) * r.q) == Quaternion<S>(p.q * (q.q * r.q)), "(pq)r != p(qr) on integers");
   const auto a = *gen_rotation<S>(), b = *gen_rotation<S>(), c = *gen_rotation<S>();
+  RC_TAG(a.regime);
   const ref::Q A = ref::promote(a.q), B = ref::promote(b.q), C = ref::promote(c.q);
   const ref::Q exact = ref::mul(ref::mul(A, B), C);
   const ref::O scale = ref::norm(A) * ref::norm(B) * ref::norm(C);
@@ -70,6 +71,7 @@ void productIsAssociative() {
 template <class S>
 void productDistributesOverSum() {
   const auto p = *gen_quaternion<S>(0, false), q = *gen_quaternion<S>(0, false), r = *gen_quaternion<S>(0, false);
+  RC_TAG(p.regime);
   require(Quaternion<S>(p.q * Quaternion<S>(q.q + r.q)) == Quaternion<S>(p.q * q.q + p.q * r.q), "p(q+r) != pq+pr");
   require(Quaternion<S>(Quaternion<S>(q.q + r.q) * p.q) == Quaternion<S>(q.q * p.q + r.q * p.q), "(q+r)p != qp+rp");
   require(Quaternion<S>(p.q - q.q) == Quaternion<S>(p.q + Quaternion<S>(-q.q)), "p-q != p+(-q)");
@@ -111,6 +113,7 @@ void normNeitherOverflowsNorUnderflows() {
 template <class S>
 void conjugateLawsHold() {
   const auto p = *gen_quaternion<S>(0, false), q = *gen_quaternion<S>(0, false);
+  RC_TAG(p.regime);
   require(rot::conjugate(rot::conjugate(p.q)) == p.q, "Q** != Q");
   require(rot::conjugate(Quaternion<S>(p.q + q.q)) == Quaternion<S>(rot::conjugate(p.q) + rot::conjugate(q.q)), "(Q+Q')* != Q*+Q'*");
   require(rot::conjugate(Quaternion<S>(p.q * q.q)) == Quaternion<S>(rot::conjugate(q.q) * rot::conjugate(p.q)), "(QQ')* != Q'*Q*");
@@ -191,6 +194,7 @@ void accurateCrossIsAccurateForNearlyParallelVectors() {
   const Vec3<S> a{big(), big(), big()};
   const Ints4 d = *gen_ints4(-4, 4);
   const Vec3<S> b{S(a.x + S(d.a)), S(a.y + S(d.b)), S(a.z + S(d.c))};
+  RC_TAG(d.a == 0 && d.b == 0 && d.c == 0 ? "identical vectors" : "nearly parallel vectors");
   const Vec3<S> c = rot::accurate_cross(a, b);
   const ref::V exact = ref::vcross(ref::promote(a), ref::promote(b));
   const ref::V got = ref::promote(c);

@@ -22,6 +22,7 @@ std::complex<S> gen_small_complex() {
 template <class S>
 void productMatchesTheFormula() {
   const std::complex<S> z = gen_small_complex<S>(), w = gen_small_complex<S>();
+  RC_TAG("small integers");
   const std::complex<S> zw = rot::rotate2d(z, w);
   require(zw == std::complex<S>(S(z.real() * w.real() - z.imag() * w.imag()), S(z.real() * w.imag() + z.imag() * w.real())), "zw differs from C7");
   require(rot::rotate2d(z, w) == rot::rotate2d(w, z), "complex product does not commute");
@@ -77,6 +78,7 @@ void rotationAnglesAdd() {
 template <class S>
 void polarFormReconstructsZ() {
   const std::complex<S> z = gen_small_complex<S>();
+  RC_TAG("small integers");
   const ref::O x = rot_props::promote(z.real()), y = rot_props::promote(z.imag());
   const ref::O nz = sqrt(x * x + y * y);
   if (nz == 0) return;

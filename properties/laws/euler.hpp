@@ -19,7 +19,7 @@ using rot::Mat3;
 using rot::Quaternion;
 
 inline rc::Gen<EulerSequence> gen_sequence() {
-  return rc::gen::map(rc::gen::inRange(0, 24), [](int i) { return rot::all_euler_sequences()[static_cast<std::size_t>(i)]; });
+  return rc::gen::map(gen_pick(0, 23), [](int i) { return rot::all_euler_sequences()[static_cast<std::size_t>(i)]; });
 }
 
 // The oracle matrix of Euler angles (conventions.hpp): intrinsic ABC = R_A(a) R_B(b) R_C(c),
@@ -66,7 +66,7 @@ rc::Gen<EulerCase<S>> gen_euler(bool allow_lock) {
     const S a = ldexp_s(S(*gen_symmetric(12867)), -12);
     const S c = ldexp_s(S(*gen_symmetric(12867)), -12);
     const int kind = allow_lock ? *rc::gen::weightedElement<int>({{3, 0}, {1, 1}, {1, 2}, {1, 3}}) : *rc::gen::weightedElement<int>({{3, 0}, {1, 3}});
-    const int which = *rc::gen::inRange(0, 2);
+    const int which = *gen_pick(0, 1);
     const S lock = static_cast<S>(lock_angle(seq, which));
     const S inward = (rot::is_proper(seq) ? (which == 0 ? S(1) : S(-1)) : (which == 0 ? S(1) : S(-1)));
     S b;
@@ -80,8 +80,8 @@ rc::Gen<EulerCase<S>> gen_euler(bool allow_lock) {
       b = lock;
       regime = "at gimbal lock";
     } else if (kind == 2) {
-      const int e = *rc::gen::inRange(34, std::max(35, std::numeric_limits<S>::digits + 10));
-      const int k = *rc::gen::inRange(1, 256);
+      const int e = *gen_pick(34, std::max(34, std::numeric_limits<S>::digits + 9));
+      const int k = *gen_pick(1, 255);
       b = S(lock + inward * ldexp_s(S(k) / S(256), -e));
       regime = "within 1e-10 of gimbal lock";
     } else {
@@ -161,8 +161,9 @@ void eulerAnglesAreInRangeAndReproduceTheRotation() {
 template <class S>
 void atGimbalLockOnlyTheCombinationMatters() {
   const EulerSequence seq = *gen_sequence();
-  const int which = *rc::gen::inRange(0, 2);
+  const int which = *gen_pick(0, 1);
   RC_TAG(rot::to_string(seq));
+  RC_TAG(rot::is_proper(seq) ? (which == 0 ? "lock at middle angle 0" : "lock at middle angle pi") : (which == 0 ? "lock at middle angle -pi/2" : "lock at middle angle pi/2"));
   const S a = ldexp_s(S(*gen_symmetric(6000)), -12), c = ldexp_s(S(*gen_symmetric(6000)), -12);
   const S d = ldexp_s(S(*gen_symmetric(6000)), -12);
   const S b = static_cast<S>(lock_angle(seq, which));
@@ -234,9 +235,10 @@ inline std::array<ref::O, 3> singular_values(const std::array<ref::V, 3>& j) {
 template <class S>
 void eulerJacobianLosesRankOnlyAtLock() {
   const EulerSequence seq = *gen_sequence();
-  const int which = *rc::gen::inRange(0, 2);
+  const int which = *gen_pick(0, 1);
   const int e = *rc::gen::inRange(8, 30);
   RC_TAG(rot::to_string(seq));
+  RC_TAG(rot::is_proper(seq) ? (which == 0 ? "lock at middle angle 0" : "lock at middle angle pi") : (which == 0 ? "lock at middle angle -pi/2" : "lock at middle angle pi/2"));
   const ref::O a = ref::O(*gen_symmetric(12867)) / 4096, c = ref::O(*gen_symmetric(12867)) / 4096;
   const ref::O lock = lock_angle(seq, which);
   const ref::O inward = (which == 0) ? ref::O(1) : ref::O(-1);
@@ -269,10 +271,11 @@ void eulerJacobianLosesRankOnlyAtLock() {
 template <class S>
 void matrixToEulerAtLockIsFlaggedAndReproducesTheRotation() {
   const EulerSequence seq = *gen_sequence();
-  const int which = *rc::gen::inRange(0, 2);
+  const int which = *gen_pick(0, 1);
   const bool exact_lock = *rc::gen::weightedElement<bool>({{2, true}, {1, false}});
   RC_TAG(rot::to_string(seq));
   RC_TAG(exact_lock ? "at gimbal lock" : "within 1e-10 of gimbal lock");
+  RC_TAG(rot::is_proper(seq) ? (which == 0 ? "lock at middle angle 0" : "lock at middle angle pi") : (which == 0 ? "lock at middle angle -pi/2" : "lock at middle angle pi/2"));
   const ref::O a = ref::O(*gen_symmetric(12867)) / 4096, c = ref::O(*gen_symmetric(12867)) / 4096;
   const ref::O inward = (which == 0) ? ref::O(1) : ref::O(-1);
   const ref::O offset = exact_lock ? ref::O(0) : ldexp(ref::O(*rc::gen::inRange(1, 256)), -8 - *rc::gen::inRange(34, 60));

@@ -7,10 +7,18 @@
 #pragma once
 
 #include <rapidcheck.h>
+#include <unistd.h>
 
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <string>
+
+#include "scalars.hpp"
 
 namespace rot_props {
 
@@ -21,21 +29,34 @@ struct Outcome {
   std::string message;      // RapidCheck's report (counterexample, distribution, ...)
   rc::detail::Example counterexample;
   std::string failure;      // the description of the failing assertion
+  std::map<std::string, int> regimes;  // cases per RC_TAG/RC_CLASSIFY tag (a case may carry several)
+  std::uint64_t seed = 0;   // RapidCheck's seed for this run
+  double seconds = 0;
 };
 
 template <class Fn>
 Outcome run_property(const std::string& id, Fn&& fn) {
+  apply_default_rc_params();
   rc::detail::TestMetadata metadata;
   metadata.id = id;
   metadata.description = id;
+  const auto start = std::chrono::steady_clock::now();
   const auto result = rc::detail::checkTestable(std::forward<Fn>(fn), metadata);
   Outcome out;
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.seed = rc::detail::configuration().testParams.seed;
   std::ostringstream ss;
   rc::detail::printResultMessage(result, ss);
   out.message = ss.str();
   if (result.template is<rc::detail::SuccessResult>()) {
     out.passed = true;
-    out.cases = result.template get<rc::detail::SuccessResult>().numSuccess;
+    const auto& success = result.template get<rc::detail::SuccessResult>();
+    out.cases = success.numSuccess;
+    for (const auto& [tags, count] : success.distribution)
+      for (const std::string& tag : tags) {  // RC_TAG shows a string quoted: "tiny angle"
+        const bool quoted = tag.size() >= 2 && tag.front() == '"' && tag.back() == '"';
+        out.regimes[quoted ? tag.substr(1, tag.size() - 2) : tag] += count;
+      }
   } else if (result.template is<rc::detail::FailureResult>()) {
     const auto& f = result.template get<rc::detail::FailureResult>();
     out.falsified = true;
@@ -46,25 +67,65 @@ Outcome run_property(const std::string& id, Fn&& fn) {
   return out;
 }
 
+// The line that replays a property run: RapidCheck's seed, this executable, the test.
+inline std::string replay_line(const std::string& gtest_id, std::uint64_t seed) {
+  char exe[4096] = {};
+  const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
+  std::ostringstream os;
+  os << "replay: RC_PARAMS=\"seed=" << seed << "\" " << (n > 0 ? std::string(exe, static_cast<std::size_t>(n)) : std::string("<test executable>"))
+     << " --gtest_filter='" << gtest_id << "'";
+  return os.str();
+}
+
+// With ROT_PROPERTY_RECORDS=<dir> (set by CTest, cmake/RotHelpers.cmake), every property run
+// leaves <dir>/<Suite>.<scalar>.<law>.tsv: its outcome, cases, seconds, seed and the cases per
+// regime tag, which tools/show-regimes.sh and tools/property-summary.sh read. Written to a
+// temporary file and renamed, so a reader never sees half a record; a record saying "did not
+// finish" (written before the run) marks a run that crashed or timed out.
+inline void write_record(const std::string& gtest_id, const char* verdict, const Outcome& out) {
+  const char* dir = std::getenv("ROT_PROPERTY_RECORDS");
+  if (!dir || !*dir) return;
+  std::string name = gtest_id;
+  for (char& c : name)
+    if (c == '/') c = '.';
+  const std::string path = std::string(dir) + "/" + name + ".tsv", tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp);
+    f << "id\t" << gtest_id << "\nverdict\t" << verdict << "\ncases\t" << out.cases << "\nseconds\t" << out.seconds << "\nseed\t" << out.seed << "\n";
+    for (const auto& [tag, count] : out.regimes) f << "regime\t" << tag << "\t" << count << "\n";
+    if (!f) return;
+  }
+  std::rename(tmp.c_str(), path.c_str());
+}
+
+inline std::string current_gtest_id() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  return std::string(info->test_suite_name()) + "." + info->name();
+}
+
 }  // namespace rot_props
 
 // In a TYPED_TEST: the property must hold for every case.
+// A failure prints the line that replays it (seed, executable, test).
 #define ROT_CHECK_PROPERTY(fn)                                                              \
   do {                                                                                      \
-    const auto* info_ = ::testing::UnitTest::GetInstance()->current_test_info();           \
-    const auto out_ = ::rot_props::run_property(                                            \
-        std::string(info_->test_suite_name()) + "." + info_->name(), fn);                  \
+    const std::string id_ = ::rot_props::current_gtest_id();                                \
+    ::rot_props::write_record(id_, "did not finish", ::rot_props::Outcome{});               \
+    const auto out_ = ::rot_props::run_property(id_, fn);                                   \
     std::cout << out_.message << std::endl;                                                 \
-    EXPECT_TRUE(out_.passed) << out_.message;                                               \
+    ::rot_props::write_record(id_, out_.passed ? "passed" : "failed", out_);                \
+    EXPECT_TRUE(out_.passed) << out_.message << "\n" << ::rot_props::replay_line(id_, out_.seed); \
   } while (0)
 
 // In a TYPED_TEST: a lecture counter-example — the test passes only when RapidCheck finds
 // a counterexample; the shrunk counterexample is printed.
 #define ROT_EXPECT_FALSIFIED(fn)                                                            \
   do {                                                                                      \
-    const auto* info_ = ::testing::UnitTest::GetInstance()->current_test_info();           \
-    const auto out_ = ::rot_props::run_property(                                            \
-        std::string(info_->test_suite_name()) + "." + info_->name(), fn);                  \
+    const std::string id_ = ::rot_props::current_gtest_id();                                \
+    ::rot_props::write_record(id_, "did not finish", ::rot_props::Outcome{});               \
+    const auto out_ = ::rot_props::run_property(id_, fn);                                   \
     std::cout << "expected to be falsified; RapidCheck says:\n" << out_.message << std::endl; \
-    EXPECT_TRUE(out_.falsified) << "no counterexample found:\n" << out_.message;           \
+    ::rot_props::write_record(id_, out_.falsified ? "falsified as expected" : "not falsified", out_); \
+    EXPECT_TRUE(out_.falsified) << "no counterexample found:\n" << out_.message << "\n"    \
+                                << ::rot_props::replay_line(id_, out_.seed);                \
   } while (0)

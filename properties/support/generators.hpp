@@ -4,6 +4,17 @@
 // under test with the support's own code, not the library's, so that a bug in the library
 // cannot change the inputs. Special regimes are mixed in with gen::weightedOneOf and every
 // generated case carries the name of its regime for RC_TAG.
+//
+// Size. RapidCheck passes every generator a `size` that grows from 0 to max_size over a run,
+// and gen::inRange draws from only the first size/100 of its range (gen/Numeric.hpp:
+// scaleInteger), so with a plain inRange the first cases of every run would sit at the low end
+// of every range — the regime of a quarter turn picked by k ∈ [0, 8) would be "angle 0" at size
+// 0, and a wide exponent range would never reach its far end in 100 cases.
+// gen::weightedOneOf / weightedElement / element and arbitrary<bool> ignore size. Every integer
+// pick below goes through gen_pick, which fixes the size at kNominalSize (the full range), so
+// each regime's weight is the same in every case of every run; shrinking is unchanged (towards
+// the low end, then 0 for gen_symmetric). Regime labels are given from the value actually
+// formed in S (a "near π" angle that rounds to π in S is labelled "angle pi exactly").
 #pragma once
 
 #include <rapidcheck.h>
@@ -44,6 +55,16 @@ int huge_exponent_max() {
 template <class S>
 int squarable_exponent_max() {
   return static_cast<int>(std::min(static_cast<long>(std::numeric_limits<S>::max_exponent) / 2 - 8, 8180L));
+}
+
+// "Angle near π": offsets 2^-e below π (angles) or w = 2^-e (quaternions), from e = 27 (the
+// issue's "within 1e-8 of π" in double) — but at least digits/2 + 1 where that is smaller
+// (float: 13), since a float offset of 2^-27 is below half an ulp of π (2^-23) and every such
+// angle would round to π itself — up to digits + 1 (offsets below an ulp, rounding to π: these
+// are labelled by their value).
+template <class S>
+int near_pi_exponent_min() {
+  return std::min(27, std::numeric_limits<S>::digits / 2 + 1);
 }
 
 template <class S>
@@ -96,14 +117,19 @@ struct Ints4 {
 inline std::ostream& operator<<(std::ostream& os, const Ints4& i) {
   return os << "(" << i.a << ", " << i.b << ", " << i.c << ", " << i.d << ")";
 }
+// An integer in [lo, hi] drawn uniformly whatever RapidCheck's size (see the top of this file),
+// shrinking towards lo.
+inline rc::Gen<int> gen_pick(int lo, int hi) {
+  return rc::gen::resize(rc::kNominalSize, rc::gen::inRange(lo, hi + 1));
+}
 // An integer in [−bound, bound] as sign × magnitude: RapidCheck shrinks inRange towards its
 // lower end, so a symmetric range would shrink to −bound; this shrinks to 0, then to +.
 inline rc::Gen<int> gen_symmetric(int bound) {
-  return rc::gen::map(rc::gen::tuple(rc::gen::inRange(0, bound + 1), rc::gen::arbitrary<bool>()),
+  return rc::gen::map(rc::gen::tuple(gen_pick(0, bound), rc::gen::arbitrary<bool>()),
                       [](const std::tuple<int, bool>& t) { return std::get<1>(t) ? -std::get<0>(t) : std::get<0>(t); });
 }
 inline rc::Gen<int> gen_int_in(int lo, int hi) {
-  return lo == -hi ? gen_symmetric(hi) : rc::gen::inRange(lo, hi + 1);
+  return lo == -hi ? gen_symmetric(hi) : gen_pick(lo, hi);
 }
 inline rc::Gen<Ints4> gen_ints4(int lo, int hi) {
   return rc::gen::map(rc::gen::tuple(gen_int_in(lo, hi), gen_int_in(lo, hi), gen_int_in(lo, hi), gen_int_in(lo, hi)),
@@ -151,7 +177,7 @@ rc::Gen<RotationCase<S>> gen_rotation_dyadic() {
 // Angle exactly 0: ±1 with the vector part ±0.
 template <class S>
 rc::Gen<RotationCase<S>> gen_rotation_identity() {
-  return rc::gen::map(rc::gen::inRange(0, 4), [](int s) {
+  return rc::gen::map(gen_pick(0, 3), [](int s) {
     const S w = (s & 1) ? S(-1) : S(1);
     const S z = (s & 2) ? S(-0.0) : S(0);
     return RotationCase<S>{Quaternion<S>{w, z, z, z}, "angle 0", (s & 1) ? "-1" : "+1"};
@@ -160,7 +186,7 @@ rc::Gen<RotationCase<S>> gen_rotation_identity() {
 // Quarter and half turns about the coordinate axes: (cos kπ/4, sin kπ/4 e_axis).
 template <class S>
 rc::Gen<RotationCase<S>> gen_rotation_quarter() {
-  return rc::gen::map(rc::gen::tuple(rc::gen::inRange(0, 3), rc::gen::inRange(0, 8)), [](const std::tuple<int, int>& t) {
+  return rc::gen::map(rc::gen::tuple(gen_pick(0, 2), gen_pick(0, 7)), [](const std::tuple<int, int>& t) {
     using std::sqrt;
     const int axis = std::get<0>(t), k = std::get<1>(t);
     const S h = S(sqrt(S(2))) / S(2);
@@ -177,8 +203,8 @@ template <class S>
 rc::Gen<RotationCase<S>> gen_rotation_tiny() {
   return rc::gen::exec([] {
     const Ints4 a = *gen_axis_ints(4);
-    const int e = *rc::gen::inRange(20, tiny_exponent_max<S>() + 1);
-    const int k = *rc::gen::inRange(1, 256);
+    const int e = *gen_pick(20, tiny_exponent_max<S>());
+    const int k = *gen_pick(1, 255);
     const bool neg = *rc::gen::arbitrary<bool>();
     using std::sqrt;
     const Vec3<S> n = unit_of(Vec3<S>{S(a.a), S(a.b), S(a.c)});
@@ -190,13 +216,14 @@ rc::Gen<RotationCase<S>> gen_rotation_tiny() {
                                                 std::to_string(k) + "/256*2^-" + std::to_string(e)};
   });
 }
-// Within 1e-8 of π: w = ±k/256 · 2^-e with e ≥ 27 (angle π − 2|w| ± ...), V = √(1 − w²) N.
+// Near π: w = ±k/256 · 2^-e with e ≥ near_pi_exponent_min (27, float 13; angle π − 2|w|),
+// V = √(1 − w²) N.
 template <class S>
 rc::Gen<RotationCase<S>> gen_rotation_near_pi() {
   return rc::gen::exec([] {
     const Ints4 a = *gen_axis_ints(4);
-    const int e = *rc::gen::inRange(27, tiny_exponent_max<S>() + 1);
-    const int k = *rc::gen::inRange(1, 256);
+    const int e = *gen_pick(near_pi_exponent_min<S>(), tiny_exponent_max<S>());
+    const int k = *gen_pick(1, 255);
     const bool neg = *rc::gen::arbitrary<bool>();
     using std::sqrt;
     const Vec3<S> n = unit_of(Vec3<S>{S(a.a), S(a.b), S(a.c)});
@@ -219,16 +246,20 @@ rc::Gen<RotationCase<S>> gen_rotation_half_turn() {
   });
 }
 
-// Every rotation regime, generic ones most often.
+// Every rotation regime, generic ones most often. The weights give each regime at least 10% of
+// the cases (generic 27%, angle 0 12%, quarter turn 10%, tiny angle 13%, angle near pi 13%,
+// angle pi exactly 15%, angle pi with w = −0 10%), so that 100 cases miss a regime with
+// probability ≤ 0.9^100 ≈ 3e-5, and a law that draws gen_rotation in half of its cases with
+// ≤ 0.95^100 ≈ 0.6% (the gate of tools/show-regimes.sh; make test's seed is fixed).
 template <class S>
 rc::Gen<RotationCase<S>> gen_rotation() {
-  return rc::gen::weightedOneOf<RotationCase<S>>({{6, gen_rotation_generic<S>()},
-                                                  {3, gen_rotation_dyadic<S>()},
+  return rc::gen::weightedOneOf<RotationCase<S>>({{3, gen_rotation_generic<S>()},
+                                                  {1, gen_rotation_dyadic<S>()},
                                                   {1, gen_rotation_identity<S>()},
-                                                  {1, gen_rotation_quarter<S>()},
+                                                  {3, gen_rotation_quarter<S>()},
                                                   {2, gen_rotation_tiny<S>()},
                                                   {2, gen_rotation_near_pi<S>()},
-                                                  {1, gen_rotation_half_turn<S>()}});
+                                                  {3, gen_rotation_half_turn<S>()}});
 }
 // Generic rotations only (for laws whose accuracy bound is absolute and regime-free).
 template <class S>
@@ -255,7 +286,7 @@ rc::Gen<QuaternionCase<S>> gen_quaternion(int emax, bool nonzero = true) {
     Ints4 i = *gen_ints4(-8, 8);
     if (nonzero && i.a == 0 && i.b == 0 && i.c == 0 && i.d == 0) i.a = 1;
     // e = sign·magnitude so that both signs are equally likely and e shrinks towards 0.
-    const int e = emax == 0 ? 0 : *rc::gen::weightedOneOf<int>({{2, rc::gen::just(0)}, {1, rc::gen::inRange(1, emax + 1)}, {1, rc::gen::map(rc::gen::inRange(1, emax + 1), [](int m) { return -m; })}});
+    const int e = emax == 0 ? 0 : *rc::gen::weightedOneOf<int>({{2, rc::gen::just(0)}, {1, gen_pick(1, emax)}, {1, rc::gen::map(gen_pick(1, emax), [](int m) { return -m; })}});
     const Quaternion<S> q{ldexp_s(S(i.a), e), ldexp_s(S(i.b), e), ldexp_s(S(i.c), e), ldexp_s(S(i.d), e)};
     const std::string regime = e == 0 ? "small integers" : (e > 0 ? (e > emax / 2 ? "very large norm" : "large norm") : (-e > emax / 2 ? "very small norm" : "small norm"));
     return QuaternionCase<S>{q, regime, "(" + std::to_string(i.a) + "," + std::to_string(i.b) + "," + std::to_string(i.c) + "," + std::to_string(i.d) + ")*2^" + std::to_string(e)};
@@ -277,7 +308,7 @@ template <class S>
 rc::Gen<VectorCase<S>> gen_vector() {
   return rc::gen::exec([] {
     const Ints4 i = *gen_ints4(-16, 16);
-    const int e = *rc::gen::inRange(-8, 9);
+    const int e = *gen_symmetric(8);
     return VectorCase<S>{Vec3<S>{ldexp_s(S(i.a), e), ldexp_s(S(i.b), e), ldexp_s(S(i.c), e)},
                          "(" + std::to_string(i.a) + "," + std::to_string(i.b) + "," + std::to_string(i.c) + ")*2^" + std::to_string(e)};
   });
@@ -298,10 +329,12 @@ std::ostream& operator<<(std::ostream& os, const AngleCase<S>& c) {
 template <class S>
 rc::Gen<AngleCase<S>> gen_angle_pi_multiple() {
   return rc::gen::exec([] {
-    const int m = *rc::gen::inRange(0, 11);
+    const int m = *gen_pick(0, 10);
     const int k = *gen_symmetric(2 << m);
-    const S a = ldexp_s(S(S(k) * pi_s<S>()), -m);
-    return AngleCase<S>{a, k == 0 ? "angle 0" : "multiple of pi/2^m", std::to_string(k) + "*pi/2^" + std::to_string(m)};
+    const S a = ldexp_s(S(S(k) * pi_s<S>()), -m);  // exact scaling: k = ±2^m gives ±π in S
+    const int pi_k = 1 << m;
+    return AngleCase<S>{a, k == 0 ? "angle 0" : (k == pi_k || k == -pi_k) ? "angle pi exactly" : "multiple of pi/2^m",
+                        std::to_string(k) + "*pi/2^" + std::to_string(m)};
   });
 }
 template <class S>
@@ -313,27 +346,31 @@ rc::Gen<AngleCase<S>> gen_angle_generic() {
 template <class S>
 rc::Gen<AngleCase<S>> gen_angle_special() {
   return rc::gen::exec([] {
-    const int which = *rc::gen::inRange(0, 4);
+    const int which = *gen_pick(0, 3);
     const bool neg = *rc::gen::arbitrary<bool>();
     const S sign = neg ? S(-1) : S(1);
     if (which == 0) return AngleCase<S>{neg ? S(-0.0) : S(0), "angle 0", neg ? "-0" : "+0"};
     if (which == 1) {
-      const int e = *rc::gen::inRange(20, tiny_exponent_max<S>() + 1);
-      const int k = *rc::gen::inRange(1, 256);
+      const int e = *gen_pick(20, tiny_exponent_max<S>());
+      const int k = *gen_pick(1, 255);
       return AngleCase<S>{S(sign * ldexp_s(S(k) / S(256), -e)), "tiny angle", (neg ? "-" : "") + std::to_string(k) + "/256*2^-" + std::to_string(e)};
     }
     if (which == 2) {
-      const int e = *rc::gen::inRange(27, std::numeric_limits<S>::digits + 1);
-      const int k = *rc::gen::inRange(1, 256);
-      return AngleCase<S>{S(sign * S(pi_s<S>() - ldexp_s(S(k) / S(256), -e))), "angle near pi",
+      // Offsets from 2^-near_pi_exponent_min down to below half an ulp of π (those round to π).
+      const int e = *gen_pick(near_pi_exponent_min<S>(), std::numeric_limits<S>::digits + 1);
+      const int k = *gen_pick(1, 255);
+      const S a = S(pi_s<S>() - ldexp_s(S(k) / S(256), -e));
+      return AngleCase<S>{S(sign * a), a == pi_s<S>() ? "angle pi exactly" : "angle near pi",
                           (neg ? "-(pi - " : "(pi - ") + std::to_string(k) + "/256*2^-" + std::to_string(e) + ")"};
     }
     return AngleCase<S>{S(sign * pi_s<S>()), "angle pi exactly", neg ? "-pi" : "pi"};
   });
 }
+// Special angles take 40% of the cases, 10% each for angle 0, tiny, near π and π exactly
+// (near π loses a quarter to rounding to π in float, a tenth in double: still ≥ 7%).
 template <class S>
 rc::Gen<AngleCase<S>> gen_angle() {
-  return rc::gen::weightedOneOf<AngleCase<S>>({{3, gen_angle_pi_multiple<S>()}, {4, gen_angle_generic<S>()}, {3, gen_angle_special<S>()}});
+  return rc::gen::weightedOneOf<AngleCase<S>>({{3, gen_angle_pi_multiple<S>()}, {3, gen_angle_generic<S>()}, {4, gen_angle_special<S>()}});
 }
 
 }  // namespace rot_props

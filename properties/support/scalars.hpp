@@ -49,9 +49,23 @@ struct ScalarNames {
   }
 };
 
+// The reproducible gate: CTest sets ROT_PROPERTY_DEFAULT_RC_PARAMS (seed=<fixed>, from
+// cmake/RotHelpers.cmake) for every property test; it becomes RC_PARAMS unless the user set
+// RC_PARAMS (then theirs wins, as it is). RapidCheck reads RC_PARAMS once, at its first check
+// (rc::detail::configuration()), which comes after this.
+inline void apply_default_rc_params() {
+  static const bool applied = [] {
+    if (std::getenv("RC_PARAMS")) return false;
+    const char* d = std::getenv("ROT_PROPERTY_DEFAULT_RC_PARAMS");
+    return d && ::setenv("RC_PARAMS", d, 1) == 0;
+  }();
+  (void)applied;
+}
+
 // The thorough profile: ROT_PROPERTY_THOROUGH=1, or RC_PARAMS asking for ≥ 10000 cases
 // (what `make properties-thorough` sets).
 inline bool thorough_profile() {
+  apply_default_rc_params();
   if (const char* t = std::getenv("ROT_PROPERTY_THOROUGH"); t && std::strcmp(t, "0") != 0 && *t)
     return true;
   if (const char* p = std::getenv("RC_PARAMS")) {
