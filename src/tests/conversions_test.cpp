@@ -39,6 +39,7 @@ namespace {
 
 using rot_test::mp;
 using rot_test::to_mp;
+namespace oracle = rot_test::oracle;
 
 constexpr double kAngleRoundTrip = 8;
 constexpr double kComponent = 4;
@@ -79,9 +80,9 @@ TYPED_TEST(Conversions, halfTurnsAreExactBetweenQuaternionAndMatrix) {
     rot::Vec3<S> e{S(0), S(0), S(0)};
     (axis == 0 ? e.x : axis == 1 ? e.y : e.z) = S(1);
     EXPECT_EQ(aa.axis, e);
-    EXPECT_LE(rot_test::rel_err_u(aa.angle, to_mp(rot::pi<S>())), 2.0);
+    EXPECT_LE(rot_test::rel_err_u(aa.angle, oracle::pi()), 2.0);
     const rot::RotationVector<S> rv = rot::to_rotation_vector(m);
-    EXPECT_LE(rot_test::vec_rel_err_u(rv.v, to_mp(e) * rot::pi<mp>()), 2.0);
+    EXPECT_LE(rot_test::vec_rel_err_u(rv.v, to_mp(e) * oracle::pi()), 2.0);
   }
 }
 
@@ -97,7 +98,7 @@ TYPED_TEST(Conversions, quarterTurnsInEveryRepresentation) {
     const rot::RotationVector<S> rv{S(rot::pi<S>() / S(2)) * a};
     const rot::Quaternion<S> q = rot::to_quaternion(aa);
     // Expected quaternion (cos π/4, sin π/4 a), from MPFR.
-    const mp h = mp(rot::pi<mp>() / mp(4));
+    const mp h = mp(oracle::pi() / mp(4));
     const rot::Quaternion<mp> q_exact = rot::Quaternion<mp>::from_parts(mp(cos(h)), mp(sin(h)) * to_mp(a));
     EXPECT_LE(rot_test::abs_err_u(q, q_exact), kComponent);
     EXPECT_LE(rot_test::abs_err_u(rot::to_quaternion(rv), q_exact), kComponent);
@@ -114,7 +115,7 @@ TYPED_TEST(Conversions, quarterTurnsInEveryRepresentation) {
     // And back: the matrix's axis-angle is the axis and π/2.
     const rot::AxisAngle<S> back = rot::to_axis_angle(rot::to_matrix(aa));
     EXPECT_LE(rot_test::abs_err_u(back.axis, to_mp(a)), kComponent);
-    EXPECT_LE(rot_test::rel_err_u(back.angle, mp(rot::pi<mp>() / mp(2))), kAngleRoundTrip);
+    EXPECT_LE(rot_test::rel_err_u(back.angle, mp(oracle::pi() / mp(2))), kAngleRoundTrip);
   }
 }
 
@@ -128,9 +129,8 @@ TYPED_TEST(Conversions, specialAnglesSurviveEveryRoundTrip) {
   for (const S& theta : special_angles<S>()) {
     const std::string at = "angle " + rot::detail::short_number(theta);
     const rot::AxisAngle<S> aa{n, theta};
-    const rot::AxisAngle<mp> aa_mp{to_mp(n), to_mp(theta)};
     const rot::Quaternion<S> q = rot::to_quaternion(aa);
-    const rot::Quaternion<mp> q_mp = rot::to_quaternion(aa_mp);
+    const rot::Quaternion<mp> q_mp = oracle::quaternion(to_mp(n), to_mp(theta));
     if (theta == S(0)) {  // the identity, exactly, in every representation
       EXPECT_EQ(q, rot::Quaternion<S>::identity());
       EXPECT_EQ(rot::to_axis_angle(q), (rot::AxisAngle<S>{{S(1), S(0), S(0)}, S(0)}));
@@ -149,8 +149,8 @@ TYPED_TEST(Conversions, specialAnglesSurviveEveryRoundTrip) {
     // (float's π is 3.14159274 > π), the same rotation as 2π − θ about −n: conversions
     // return angles in [0, π]. At θ = π itself either sign of the axis is right.
     const mp theta_mp = to_mp(theta);
-    const bool above_pi = theta_mp > rot::pi<mp>();
-    const mp theta_canon = above_pi ? mp(mp(2) * rot::pi<mp>() - theta_mp) : theta_mp;
+    const bool above_pi = theta_mp > oracle::pi();
+    const mp theta_canon = above_pi ? mp(mp(2) * oracle::pi() - theta_mp) : theta_mp;
     const rot::Vec3<mp> n_canon = above_pi ? rot::Vec3<mp>(-to_mp(n)) : to_mp(n);
     const bool at_pi = theta == rot::pi<S>();
     const rot::AxisAngle<S> aa2 = rot::to_axis_angle(q);
@@ -174,20 +174,23 @@ TYPED_TEST(Conversions, specialAnglesSurviveEveryRoundTrip) {
     EXPECT_LE(rve, kAngleRoundTrip + 4) << at;  // round trip plus the rv's own 4u
     worst_angle = std::max(worst_angle, rve);
     const rot::Quaternion<S> qr = rot::to_quaternion(rv);
-    EXPECT_LE(rot_test::vec_rel_err_u(qr.vec(), rot::to_quaternion(rot::RotationVector<mp>{to_mp(rv.v)}).vec()),
+    EXPECT_LE(rot_test::vec_rel_err_u(qr.vec(), oracle::vec(oracle::quaternion(to_mp(rv.v)))),
               kRelative) << at;
     // Matrices (from axis-angle and from rotation vector, both through the quaternion, the
     // lecture's Rodrigues form, and from the
     // quaternion) against MPFR of the same inputs.
     const rot::Mat3<S> m = rot::to_matrix(aa);
-    const double me = rot_test::abs_err_u(m, rot::to_matrix(aa_mp));
+    // The oracle: Rodrigues' formula about n/|n| in mp (not the library's quaternion route).
+    const rot::Mat3<mp> m_exact = oracle::matrix(to_mp(n), theta_mp);
+    const double me = rot_test::abs_err_u(m, m_exact);
     EXPECT_LE(me, kMatrix) << at;
-    EXPECT_LE(rot_test::abs_err_u(rot::to_matrix(rv), rot::to_matrix(rot::RotationVector<mp>{to_mp(rv.v)})), kMatrix) << at;
-    EXPECT_LE(rot_test::abs_err_u(rot::to_matrix(q), rot::to_matrix(q_mp)), kMatrix) << at;
+    EXPECT_LE(rot_test::abs_err_u(rot::to_matrix(rv), oracle::matrix(to_mp(rv.v))), kMatrix) << at;
+    // The matrix of the rounded q, by the textbook quaternion → matrix formula.
+    EXPECT_LE(rot_test::abs_err_u(rot::to_matrix(q), oracle::matrix(to_mp(q))), kMatrix) << at;
     // Rodrigues' form as the lecture writes it: 1 − b(n_j² + n_k²) with b ≤ 2 cancels near
     // π; its entries carry up to 2·(3u) from b·(…) plus the subtraction: ≤ 2·kMatrix.
-    EXPECT_LE(rot_test::abs_err_u(rot::to_matrix_rodrigues(aa), rot::to_matrix(aa_mp)), 2 * kMatrix) << at;
-    EXPECT_LE(rot_test::abs_err_u(rot::to_matrix_rodrigues(rv), rot::to_matrix(rot::RotationVector<mp>{to_mp(rv.v)})), 2 * kMatrix) << at;
+    EXPECT_LE(rot_test::abs_err_u(rot::to_matrix_rodrigues(aa), m_exact), 2 * kMatrix) << at;
+    EXPECT_LE(rot_test::abs_err_u(rot::to_matrix_rodrigues(rv), oracle::matrix(to_mp(rv.v))), 2 * kMatrix) << at;
     worst_mat = std::max(worst_mat, me);
     // Matrix → axis-angle: θ back, relative to θ (tiny angles included: Shepperd's w pivot
     // divides the skew entries, which are θ n to full relative accuracy).
@@ -195,7 +198,7 @@ TYPED_TEST(Conversions, specialAnglesSurviveEveryRoundTrip) {
     EXPECT_LE(rot_test::rel_err_u(aa3.angle, theta_canon), kAngleRoundTrip + kMatrix) << at;
     // Rotating a vector by the axis-angle (Rodrigues) against MPFR.
     const rot::Vec3<S> v{S(3), S(-1), S(2)};
-    EXPECT_LE(rot_test::abs_err_u(rot::rotate(aa, v), rot::rotate(aa_mp, to_mp(v)), mp(rot::norm(to_mp(v)))), kMatrix) << at;
+    EXPECT_LE(rot_test::abs_err_u(rot::rotate(aa, v), oracle::rotate(to_mp(n), theta_mp, to_mp(v)), oracle::norm(to_mp(v))), kMatrix) << at;
   }
   rot_test::report_measured("axis-angle/rotvec round-trip angle, max rel err", name, worst_angle);
   rot_test::report_measured("quaternion vector part from axis-angle, max rel err", name, worst_rel);
@@ -235,10 +238,10 @@ TYPED_TEST(Conversions, longRotationVectorsAndAnglesAreReducedToAtMostPi) {
   // 3π/2 about n is π/2 about −n.
   const S three_half_pi = S(S(3) * rot::pi<S>() / S(2));
   const rot::AxisAngle<S> aa = rot::to_axis_angle(rot::RotationVector<S>{three_half_pi * n});
-  EXPECT_LE(rot_test::rel_err_u(aa.angle, mp(rot::pi<mp>() / mp(2))), 16.0);  // 3π/2 rounded, then 2π − it: ~3u·3π/2 / (π/2) plus the round trip
+  EXPECT_LE(rot_test::rel_err_u(aa.angle, mp(oracle::pi() / mp(2))), 16.0);  // 3π/2 rounded, then 2π − it: ~3u·3π/2 / (π/2) plus the round trip
   EXPECT_LE(rot_test::abs_err_u(aa.axis, to_mp(rot::Vec3<S>(-n))), kRelative);
   const rot::RotationVector<S> rv = rot::to_rotation_vector(rot::AxisAngle<S>{n, three_half_pi});
-  EXPECT_LE(rot_test::vec_rel_err_u(rv.v, mp(rot::pi<mp>() / mp(2)) * to_mp(rot::Vec3<S>(-n))), 16.0);
+  EXPECT_LE(rot_test::vec_rel_err_u(rv.v, mp(oracle::pi() / mp(2)) * to_mp(rot::Vec3<S>(-n))), 16.0);
 }
 
 TYPED_TEST(Conversions, composeAndInverseOfAxisAngleAndRotationVector) {
@@ -247,7 +250,7 @@ TYPED_TEST(Conversions, composeAndInverseOfAxisAngleAndRotationVector) {
   const S quarter = S(rot::pi<S>() / S(2));
   // Two quarter turns about z are a half turn about z.
   const rot::AxisAngle<S> half = rot::compose(rot::AxisAngle<S>{z, quarter}, rot::AxisAngle<S>{z, quarter});
-  EXPECT_LE(rot_test::rel_err_u(half.angle, rot::pi<mp>()), kAngleRoundTrip);
+  EXPECT_LE(rot_test::rel_err_u(half.angle, oracle::pi()), kAngleRoundTrip);
   // At the half turn either sign of the axis is right (w = cos²(π/4) − sin²(π/4) rounds to
   // ±tiny, and the sign of w picks the representative).
   EXPECT_LE(std::min(rot_test::abs_err_u(half.axis, to_mp(z)), rot_test::abs_err_u(half.axis, to_mp(rot::Vec3<S>(-z)))),
@@ -300,11 +303,11 @@ TYPED_TEST(Conversions, expLogPowKnownAnswers) {
     if (theta == S(0)) continue;
     const Q u = rot::to_quaternion(rot::AxisAngle<S>{test_axis<S>(), theta});
     const rot::Quaternion<mp> u_mp = to_mp(u);
-    EXPECT_LE(rot_test::vec_rel_err_u(rot::log(u).vec(), rot::log(u_mp).vec()), kRelative) << static_cast<double>(theta);
-    EXPECT_LE(rot_test::vec_rel_err_u(rot::pow(u, S(1) / S(3)).vec(), rot::pow(u_mp, mp(1) / mp(3)).vec()),
+    EXPECT_LE(rot_test::vec_rel_err_u(rot::log(u).vec(), oracle::vec(oracle::log(u_mp))), kRelative) << static_cast<double>(theta);
+    EXPECT_LE(rot_test::vec_rel_err_u(rot::pow(u, S(1) / S(3)).vec(), oracle::vec(oracle::pow(u_mp, mp(1) / mp(3)))),
               kRelative + 2) << static_cast<double>(theta);  // plus 1/3 rounded (≤1u) times φ
     const Q small_log = Q::from_parts(S(0), S(theta / S(2)) * test_axis<S>());
-    EXPECT_LE(rot_test::vec_rel_err_u(rot::exp(small_log).vec(), rot::exp(to_mp(small_log)).vec()), kRelative) << static_cast<double>(theta);
+    EXPECT_LE(rot_test::vec_rel_err_u(rot::exp(small_log).vec(), oracle::vec(oracle::exp(to_mp(small_log)))), kRelative) << static_cast<double>(theta);
   }
 }
 

@@ -24,6 +24,7 @@ namespace {
 
 using rot_test::mp;
 using rot_test::to_mp;
+namespace oracle = rot_test::oracle;
 
 constexpr double kDistance = 6;
 
@@ -51,12 +52,17 @@ rot::Mat3<mp_hi> to_hi(const rot::Mat3<S>& m) {
     for (int j = 0; j < 3; ++j) r.m[i][j] = mp_hi(to_mp(m.m[i][j]));
   return r;
 }
-rot::Quaternion<mp_hi> normalized(const rot::Quaternion<mp_hi>& q) { return q / rot::norm(q); }
+// Written out in mp_hi, no library function evaluated there.
+mp_hi dot_hi(const rot::Quaternion<mp_hi>& a, const rot::Quaternion<mp_hi>& b) { return mp_hi(a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z); }
+rot::Quaternion<mp_hi> scaled_hi(const mp_hi& s, const rot::Quaternion<mp_hi>& q) { return {mp_hi(s * q.w), mp_hi(s * q.x), mp_hi(s * q.y), mp_hi(s * q.z)}; }
+rot::Quaternion<mp_hi> normalized(const rot::Quaternion<mp_hi>& q) { return scaled_hi(mp_hi(1 / sqrt(dot_hi(q, q))), q); }
 mp exact_distance(const rot::Quaternion<mp_hi>& a0, const rot::Quaternion<mp_hi>& b0) {
   const rot::Quaternion<mp_hi> a = normalized(a0);
   rot::Quaternion<mp_hi> b = normalized(b0);
-  if (rot::dot(a, b) < mp_hi(0)) b = -b;
-  return mp(mp_hi(mp_hi(4) * atan2(rot::norm(rot::Quaternion<mp_hi>(a - b)), rot::norm(rot::Quaternion<mp_hi>(a + b)))));
+  if (dot_hi(a, b) < mp_hi(0)) b = scaled_hi(mp_hi(-1), b);
+  const rot::Quaternion<mp_hi> d{mp_hi(a.w - b.w), mp_hi(a.x - b.x), mp_hi(a.y - b.y), mp_hi(a.z - b.z)};
+  const rot::Quaternion<mp_hi> s{mp_hi(a.w + b.w), mp_hi(a.x + b.x), mp_hi(a.y + b.y), mp_hi(a.z + b.z)};
+  return mp(mp_hi(mp_hi(4) * atan2(sqrt(dot_hi(d, d)), sqrt(dot_hi(s, s)))));
 }
 
 template <class S>
@@ -68,7 +74,7 @@ TYPED_TEST(Distance, quarterAndHalfTurnsAreAtTheirAngles) {
   using Q = rot::Quaternion<S>;
   const Q id = Q::identity();
   const Q half_x{S(0), S(1), S(0), S(0)};
-  EXPECT_LE(rot_test::rel_err_u(rot::angular_distance(id, half_x), rot::pi<mp>()), distance_tolerance<S>());
+  EXPECT_LE(rot_test::rel_err_u(rot::angular_distance(id, half_x), oracle::pi()), distance_tolerance<S>());
   EXPECT_EQ(rot::angular_distance(half_x, Q(-half_x)), S(0));  // q ≡ −q, exactly
   EXPECT_EQ(rot::angular_distance(id, id), S(0));
   const S quarter = S(rot::pi<S>() / S(2));
@@ -76,17 +82,17 @@ TYPED_TEST(Distance, quarterAndHalfTurnsAreAtTheirAngles) {
     rot::Vec3<S> a{S(0), S(0), S(0)};
     (k == 0 ? a.x : k == 1 ? a.y : a.z) = S(1);
     const Q q = rot::from_axis_angle_unit(a, quarter);
-    EXPECT_LE(rot_test::rel_err_u(rot::angular_distance(id, q), mp(rot::pi<mp>() / mp(2))), distance_tolerance<S>() + 2);
-    EXPECT_LE(rot_test::rel_err_u(rot::rotation_angle(q), mp(rot::pi<mp>() / mp(2))), distance_tolerance<S>() + 2);
+    EXPECT_LE(rot_test::rel_err_u(rot::angular_distance(id, q), mp(oracle::pi() / mp(2))), distance_tolerance<S>() + 2);
+    EXPECT_LE(rot_test::rel_err_u(rot::rotation_angle(q), mp(oracle::pi() / mp(2))), distance_tolerance<S>() + 2);
     const rot::Mat3<S> m = rot::to_matrix(q);
-    EXPECT_LE(rot_test::rel_err_u(rot::rotation_angle(m), mp(rot::pi<mp>() / mp(2))), distance_tolerance<S>() + 4);
-    EXPECT_LE(rot_test::rel_err_u(rot::angular_distance(rot::Mat3<S>::identity(), m), mp(rot::pi<mp>() / mp(2))),
+    EXPECT_LE(rot_test::rel_err_u(rot::rotation_angle(m), mp(oracle::pi() / mp(2))), distance_tolerance<S>() + 4);
+    EXPECT_LE(rot_test::rel_err_u(rot::angular_distance(rot::Mat3<S>::identity(), m), mp(oracle::pi() / mp(2))),
               distance_tolerance<S>() + 4);  // + the matrix's own ≤ 4u entries (quarter turn)
   }
   // An exact half-turn matrix: angle π.
   const rot::Mat3<S> hz{{{S(-1), S(0), S(0)}, {S(0), S(-1), S(0)}, {S(0), S(0), S(1)}}};
-  EXPECT_LE(rot_test::rel_err_u(rot::angular_distance(rot::Mat3<S>::identity(), hz), rot::pi<mp>()), distance_tolerance<S>());
-  EXPECT_LE(rot_test::rel_err_u(rot::rotation_angle(hz), rot::pi<mp>()), distance_tolerance<S>());
+  EXPECT_LE(rot_test::rel_err_u(rot::angular_distance(rot::Mat3<S>::identity(), hz), oracle::pi()), distance_tolerance<S>());
+  EXPECT_LE(rot_test::rel_err_u(rot::rotation_angle(hz), oracle::pi()), distance_tolerance<S>());
   EXPECT_TRUE(rot::same_rotation(half_x, Q(-half_x)));
   EXPECT_FALSE(rot::same_rotation(half_x, id));
 }
@@ -107,8 +113,8 @@ TYPED_TEST(Distance, closeRotationsKeepRelativeAccuracyAgainstMpfr) {
     for (int trial = 0; trial < 50; ++trial) {
       const Q q0 = rot::random_rotation<S>(rng);
       const rot::Vec3<S> n = rot::random_unit_vector<S>(rng);
-      const rot::Quaternion<mp> step = rot::from_axis_angle_unit(to_mp(n), mp(delta));
-      const Q q1 = rot_test::from_mp<S>(rot::Quaternion<mp>(to_mp(q0) * step));
+      const rot::Quaternion<mp> step = oracle::quaternion(to_mp(n), mp(delta));
+      const Q q1 = rot_test::from_mp<S>(oracle::mul(to_mp(q0), step));
       for (int variant = 0; variant < 4; ++variant) {
         const S c = variant == 1 ? S(3) : variant == 2 ? S(S(1) / S(1000)) : S(1);
         const Q a = c * q0;
@@ -125,14 +131,15 @@ TYPED_TEST(Distance, closeRotationsKeepRelativeAccuracyAgainstMpfr) {
         if (delta == 1e-12) worst_at_1e12 = std::max(worst_at_1e12, e);
         ++measured;
       }
-      // Matrices: the oracle is the distance of the polar factors of the rounded
-      // matrices (their rotations), computed in 256 bits. Relative error ≤ kDistance plus the
+      // Matrices: the oracle is the distance of the polar factors of the rounded matrices
+      // (their rotations; oracle::nearest_rotation, by Jacobi's eigen-decomposition of MᵀM,
+      // not the library's Newton iteration), the angle of P0ᵀP1 by atan2 of its axial vector
+      // and trace, in mp. Relative error ≤ kDistance plus the
       // matrices' non-orthogonality, which enters the skew part only at O(u·θ) (the
       // symmetric part of each matrix's polar factor H cancels from the skew part to first
       // order): + 4u.
       const rot::Mat3<S> m0 = rot::to_matrix(q0), m1 = rot::to_matrix(q1);
-      const rot::Mat3<mp_hi> p0 = rot::nearest_rotation(to_hi(m0)), p1 = rot::nearest_rotation(to_hi(m1));
-      const mp exact_m = mp(rot::angular_distance(p0, p1));
+      const mp exact_m = oracle::angular_distance(oracle::nearest_rotation(rot_test::to_mp(m0)), oracle::nearest_rotation(rot_test::to_mp(m1)));
       if (exact_m == mp(0)) continue;
       const double em = rot_test::rel_err_u(rot::angular_distance(m0, m1), exact_m);
       EXPECT_LE(em, distance_tolerance<S>() + 4) << "matrix, delta " << delta;
@@ -159,7 +166,7 @@ TEST(DistanceAlternatives, rejectedFormulasLoseRelativeAccuracyAt1e12) {
   for (int trial = 0; trial < 200; ++trial) {
     const Q q0 = rot::random_rotation<S>(rng);
     const rot::Vec3<S> n = rot::random_unit_vector<S>(rng);
-    const Q q1 = rot_test::from_mp<S>(rot::Quaternion<mp>(to_mp(q0) * rot::from_axis_angle_unit(to_mp(n), mp(1e-12))));
+    const Q q1 = rot_test::from_mp<S>(oracle::mul(to_mp(q0), oracle::quaternion(to_mp(n), mp(1e-12))));
     const mp exact = exact_distance(to_hi(q0), to_hi(q1));
     const S d = rot::dot(q0, q1);
     acos_worst = std::max(acos_worst, rot_test::rel_err_u(S(2 * std::acos(std::min(1.0, std::abs(d)))), exact));
@@ -212,9 +219,10 @@ TYPED_TEST(Distance, nearestRotationAndGramSchmidtRestoreARotation) {
     EXPECT_GT(rot::determinant(g), S(0));
     worst_polar = std::max(worst_polar, dp);
     worst_gs = std::max(worst_gs, dg);
-    // The polar factor against MPFR's: entries within kOrthonormal u (the polar factor is
-    // well-conditioned for a matrix near a rotation: its condition is ~1/σ_min ≈ 1).
-    EXPECT_LE(rot_test::abs_err_u(p, rot::nearest_rotation(to_mp(m))), kOrthonormal);
+    // The polar factor against the oracle's M (MᵀM)^{-1/2} (Jacobi, not the library's Newton
+    // iteration): entries within kOrthonormal u (the polar factor is well-conditioned for a
+    // matrix near a rotation: its condition is ~1/σ_min ≈ 1).
+    EXPECT_LE(rot_test::abs_err_u(p, oracle::nearest_rotation(to_mp(m))), kOrthonormal);
     // Gram–Schmidt keeps the direction of column 0.
     const rot::Vec3<S> c0 = m.col(0);
     EXPECT_LE(rot_test::abs_err_u(g.col(0), to_mp(rot::Vec3<S>(c0 / rot::norm(c0)))), 4.0);

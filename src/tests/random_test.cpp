@@ -15,12 +15,20 @@ namespace {
 using rot_test::mp;
 using rot_test::to_mp;
 
-// |‖x‖ − 1| with the norm taken exactly (256 bits), in u of x's own type.
-template <class V>
-double norm_defect_u(const V& x) {
-  using S = decltype(x.x);
-  return static_cast<double>(mp(abs(mp(rot::norm(to_mp(x)) - mp(1))) / to_mp(rot_test::unit_roundoff<S>())));
+namespace oracle = rot_test::oracle;
+
+// |‖x‖ − 1| with the norm taken in the oracle (mp_oracle.hpp), in u of x's own type.
+template <class S>
+double norm_defect_u(const rot::Quaternion<S>& x) {
+  return static_cast<double>(mp(abs(mp(oracle::qnorm(to_mp(x)) - mp(1))) / to_mp(rot_test::unit_roundoff<S>())));
 }
+template <class S>
+double norm_defect_u(const rot::Vec3<S>& x) {
+  return static_cast<double>(mp(abs(mp(oracle::norm(to_mp(x)) - mp(1))) / to_mp(rot_test::unit_roundoff<S>())));
+}
+
+// The uniform of one mt19937_64 draw with all its 64 bits, exactly: k / 2^64.
+mp exact_uniform(std::mt19937_64& rng) { return mp(ldexp(mp(rng()), -64)); }
 
 template <class S>
 class Random : public ::testing::Test {};
@@ -56,7 +64,7 @@ TYPED_TEST(Random, uniform01AgreesAcrossTypesToTheirPrecision) {
   const int bits = std::numeric_limits<S>::digits < 64 ? std::numeric_limits<S>::digits : 64;
   const mp scale = pow(mp(2), bits);
   for (int i = 0; i < 1000; ++i) {
-    const mp wide = to_mp(rot::uniform_01<rot_test::mpfr_256>(a));
+    const mp wide = exact_uniform(a);
     const S got = rot::uniform_01<S>(b);
     EXPECT_EQ(to_mp(got), mp(floor(mp(wide * scale)) / scale));
     EXPECT_GE(got, S(0));
@@ -66,7 +74,7 @@ TYPED_TEST(Random, uniform01AgreesAcrossTypesToTheirPrecision) {
 
 TYPED_TEST(Random, rotationsAreUnitDeterministicAndTheSameAcrossTypes) {
   using S = TypeParam;
-  std::mt19937_64 a(2026), b(2026), c(2026), uniforms(2026);
+  std::mt19937_64 a(2026), b(2026), uniforms(2026);
   double worst_norm = 0;
   for (int i = 0; i < 500; ++i) {
     const rot::Quaternion<S> q = rot::random_rotation<S>(a);
@@ -80,13 +88,14 @@ TYPED_TEST(Random, rotationsAreUnitDeterministicAndTheSameAcrossTypes) {
     // Against the 256-bit rotation of the same seed: the uniforms differ by < 2^-b (the
     // truncation), so the components differ by at most 2^-b (1/(2 r1) + 1/(2 r2) + 2π)
     // (the derivatives of √(1 − u1), √u1 and of sin/cos(2π u)), plus the rounding of q (≤ 4u).
-    const rot::Quaternion<rot_test::mpfr_256> wide = rot::random_rotation<rot_test::mpfr_256>(c);
-    const mp u1 = rot::uniform_01<rot_test::mpfr_256>(uniforms);
-    rot::uniform_01<rot_test::mpfr_256>(uniforms);
-    rot::uniform_01<rot_test::mpfr_256>(uniforms);
+    // Shoemake's formula (random.hpp's labels) written out in the oracle from the three
+    // 64-bit uniforms of the same seed.
+    const mp u1 = exact_uniform(uniforms), u2 = exact_uniform(uniforms), u3 = exact_uniform(uniforms);
+    const mp r1 = mp(sqrt(mp(1 - u1))), r2 = mp(sqrt(u1)), t1 = mp(2 * oracle::pi() * u2), t2 = mp(2 * oracle::pi() * u3);
+    const rot::Quaternion<mp> wide{mp(r2 * cos(t2)), mp(r1 * sin(t1)), mp(r1 * cos(t1)), mp(r2 * sin(t2))};
     const int bits = std::numeric_limits<S>::digits < 64 ? std::numeric_limits<S>::digits : 64;
     const mp du = pow(mp(2), -bits);
-    const mp bound = du * (mp(1) / (mp(2) * sqrt(mp(mp(1) - u1))) + mp(1) / (mp(2) * sqrt(u1)) + mp(2) * rot::pi<mp>()) +
+    const mp bound = du * (mp(1) / (mp(2) * sqrt(mp(mp(1) - u1))) + mp(1) / (mp(2) * sqrt(u1)) + mp(2) * oracle::pi()) +
                      mp(4) * to_mp(rot_test::unit_roundoff<S>());
     EXPECT_LE(rot_test::abs_err_u(q, wide), static_cast<double>(mp(bound / to_mp(rot_test::unit_roundoff<S>()))));
   }

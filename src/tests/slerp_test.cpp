@@ -26,6 +26,7 @@ namespace {
 
 using rot_test::mp;
 using rot_test::to_mp;
+namespace oracle = rot_test::oracle;
 
 constexpr double kSlerp = 10;
 
@@ -34,15 +35,13 @@ double slerp_tolerance() {
   return kSlerp + 2 * (rot_test::function_error_u<S>() - 1.0);
 }
 
-// The oracle: the library's slerp evaluated in 600 bits on the exact S inputs (more precise
-// than every type under test, MPFR-256 included).
-using mp_hi = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<181>,
-                                            boost::multiprecision::et_off>;
+// The oracle: SLERP in the power form q0 (q0⁻¹ r)^t (r = ±q1, the shorter arc) by exp and
+// log written out in mp (~532 bits, mp_oracle.hpp) on the exact S inputs — not the library's
+// sine form with its chords — more precise than every type under test, MPFR-256 included.
 template <class S>
-rot::Quaternion<mp_hi> to_hi(const rot::Quaternion<S>& q) {
-  return {mp_hi(to_mp(q.w)), mp_hi(to_mp(q.x)), mp_hi(to_mp(q.y)), mp_hi(to_mp(q.z))};
+rot::Quaternion<mp> exact_slerp(const rot::Quaternion<S>& q0, const rot::Quaternion<S>& q1, const mp& t) {
+  return oracle::slerp(to_mp(q0), to_mp(q1), t);
 }
-rot::Quaternion<mp> down(const rot::Quaternion<mp_hi>& q) { return {mp(q.w), mp(q.x), mp(q.y), mp(q.z)}; }
 
 template <class S>
 class Slerp : public ::testing::Test {};
@@ -103,7 +102,7 @@ TYPED_TEST(Slerp, halfTurnApartInterpolatesAQuarterCircle) {
   using S = TypeParam;
   using Q = rot::Quaternion<S>;
   const Q id = Q::identity(), half_x{S(0), S(1), S(0), S(0)};
-  const mp h = mp(rot::pi<mp>() / mp(4));
+  const mp h = mp(oracle::pi() / mp(4));
   const rot::Quaternion<mp> mid{mp(cos(h)), mp(sin(h)), mp(0), mp(0)};
   EXPECT_LE(rot_test::abs_err_u(rot::slerp(id, half_x, S(S(1) / S(2))), mid), slerp_tolerance<S>());
   EXPECT_LE(rot_test::abs_err_u(rot::slerp_sine(id, half_x, S(S(1) / S(2))), mid), slerp_tolerance<S>());
@@ -125,14 +124,14 @@ TYPED_TEST(Slerp, accurateAgainstMpfrAtEverySeparation) {
       const Q q0 = rot::random_rotation<S>(rng);
       const rot::Vec3<S> n = rot::random_unit_vector<S>(rng);
       // q1 = q0 · exp(sep/2 · n): sep is the rotation angle, sep/2 the angle on S³.
-      const Q q1 = rot_test::from_mp<S>(rot::Quaternion<mp>(to_mp(q0) * rot::from_axis_angle_unit(to_mp(n), mp(sep))));
+      const Q q1 = rot_test::from_mp<S>(oracle::mul(to_mp(q0), oracle::quaternion(to_mp(n), mp(sep))));
       for (const S& t : test_ts<S>()) {
-        const rot::Quaternion<mp> exact = down(rot::slerp(to_hi(q0), to_hi(q1), mp_hi(to_mp(t))));
+        const rot::Quaternion<mp> exact = exact_slerp(q0, q1, mp(to_mp(t)));
         const Q s = rot::slerp(q0, q1, t);
         const double e = rot_test::abs_err_u(s, exact);
         EXPECT_LE(e, slerp_tolerance<S>()) << "sep " << sep;
         worst = std::max(worst, e);
-        const double unit = static_cast<double>(mp(abs(mp(rot::norm(to_mp(s)) - mp(1))) / to_mp(rot_test::unit_roundoff<S>())));
+        const double unit = static_cast<double>(mp(abs(mp(oracle::qnorm(to_mp(s)) - mp(1))) / to_mp(rot_test::unit_roundoff<S>())));
         EXPECT_LE(unit, slerp_tolerance<S>());
         worst_unit = std::max(worst_unit, unit);
         // The lecture's forms, measured (asserted where their analysis bounds them).
@@ -168,8 +167,8 @@ TEST(SlerpForms, sineFormHasTheAcosFloorAndSlerpDoesNot) {
   using Q = rot::Quaternion<S>;
   std::mt19937_64 rng(41);
   const Q q0 = rot::random_rotation<S>(rng);
-  const Q q1 = rot_test::from_mp<S>(rot::Quaternion<mp>(to_mp(q0) * rot::from_axis_angle_unit(to_mp(rot::Vec3<S>{S(0), S(0), S(1)}), mp(1e-10))));
-  const rot::Quaternion<mp> exact = down(rot::slerp(to_hi(q0), to_hi(q1), mp_hi(0.5)));
+  const Q q1 = rot_test::from_mp<S>(oracle::mul(to_mp(q0), oracle::quaternion(to_mp(rot::Vec3<S>{S(0), S(0), S(1)}), mp(1e-10))));
+  const rot::Quaternion<mp> exact = exact_slerp(q0, q1, mp(0.5));
   const double sine = rot_test::abs_err_u(rot::slerp_sine(q0, q1, 0.5), exact);
   const double ours = rot_test::abs_err_u(rot::slerp(q0, q1, 0.5), exact);
   rot_test::report_measured("slerp_sine at 1e-10 apart", "double", sine);
@@ -206,10 +205,10 @@ TYPED_TEST(Slerp, bothPathsAreAccurateAcrossTheirSwitch) {
     const rot::Vec3<S> n = rot::random_unit_vector<S>(rng);
     // q0·q1 = cos(angle/2) = 0.7 + offset.
     const mp angle = mp(2) * acos(mp(0.7 + offset(rng)));
-    const Q q1 = rot_test::from_mp<S>(rot::Quaternion<mp>(to_mp(q0) * rot::from_axis_angle_unit(to_mp(n), angle)));
+    const Q q1 = rot_test::from_mp<S>(oracle::mul(to_mp(q0), oracle::quaternion(to_mp(n), angle)));
     (std::abs(double(rot::dot(q0, q1))) < 0.7 ? below : above)++;
     for (const S& t : {S(S(1) / S(3)), S(S(9) / S(10)), S(-0.5), S(1.5)}) {
-      const rot::Quaternion<mp> exact = down(rot::slerp(to_hi(q0), to_hi(q1), mp_hi(to_mp(t))));
+      const rot::Quaternion<mp> exact = exact_slerp(q0, q1, mp(to_mp(t)));
       const double e = rot_test::abs_err_u(rot::slerp(q0, q1, t), exact);
       EXPECT_LE(e, slerp_tolerance<S>()) << "q0.q1 " << double(rot::dot(q0, q1)) << " t " << double(t);
       worst = std::max(worst, e);
