@@ -4,19 +4,23 @@
 // linear interpolation of the angles (C2).
 //
 // Units: u = epsilon<S>()/2, the unit roundoff of the scalar under test. The oracle is MPFR
-// at 512 bits (more precise than every type under test, MPFR-256 included); errors are
-// measured in the oracle and divided by u.
+// at 512 bits (more precise than every type under test, MPFR-256 included) with its own
+// textbook formulas (elementary rotations multiplied out, the closed-form angle extraction,
+// Shoemake's quaternion -> matrix; below), never the library's functions evaluated there;
+// errors are measured in the oracle and divided by u.
 #include <rot/euler.hpp>
 
 #include <boost/multiprecision/mpfr.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <cstdlib>
 #include <iostream>
 #include <limits>
 #include <random>
 #include <string>
+#include <utility>
 
 #include "scalar_types.hpp"
 
@@ -59,29 +63,126 @@ double unit_roundoff() {
   return static_cast<double>(rot::epsilon<S>()) / 2.0;
 }
 
+
+// ---- the oracle: textbook formulas in Oracle, written without src/rot ----------------------
+// (The library's functions are only run on the type under test; evaluating them in Oracle
+// would compare the library with itself.)
+using OQ = Quaternion<Oracle>;
+using OM = rot::Mat3<Oracle>;
+Oracle o_pi() { return Oracle(Oracle(4) * atan(Oracle(1))); }
+Oracle o_dot(const OQ& a, const OQ& b) { return Oracle(a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z); }
+OQ o_scale(const Oracle& s, const OQ& q) { return {Oracle(s * q.w), Oracle(s * q.x), Oracle(s * q.y), Oracle(s * q.z)}; }
+OQ o_unit(const OQ& q) { return o_scale(Oracle(1 / sqrt(o_dot(q, q))), q); }
+OQ o_add(const OQ& a, const OQ& b) { return {Oracle(a.w + b.w), Oracle(a.x + b.x), Oracle(a.y + b.y), Oracle(a.z + b.z)}; }
+// Hamilton's product, component by component.
+OQ o_mul(const OQ& a, const OQ& b) {
+  return {Oracle(a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z), Oracle(a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y),
+          Oracle(a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x), Oracle(a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w)};
+}
+OM o_mmul(const OM& a, const OM& b) {
+  OM r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r.m[i][j] = Oracle(a.m[i][0] * b.m[0][j] + a.m[i][1] * b.m[1][j] + a.m[i][2] * b.m[2][j]);
+  return r;
+}
+// The elementary rotations about axis 0 = x, 1 = y, 2 = z (active, right-handed).
+OM o_axis_matrix(int axis, const Oracle& t) {
+  OM r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r.m[i][j] = Oracle(i == j ? 1 : 0);
+  const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+  const Oracle c = cos(t), s = sin(t);
+  r.m[i][i] = c; r.m[i][j] = Oracle(-s); r.m[j][i] = s; r.m[j][j] = c;
+  return r;
+}
+OQ o_axis_quaternion(int axis, const Oracle& t) {
+  OQ q{Oracle(cos(Oracle(t / 2))), Oracle(0), Oracle(0), Oracle(0)};
+  (axis == 0 ? q.x : axis == 1 ? q.y : q.z) = Oracle(sin(Oracle(t / 2)));
+  return q;
+}
+// Euler angles (conventions.hpp): intrinsic ABC is R_A(a) R_B(b) R_C(c), extrinsic abc is
+// R_C(c) R_B(b) R_A(a) — as a product of the three elementary matrices / quaternions.
+OM o_to_matrix(const EulerAngles<Oracle>& e) {
+  const OM a = o_axis_matrix(e.seq.axes[0], e.a), b = o_axis_matrix(e.seq.axes[1], e.b), c = o_axis_matrix(e.seq.axes[2], e.c);
+  return e.seq.intrinsic ? o_mmul(o_mmul(a, b), c) : o_mmul(o_mmul(c, b), a);
+}
+OQ o_to_quaternion(const EulerAngles<Oracle>& e) {
+  const OQ a = o_axis_quaternion(e.seq.axes[0], e.a), b = o_axis_quaternion(e.seq.axes[1], e.b), c = o_axis_quaternion(e.seq.axes[2], e.c);
+  return e.seq.intrinsic ? o_mul(o_mul(a, b), c) : o_mul(o_mul(c, b), a);
+}
+// The matrix of q/|q| (Shoemake 1985).
+OM o_matrix(const OQ& q0) {
+  const OQ q = o_unit(q0);
+  const Oracle w = q.w, x = q.x, y = q.y, z = q.z;
+  OM r;
+  r.m[0][0] = Oracle(1 - 2 * (y * y + z * z)); r.m[0][1] = Oracle(2 * (x * y - w * z)); r.m[0][2] = Oracle(2 * (x * z + w * y));
+  r.m[1][0] = Oracle(2 * (x * y + w * z)); r.m[1][1] = Oracle(1 - 2 * (x * x + z * z)); r.m[1][2] = Oracle(2 * (y * z - w * x));
+  r.m[2][0] = Oracle(2 * (x * z - w * y)); r.m[2][1] = Oracle(2 * (y * z + w * x)); r.m[2][2] = Oracle(1 - 2 * (x * x + y * y));
+  return r;
+}
+// The singular middle angles: {0, π} (proper), {−π/2, π/2} (Tait–Bryan).
+std::array<Oracle, 2> o_middle_singular(const EulerSequence& seq) {
+  if (rot::is_proper(seq)) return {Oracle(0), o_pi()};
+  return {Oracle(-o_pi() / 2), Oracle(o_pi() / 2)};
+}
+// Euler angles of a rotation matrix by the closed forms read off the product of the three
+// elementary rotations (e.g. Diebel, "Representing attitude", 2006, for each sequence): for
+// the intrinsic product R_i(α) R_j(β) R_k(γ) with σ = +1 if (i, j, k) is cyclic, else −1,
+//   Tait–Bryan (k ≠ i): β = atan2(σ R_ik, hypot(R_ii, R_ij)), α = atan2(−σ R_jk, R_kk),
+//                       γ = atan2(−σ R_ij, R_ii);
+//   proper (k = i, the third axis m = 3 − i − j): β = atan2(hypot(R_ij, R_im), R_ii),
+//                       α = atan2(R_ji, −σ R_mi), γ = atan2(R_ij, σ R_im), σ of (i, j, m);
+// an extrinsic abc is the intrinsic CBA with the angles reversed. The middle angle is in
+// [−π/2, π/2] resp. [0, π], the outer ones in [−π, π]; flagged as locked only where the
+// middle angle's partner norm vanishes to the oracle's precision (below 2^-480).
+EulerAngles<Oracle> o_to_euler(const OM& r, const EulerSequence& seq) {
+  const std::array<int, 3> ax = seq.intrinsic ? seq.axes : std::array<int, 3>{seq.axes[2], seq.axes[1], seq.axes[0]};
+  const int i = ax[0], j = ax[1];
+  const bool proper = ax[0] == ax[2];
+  const int k = proper ? 3 - i - j : ax[2];
+  const Oracle sg = Oracle(j == (i + 1) % 3 ? 1 : -1);
+  const auto R = [&](int x, int y) { return r.m[x][y]; };
+  Oracle alpha, beta, gamma, pair;
+  if (!proper) {
+    pair = sqrt(Oracle(R(i, i) * R(i, i) + R(i, j) * R(i, j)));
+    beta = atan2(Oracle(sg * R(i, k)), pair);
+    alpha = atan2(Oracle(-sg * R(j, k)), R(k, k));
+    gamma = atan2(Oracle(-sg * R(i, j)), R(i, i));
+  } else {
+    pair = sqrt(Oracle(R(i, j) * R(i, j) + R(i, k) * R(i, k)));
+    beta = atan2(pair, R(i, i));
+    alpha = atan2(R(j, i), Oracle(-sg * R(k, i)));
+    gamma = atan2(R(i, j), Oracle(sg * R(i, k)));
+  }
+  const bool lock = pair <= ldexp(Oracle(1), -480);
+  EulerAngles<Oracle> e{alpha, beta, gamma, seq, lock};
+  if (!seq.intrinsic) std::swap(e.a, e.c);
+  return e;
+}
+EulerAngles<Oracle> o_to_euler(const OQ& q, const EulerSequence& seq) { return o_to_euler(o_matrix(q), seq); }
+
 // Geodesic angle between the rotations of two non-zero quaternions (q ≡ −q), in the oracle:
 // 4 atan2(|p − q|, |p + q|) on the unit, sign-aligned quaternions (no acos).
 Oracle rotation_distance(Quaternion<Oracle> p, Quaternion<Oracle> q) {
   using std::atan2;
-  p = rot::normalize(p);
-  q = rot::normalize(q);
-  if (rot::dot(p, q) < Oracle(0)) q = -q;
-  const Oracle dn = sqrt(rot::squared_norm(Quaternion<Oracle>(p - q)));
-  const Oracle sn = sqrt(rot::squared_norm(Quaternion<Oracle>(p + q)));
-  return Oracle(Oracle(4) * atan2(dn, sn));
+  p = o_unit(p);
+  q = o_unit(q);
+  if (o_dot(p, q) < Oracle(0)) q = o_scale(Oracle(-1), q);
+  const OQ d = o_add(p, o_scale(Oracle(-1), q)), s = o_add(p, q);
+  return Oracle(Oracle(4) * atan2(sqrt(o_dot(d, d)), sqrt(o_dot(s, s))));
 }
 
 // Backward error of Euler angles e (type S) for the input q (type S): the angle between the
 // input rotation and the rotation the angles denote, both evaluated in the oracle, in u of S.
 template <class S>
 double backward_error_u(const Quaternion<S>& q, const EulerAngles<S>& e) {
-  const Oracle d = rotation_distance(up(q), rot::to_quaternion(up(e)));
+  const Oracle d = rotation_distance(up(q), o_to_quaternion(up(e)));
   return static_cast<double>(d) / unit_roundoff<S>();
 }
 
 // |x − y| for angles, modulo 2π (an angle at +π and one at −π + tiny are close).
 Oracle angle_gap(const Oracle& x, const Oracle& y) {
-  const Oracle two_pi = Oracle(2) * rot::pi<Oracle>();
+  const Oracle two_pi = Oracle(2) * o_pi();
   Oracle d = abs(Oracle(x - y));
   d = Oracle(d - two_pi * floor(Oracle(d / two_pi)));
   return std::min(d, Oracle(two_pi - d));
@@ -365,7 +466,7 @@ TYPED_TEST(EulerAnglesTest, roundTripAwayFromLockMatchesOracle) {
       const EulerAngles<S> e{S(pi * (2 * uniform01(rng) - 1)), S(m), S(pi * (2 * uniform01(rng) - 1)), seq};
       const Quaternion<S> q = rot::to_quaternion(e);
       const EulerAngles<S> got = rot::to_euler(q, seq);
-      const EulerAngles<Oracle> want = rot::to_euler(up(q), seq);
+      const EulerAngles<Oracle> want = o_to_euler(up(q), seq);
       ASSERT_FALSE(got.gimbal_lock);
       ASSERT_FALSE(want.gimbal_lock);
       const double u = unit_roundoff<S>();
@@ -398,10 +499,10 @@ TYPED_TEST(EulerAnglesTest, roundTripAwayFromLockMatchesOracle) {
 // The rotation with middle angle `delta` inside the range from each singular value, first
 // and third angles 0.7 and −1.9, built in the oracle and rounded to double.
 Quaternion<double> near_lock_quaternion(const EulerSequence& seq, bool upper, const Oracle& delta) {
-  const auto singular = rot::euler_middle_singular<Oracle>(seq);
+  const auto singular = o_middle_singular(seq);
   const Oracle middle = upper ? Oracle(singular[1] - delta) : Oracle(singular[0] + delta);
   const Quaternion<Oracle> q =
-      rot::to_quaternion(EulerAngles<Oracle>{Oracle(7) / 10, middle, Oracle(-19) / 10, seq});
+      o_to_quaternion(EulerAngles<Oracle>{Oracle(7) / 10, middle, Oracle(-19) / 10, seq});
   return {static_cast<double>(q.w), static_cast<double>(q.x), static_cast<double>(q.y),
           static_cast<double>(q.z)};
 }
@@ -419,7 +520,7 @@ TEST(EulerNearLock, middleAngleOneEMinus8FromLockIsNotFlaggedAndReproduces) {
       for (const bool upper : {false, true}) {
         const Quaternion<double> q = near_lock_quaternion(seq, upper, Oracle(delta));
         const EulerAngles<double> e = rot::to_euler(q, seq);
-        const EulerAngles<Oracle> want = rot::to_euler(up(q), seq);
+        const EulerAngles<Oracle> want = o_to_euler(up(q), seq);
         SCOPED_TRACE(rot::to_string(seq) + (upper ? " upper" : " lower") + " delta " +
                      std::to_string(delta));
         EXPECT_FALSE(e.gimbal_lock);
@@ -477,16 +578,16 @@ TEST(EulerNearLock, accuracyAcrossTheLockNeighbourhoodInDouble) {
     for (const auto& seq : rot::all_euler_sequences()) {
       for (const bool upper : {false, true}) {
         for (int n = 0; n < 2 * sample_scale(); ++n) {
-          const auto singular = rot::euler_middle_singular<Oracle>(seq);
+          const auto singular = o_middle_singular(seq);
           const Oracle middle = upper ? Oracle(singular[1] - delta) : Oracle(singular[0] + delta);
-          const Oracle pi = rot::pi<Oracle>();
+          const Oracle pi = o_pi();
           const Oracle a = Oracle(pi * Oracle(2 * uniform01(rng) - 1));
           const Oracle c = Oracle(pi * Oracle(2 * uniform01(rng) - 1));
-          const Quaternion<Oracle> qo = rot::to_quaternion(EulerAngles<Oracle>{a, middle, c, seq});
+          const Quaternion<Oracle> qo = o_to_quaternion(EulerAngles<Oracle>{a, middle, c, seq});
           const Quaternion<double> q{static_cast<double>(qo.w), static_cast<double>(qo.x),
                                      static_cast<double>(qo.y), static_cast<double>(qo.z)};
           const EulerAngles<double> e = rot::to_euler(q, seq);
-          const EulerAngles<Oracle> want = rot::to_euler(up(q), seq);
+          const EulerAngles<Oracle> want = o_to_euler(up(q), seq);
           ++total;
           flagged += e.gimbal_lock ? 1 : 0;
           if (p <= 15) {
@@ -533,7 +634,7 @@ TYPED_TEST(EulerAnglesTest, matrixRoundTripReproducesTheRotation) {
                              S(pi * (2 * uniform01(rng) - 1)), seq};
       const rot::Mat3<S> m = rot::to_matrix(e);
       const EulerAngles<S> back = rot::to_euler(m, seq);
-      const Oracle d = rotation_distance(rot::to_quaternion(up(e)), rot::to_quaternion(up(back)));
+      const Oracle d = rotation_distance(o_to_quaternion(up(e)), o_to_quaternion(up(back)));
       const double bwd = static_cast<double>(d) / unit_roundoff<S>();
       worst = std::max(worst, bwd);
       EXPECT_LE(bwd, 32.0) << rot::to_string(seq);
@@ -555,7 +656,7 @@ Quaternion<Oracle> oracle_rotation_of(const rot::Mat3<S>& m, const EulerSequence
   rot::Mat3<Oracle> mo;
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) mo.m[r][c] = up(m.m[r][c]);
-  return rot::to_quaternion(rot::to_euler(mo, seq));
+  return o_to_quaternion(o_to_euler(mo, seq));
 }
 
 TYPED_TEST(EulerAnglesTest, matrixRouteAgreesWithTheQuaternionRouteAwayFromLock) {
@@ -588,7 +689,7 @@ TYPED_TEST(EulerAnglesTest, matrixRouteAgreesWithTheQuaternionRouteAwayFromLock)
       SCOPED_TRACE(rot::to_string(seq));
       ASSERT_FALSE(from_m.gimbal_lock);
       ASSERT_EQ(from_m.seq, seq);
-      const double bwd = static_cast<double>(rotation_distance(oracle_rotation_of(mat, seq), rot::to_quaternion(up(from_m)))) /
+      const double bwd = static_cast<double>(rotation_distance(oracle_rotation_of(mat, seq), o_to_quaternion(up(from_m)))) /
                          unit_roundoff<S>();
       const double gap = std::max({static_cast<double>(angle_gap(up(from_m.a), up(from_q.a))),
                                    static_cast<double>(abs(Oracle(up(from_m.b) - up(from_q.b)))),
@@ -618,7 +719,7 @@ TYPED_TEST(EulerAnglesTest, matrixAtExactLockIsFlaggedForAllSequences) {
   const double phis[] = {0.0, 0.7, -2.3, 3.0, 3.141592653589793};
   for (const auto& seq : rot::all_euler_sequences()) {
     const auto singular = rot::euler_middle_singular<S>(seq);
-    const auto singular_o = rot::euler_middle_singular<Oracle>(seq);
+    const auto singular_o = o_middle_singular(seq);
     for (const bool upper : {false, true}) {
       for (const double phi : phis) {
         const double other = 1.25 - phi;  // the third angle, not 0: only the combination is kept
@@ -630,7 +731,7 @@ TYPED_TEST(EulerAnglesTest, matrixAtExactLockIsFlaggedForAllSequences) {
           const EulerAngles<Oracle> eo{Oracle(phi), singular_o[upper ? 1 : 0], Oracle(other), seq};
           rot::Mat3<S> mat = rot::to_matrix(es);
           if (kind == 1) {
-            const rot::Mat3<Oracle> exact = rot::to_matrix(eo);
+            const rot::Mat3<Oracle> exact = o_to_matrix(eo);
             for (int r = 0; r < 3; ++r)
               for (int c = 0; c < 3; ++c) mat.m[r][c] = down<S>(exact.m[r][c]);
           }
@@ -641,7 +742,7 @@ TYPED_TEST(EulerAnglesTest, matrixAtExactLockIsFlaggedForAllSequences) {
           EXPECT_EQ(e.b, singular[upper ? 1 : 0]);
           EXPECT_EQ(e.c, S(0));
           EXPECT_TRUE(e.a >= S(-rot::pi<S>()) && e.a <= rot::pi<S>());
-          const Oracle d = rotation_distance(rot::to_quaternion(kind == 0 ? up(es) : eo), rot::to_quaternion(up(e)));
+          const Oracle d = rotation_distance(o_to_quaternion(kind == 0 ? up(es) : eo), o_to_quaternion(up(e)));
           const double err = static_cast<double>(d) / unit_roundoff<S>();
           worst = std::max(worst, err);
           EXPECT_LE(err, tol_u);
@@ -694,16 +795,16 @@ TEST(EulerNearLock, matrixMiddleAngleOneEMinus13FromLockIsNotFlaggedAndReproduce
   for (const double delta : {1e-8, 1e-13}) {
     for (const auto& seq : rot::all_euler_sequences()) {
       for (const bool upper : {false, true}) {
-        const auto singular_o = rot::euler_middle_singular<Oracle>(seq);
+        const auto singular_o = o_middle_singular(seq);
         const Oracle middle = upper ? Oracle(singular_o[1] - delta) : Oracle(singular_o[0] + delta);
-        const rot::Mat3<Oracle> exact = rot::to_matrix(EulerAngles<Oracle>{Oracle(7) / 10, middle, Oracle(-19) / 10, seq});
+        const rot::Mat3<Oracle> exact = o_to_matrix(EulerAngles<Oracle>{Oracle(7) / 10, middle, Oracle(-19) / 10, seq});
         rot::Mat3<double> m;
         for (int r = 0; r < 3; ++r)
           for (int c = 0; c < 3; ++c) m.m[r][c] = static_cast<double>(exact.m[r][c]);
         const EulerAngles<double> e = rot::to_euler(m, seq);
         SCOPED_TRACE(rot::to_string(seq) + (upper ? " upper" : " lower") + " delta " + std::to_string(delta));
         EXPECT_FALSE(e.gimbal_lock);
-        const double bwd = static_cast<double>(rotation_distance(oracle_rotation_of(m, seq), rot::to_quaternion(up(e)))) /
+        const double bwd = static_cast<double>(rotation_distance(oracle_rotation_of(m, seq), o_to_quaternion(up(e)))) /
                            unit_roundoff<double>();
         worst_bwd = std::max(worst_bwd, bwd);
         EXPECT_LE(bwd, 16.0);
@@ -728,7 +829,7 @@ TEST(EulerMatrix, elementalProductIsMoreAccurateThanViaQuaternion) {
       const double pi = 3.141592653589793;
       const EulerAngles<double> e{pi * (2 * uniform01(rng) - 1), pi * (2 * uniform01(rng) - 1),
                                   pi * (2 * uniform01(rng) - 1), seq};
-      const rot::Mat3<Oracle> exact = rot::to_matrix(up(e));
+      const rot::Mat3<Oracle> exact = o_to_matrix(up(e));
       const rot::Mat3<double> m1 = rot::to_matrix(e);
       const rot::Mat3<double> m2 = rot::to_matrix(rot::to_quaternion(e));
       for (int r = 0; r < 3; ++r) {
@@ -764,10 +865,10 @@ TYPED_TEST(EulerAnglesTest, lerpEulerIsExactAtTheEndsAndLeavesTheGeodesic) {
   // C2: the geodesic midpoint is normalize(q0 + q1) (sign-aligned); the Euler midpoint is
   // not on it. q0 = √½(1 + i) (quarter turn about x), q1 = √½(i + k): the rotation distance
   // between the two midpoints, computed in the oracle, is ≈ 0.24 rad — not rounding.
-  Quaternion<Oracle> q0 = rot::to_quaternion(up(e0)), q1 = rot::to_quaternion(up(e1));
-  if (rot::dot(q0, q1) < Oracle(0)) q1 = -q1;
-  const Quaternion<Oracle> geodesic_mid = rot::normalize(Quaternion<Oracle>(q0 + q1));
-  const Oracle gap = rotation_distance(geodesic_mid, rot::to_quaternion(up(mid)));
+  Quaternion<Oracle> q0 = o_to_quaternion(up(e0)), q1 = o_to_quaternion(up(e1));
+  if (o_dot(q0, q1) < Oracle(0)) q1 = o_scale(Oracle(-1), q1);
+  const Quaternion<Oracle> geodesic_mid = o_unit(o_add(q0, q1));
+  const Oracle gap = rotation_distance(geodesic_mid, o_to_quaternion(up(mid)));
   EXPECT_GT(gap, Oracle(1) / 10);
   EXPECT_THROW(rot::lerp_euler(e0, EulerAngles<S>{S(0), h, S(0), rot::parse_euler_sequence("zxz")}, S(1) / S(2)),
                rot::invalid_rotation);
