@@ -186,7 +186,7 @@ void angularDistanceIsAccurateRelativeToTheAngle() {
     require(g <= 4 * rot_props::promote(std::numeric_limits<S>::epsilon()), "angular_distance of equal rotations is not ~0");
   } else {
     const double floor = ref::in_u<S>(ref::O(1)) == 0 ? 0.0 : static_cast<double>(rot_props::promote(std::numeric_limits<S>::epsilon()) / exact);
-    require_within<S>(ref::in_u<S>(abs(g - exact) / exact), tol::angular_distance + tol::angular_distance_floor * std::min(floor, 1e300), "angular_distance relative");
+    require_within<S>(ref::in_u<S>(abs(g - exact) / exact), tol::angular_distance_for<S>() + tol::angular_distance_floor * std::min(floor, 1e300), "angular_distance relative");
   }
   const ref::O angle = ref::angle(ref::promote(a.q));
   require_within<S>(ref::in_u<S>(abs(rot_props::promote(S(rot::rotation_angle(rot::to_matrix(a.q)))) - angle)), tol::matrix_rotation_angle, "rotation_angle(R)");

@@ -111,13 +111,19 @@ inline constexpr double compose2d = 3.9;
 // |θ| ≤ π, from d atan2 = (x dy − y dx)) and the atan2 (1ε): 3ε|θ|.
 inline constexpr double angle2d = 3.05;
 // The same for a type whose elementary functions are not faithful: cpp_bin_float_50's sin
-// and cos reach 2.5ε (trig above) and its atan2 3.2ε (6.3u, src/tests/mp_oracle.hpp), so
-// each of the three terms above grows by its excess over 1ε: 3.05 + 2·1.5 + 2.2. (With the
-// faithful budget, seeds that draw θ ≈ 0.09 failed at 3.48ε.)
-// What a bound built on a faithful atan2 (1ε) must add for cpp_bin_float_50's (3.2ε).
+// and cos reach 2.5ε (trig above) and its atan2 5.1ε relative (below), so each of the three
+// terms above grows by its excess over 1ε: 3.05 + 2·1.5 + 4.1. (With the faithful budget,
+// seeds that draw θ ≈ 0.09 failed at 3.48ε.)
+// What a relative angle bound built on a faithful atan2 (1ε) must add for cpp_bin_float_50's.
+// Its atan2 is not faithful: 3.2ε absolute (6.3u, src/tests/mp_oracle.hpp, 2000 arguments),
+// and relative to the result, which is what the angle bounds are, up to 5.09ε over 2·10⁵
+// first-quadrant arguments (y, x uniform in [0, 1), against MPFR at 532 bits; the worst at
+// atan2(0.1366, 0.4724)); 5.1ε − 1ε = 4.1ε. (The 3.2ε figure, 2.2ε excess, made
+// angularDistanceIsAccurateRelativeToTheAngle fail at 4.62ε > 4.55ε in a 10 000-case run for
+// two half turns about (1, −2, −4) and (5, −4, −8): atan2 alone contributed 4.21ε there.)
 template <class S>
 double atan2_excess() {
-  return std::is_same_v<S, rot_props::bin_float_50> ? 2.2 : 0.0;
+  return std::is_same_v<S, rot_props::bin_float_50> ? 4.1 : 0.0;
 }
 template <class S>
 double angle2d_for() {
@@ -133,8 +139,8 @@ namespace rot_props::tol {
 // to_axis_angle(q): θ = 2 atan2(|V|, |w|) relative to θ: |V| (2.5ε relative, as norm), the
 // atan2 (1ε; d atan2(n, w)/atan2 ≤ dn/n), ×2 exact: 3.5ε relative. Axis V/|V|: 2.5ε + u.
 inline constexpr double axis_angle_angle = 3.55;
-// The same with cpp_bin_float_50's atan2 (3.2ε): 5.75ε. (With 3.55ε, 10 000-case runs found
-// rotation_angle(q) at 3.90ε for q = unit(8, 1, 3, 1).)
+// The same with cpp_bin_float_50's atan2 (5.1ε relative, atan2_excess): 7.65ε. (With 3.55ε,
+// 10 000-case runs found rotation_angle(q) at 3.90ε for q = unit(8, 1, 3, 1).)
 template <class S>
 double axis_angle_angle_for() {
   return axis_angle_angle + atan2_excess<S>();
@@ -200,6 +206,11 @@ inline constexpr double accurate_cross = 1.01;
 // only w and V together: angle-invariant to first order): 4.5ε + 4ε·(ε/θ).
 inline constexpr double angular_distance = 4.55;
 inline constexpr double angular_distance_floor = 4.0;
+// The same with cpp_bin_float_50's atan2 (atan2_excess, 5.1ε relative): 8.65ε.
+template <class S>
+double angular_distance_for() {
+  return angular_distance + atan2_excess<S>();
+}
 // rotation_angle(R) absolute: |a| = |skew| from entries with ≤ 4.5ε error each (√3·2·4.5ε
 // on a vector of size 2 sin θ, halved by the atan2's factor 2), c = tr R − 1 (3·4.5ε + γ_3·3,
 // again halved): ≤ 8ε + 9ε, and atan2 1ε·θ: 17ε + π·1ε.
