@@ -30,7 +30,9 @@ S unit_roundoff() {
 // The accuracy of the scalar type's own elementary functions, in u: glibc (float, double,
 // long double) and MPFR are faithful (≤ 1u). Boost's cpp_bin_float functions are not:
 // measured here on 2000 arguments in [−2, 2] against MPFR-256, sin 7.1u, atan2 6.3u,
-// exp 4.7u, log 7.1u at log 5 (14u relative near log 1 = 0), sqrt 1u. Tolerances dominated
+// exp 4.7u, log 7.1u at log 5 (14u relative near log 1 = 0), sqrt 1u. (atan2 relative to its
+// result reaches 10.2u over 2·10⁵ first-quadrant arguments: properties/support/tolerances.hpp,
+// atan2_excess; the bounds here that take this figure have it as one term among others.) Tolerances dominated
 // by one elementary function take max(their bound, this).
 template <class S>
 double function_error_u() {
