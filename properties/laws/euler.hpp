@@ -58,7 +58,7 @@ std::ostream& operator<<(std::ostream& os, const EulerCase<S>& c) {
 
 // Angles k/2^12 (first and third in (−π, π)); the middle angle in one of three regimes:
 // generic interior, exactly at lock (the singular value rounded to S), within 1e-10 of lock
-// (offset k/256·2^-e, e ≥ 34), or at a moderate distance 2^-e, e in [4, 20].
+// (offset k/256·2^-e, e ≥ 34, float e ≥ 14), or at a moderate distance 2^-e, e in [4, 20].
 template <class S>
 rc::Gen<EulerCase<S>> gen_euler(bool allow_lock) {
   return rc::gen::exec([allow_lock] {
@@ -80,10 +80,12 @@ rc::Gen<EulerCase<S>> gen_euler(bool allow_lock) {
       b = lock;
       regime = "at gimbal lock";
     } else if (kind == 2) {
-      const int e = *gen_pick(34, std::max(34, std::numeric_limits<S>::digits + 9));
+      // From 2^-34 (float: 2^-14, as 2^-34 is below half an ulp of pi/2 and pi) down past an
+      // ulp of the lock; an offset that rounds to the lock in S is labelled so.
+      const int e = *gen_pick(std::min(34, std::numeric_limits<S>::digits - 10), std::numeric_limits<S>::digits + 9);
       const int k = *gen_pick(1, 255);
       b = S(lock + inward * ldexp_s(S(k) / S(256), -e));
-      regime = "within 1e-10 of gimbal lock";
+      regime = b == lock ? "at gimbal lock" : "within 1e-10 of gimbal lock";
     } else {
       const int e = *rc::gen::inRange(4, 21);
       b = S(lock + inward * ldexp_s(S(1), -e));
