@@ -50,8 +50,11 @@ endfunction()
 
 # rot_add_property(NAME SOURCES src... [LABELS extra...] [LIBS lib...])
 # A RapidCheck property suite run through GoogleTest; always labelled `property`.
+# TIMEOUT 1800: the thorough profile runs 100x the quick profile's cases; its slowest test,
+# UniformRotations/cpp_bin_float_50 (10 000 samples of 400 rotations), ran past the default
+# 600 s on the shared 2-core machine (MPFR-256: 312 s). Quick-profile tests take < 1 s.
 function(rot_add_property name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LABELS;LIBS" ${ARGN})
   rot_add_test(${name} SOURCES ${ARG_SOURCES} LABELS property ${ARG_LABELS}
-               LIBS rapidcheck rot_property_support ${ARG_LIBS})
+               LIBS rapidcheck rot_property_support ${ARG_LIBS} TIMEOUT 1800)
 endfunction()
