@@ -60,6 +60,7 @@ void productIsAssociative() {
   const auto p = *gen_quaternion<S>(0, false), q = *gen_quaternion<S>(0, false), r = *gen_quaternion<S>(0, false);
   require(Impl::mul(Impl::mul(p.q, q.q), r.q) == Impl::mul(p.q, Impl::mul(q.q, r.q)), "(pq)r != p(qr) on integers");
   const auto a = *gen_rotation<S>(), b = *gen_rotation<S>(), c = *gen_rotation<S>();
+  RC_TAG(a.regime);
   const ref::Q A = ref::promote(a.q), B = ref::promote(b.q), C = ref::promote(c.q);
   const ref::Q exact = ref::mul(ref::mul(A, B), C);
   const ref::O scale = ref::norm(A) * ref::norm(B) * ref::norm(C);
@@ -71,6 +72,7 @@ void productIsAssociative() {
 template <class S, class Impl = RotImpl>
 void productDistributesOverSum() {
   const auto p = *gen_quaternion<S>(0, false), q = *gen_quaternion<S>(0, false), r = *gen_quaternion<S>(0, false);
+  RC_TAG(p.regime);
   require(Impl::mul(p.q, Quaternion<S>(q.q + r.q)) == Quaternion<S>(Impl::mul(p.q, q.q) + Impl::mul(p.q, r.q)), "p(q+r) != pq+pr");
   require(Impl::mul(Quaternion<S>(q.q + r.q), p.q) == Quaternion<S>(Impl::mul(q.q, p.q) + Impl::mul(r.q, p.q)), "(q+r)p != qp+rp");
   require(Quaternion<S>(p.q - q.q) == Quaternion<S>(p.q + Quaternion<S>(-q.q)), "p-q != p+(-q)");
@@ -112,6 +114,7 @@ void normNeitherOverflowsNorUnderflows() {
 template <class S, class Impl = RotImpl>
 void conjugateLawsHold() {
   const auto p = *gen_quaternion<S>(0, false), q = *gen_quaternion<S>(0, false);
+  RC_TAG(p.regime);
   require(Impl::conjugate(Impl::conjugate(p.q)) == p.q, "Q** != Q");
   require(Impl::conjugate(Quaternion<S>(p.q + q.q)) == Quaternion<S>(Impl::conjugate(p.q) + Impl::conjugate(q.q)), "(Q+Q')* != Q*+Q'*");
   require(Impl::conjugate(Quaternion<S>(p.q * q.q)) == Quaternion<S>(Impl::conjugate(q.q) * Impl::conjugate(p.q)), "(QQ')* != Q'*Q*");
@@ -192,6 +195,7 @@ void accurateCrossIsAccurateForNearlyParallelVectors() {
   const Vec3<S> a{big(), big(), big()};
   const Ints4 d = *gen_ints4(-4, 4);
   const Vec3<S> b{S(a.x + S(d.a)), S(a.y + S(d.b)), S(a.z + S(d.c))};
+  RC_TAG(d.a == 0 && d.b == 0 && d.c == 0 ? "identical vectors" : "nearly parallel vectors");
   const Vec3<S> c = Impl::accurate_cross(a, b);
   const ref::V exact = ref::vcross(ref::promote(a), ref::promote(b));
   const ref::V got = ref::promote(c);
