@@ -230,6 +230,32 @@ std::string blend_table(const Dataset& d) {
   return out;
 }
 
+// ---- drift -------------------------------------------------------------------------------
+// Per (scalar, representation, policy) of drift_fits.csv: the RMS over seeds of angle_rad at
+// the last checkpoint, c = RMS(angle_u)/sqrt(N) there, and the fit's exponent and c_sqrtN
+// with their ranges over seeds (angle_u rows).
+std::string drift_table(const Dataset& d) {
+  std::string out = "| scalar | rep | policy | angle_rad | c at N | exponent | c_sqrtN fit |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& f : d.drift_fits) {
+    if (f.metric != "angle_u") continue;
+    double last = -1;
+    for (const auto& r : d.drift)
+      if (r.scalar == f.scalar && r.representation == f.representation && r.policy == f.policy && r.metric == "angle_rad") last = std::max(last, r.step);
+    double rad2 = 0, u2 = 0;
+    int n = 0, nu = 0;
+    for (const auto& r : d.drift) {
+      if (r.scalar != f.scalar || r.representation != f.representation || r.policy != f.policy || r.step != last) continue;
+      if (r.metric == "angle_rad") rad2 += r.value * r.value, ++n;
+      if (r.metric == "angle_u") u2 += r.value * r.value, ++nu;
+    }
+    if (n == 0 || nu == 0) throw std::runtime_error("drift.csv has no last checkpoint of " + f.scalar + " " + f.representation + " " + f.policy);
+    out += fmt::format("| {} | {} | {} | {:.3g} | {:.2f} | {:.2f} [{:.2f}, {:.2f}] | {:.2f} [{:.2f}, {:.2f}] |\n", f.scalar, f.representation, f.policy,
+                       std::sqrt(rad2 / n), std::sqrt(u2 / nu) / std::sqrt(last), f.exponent, f.exponent_min, f.exponent_max, f.c_sqrtN, f.c_sqrtN_min,
+                       f.c_sqrtN_max);
+  }
+  return out;
+}
+
 // ---- lecture -----------------------------------------------------------------------------
 std::string lecture_summary(const Dataset& d) {
   if (!d.sidecars.count("lecture")) throw std::runtime_error("lecture.json is missing");
@@ -287,12 +313,17 @@ std::string inline_value(const std::string& spec, const Dataset& d) {
     if (v->is_string()) return v->get<std::string>();
     return v->dump();
   }
-  if (f[0] == "fit" && f.size() == 6) {
+  if (f[0] == "fit" && f.size() >= 6) {
+    // fit:SCALAR:REP:POLICY:METRIC:FIELD, where the policy may itself hold a colon (exact:1).
+    std::string policy = f[3];
+    for (std::size_t k = 4; k + 2 < f.size(); ++k) policy += ":" + f[k];
+    const std::string& metric = f[f.size() - 2];
+    const std::string& field = f.back();
     for (const auto& r : d.drift_fits)
-      if (r.scalar == f[1] && r.representation == f[2] && r.policy == f[3] && r.metric == f[4]) {
-        const double v = f[5] == "exponent" ? r.exponent : f[5] == "exponent_min" ? r.exponent_min : f[5] == "exponent_max" ? r.exponent_max
-                         : f[5] == "c_sqrtN" ? r.c_sqrtN : f[5] == "c_sqrtN_min" ? r.c_sqrtN_min : f[5] == "c_sqrtN_max" ? r.c_sqrtN_max
-                         : throw std::runtime_error("drift_fits.csv has no field " + f[5]);
+      if (r.scalar == f[1] && r.representation == f[2] && r.policy == policy && r.metric == metric) {
+        const double v = field == "exponent" ? r.exponent : field == "exponent_min" ? r.exponent_min : field == "exponent_max" ? r.exponent_max
+                         : field == "c_sqrtN" ? r.c_sqrtN : field == "c_sqrtN_min" ? r.c_sqrtN_min : field == "c_sqrtN_max" ? r.c_sqrtN_max
+                         : throw std::runtime_error("drift_fits.csv has no field " + field);
         return show(v);
       }
     throw std::runtime_error("no drift_fits.csv row for " + key);
@@ -319,7 +350,7 @@ std::string typed_measurement(const std::string& text) {
     const std::string tok = it->str();
     if (pos > 0) {
       const unsigned char before = static_cast<unsigned char>(text[pos - 1]);
-      if (std::isalpha(before) || before == '_' || before == '.' || before == '-' || before == '/') continue;
+      if (std::isalpha(before) || before == '_' || before == '.' || before == '-' || before == '/' || before == ':') continue;
     }
     const std::string after = text.substr(pos + tok.size());
     if (!after.empty() && (std::isalpha(static_cast<unsigned char>(after[0])) && after[0] != 'x' && after[0] != 'u')) continue;
@@ -344,6 +375,7 @@ std::string render_readme_block(const std::string& name, const Dataset& data) {
   if (name == "accuracy-peers-table") return accuracy_peers_table(data);
   if (name == "blend-table") return blend_table(data);
   if (name == "lecture-summary") return lecture_summary(data);
+  if (name == "drift-table") return drift_table(data);
   throw std::invalid_argument("unknown generated block '" + name + "'");
 }
 
@@ -376,7 +408,7 @@ ReadmeCheck regenerate_readme(const std::string& text, const std::string& file, 
   static const std::regex value(R"(<!--=([^>]*?)-->(.*?)<!--/-->)");
   static const std::regex heading(R"(^#+ )");
   std::vector<std::string> result;
-  bool last_run_section = false, fenced = false;
+  bool last_run_section = false, fenced = false, checked_table = false;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const std::string& l = lines[i];
     const std::string where = fmt::format("{}:{}", file, i + 1);
@@ -421,6 +453,18 @@ ReadmeCheck regenerate_readme(const std::string& text, const std::string& file, 
       result.push_back(l);
       continue;
     }
+    // A table that another test checks against its data (<!-- checked against DIR -->, the
+    // drift README's rot_study_drift_readme_test): its rows are not typed numbers.
+    if (l.rfind("<!-- checked against ", 0) == 0) {
+      checked_table = true;
+      result.push_back(l);
+      continue;
+    }
+    if (checked_table && l.rfind("|", 0) == 0) {
+      result.push_back(l);
+      continue;
+    }
+    checked_table = false;
     if (l.rfind("```", 0) == 0 || l.rfind("    ", 0) == 0) {
       if (l.rfind("```", 0) == 0) fenced = !fenced;
       result.push_back(l);

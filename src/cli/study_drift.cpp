@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "staged_output.hpp"
 #include "common/progress.hpp"
 #include "drift/drift.hpp"
 
@@ -75,18 +76,23 @@ void add_study_drift_command(CLI::App& study, Context& ctx) {
   cmd->add_option("--out", opts->out, "output folder for drift.csv, drift_fits.csv, drift.json")->required();
   cmd->add_flag("--no-progress", opts->no_progress, "no progress bar (it is drawn only on a terminal anyway)");
   cmd->callback([opts, cmd, &ctx] {
-    const drift::Config config = build_config(*opts, *cmd);
+    drift::Config config = build_config(*opts, *cmd);
+    const std::filesystem::path out = config.out;
+    StagedOutput staged(out, "drift");
+    config.out = staged.dir();
     const drift::RunSummary s = drift::run(config);
     if (!s.complete) {
+      const auto partial = staged.keep_partial("interrupted");
       std::fprintf(stderr,
-                   "rotcheck: study drift: interrupted: wrote the %zu of %zu chain families that had finished to %s "
-                   "(drift.json says complete: false)\n",
-                   s.families_done, s.families_total, config.out.string().c_str());
+                   "rotcheck: study drift: interrupted: %s keeps the previous results; the %zu of %zu chain families that had "
+                   "finished are in %s (drift.json says complete: false)\n",
+                   out.string().c_str(), s.families_done, s.families_total, partial.string().c_str());
       ctx.exit_code = 130;
       return;
     }
+    staged.commit();
     std::printf("study drift: %zu chain families in %s, written to %s\n", s.families_done,
-                rot::studies::format_duration(s.seconds).c_str(), config.out.string().c_str());
+                rot::studies::format_duration(s.seconds).c_str(), out.string().c_str());
   });
 }
 

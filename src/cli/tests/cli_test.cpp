@@ -608,3 +608,27 @@ TEST(ConvertInvalid, anAngleWhoseRotationIsLostToRoundingIsRefused) {
   const Result ok = run({"convert", "--from", "axis-angle", "--to", "quat", "0", "0", "1", "1e6"});
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
 }
+
+// The sequence: a finished drift folder, then an interrupted long rerun into it.
+TEST(StagedOutput, anInterruptedDriftRerunKeepsTheFinishedDriftCsv) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(::testing::TempDir()) / ("rotcheck_staged_drift_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const Result first = run({"study", "drift", "--preset", "quick", "--no-progress", "--out", dir.string()});
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  const auto read = [](const fs::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    std::ostringstream s;
+    s << f.rdbuf();
+    return s.str();
+  };
+  const std::string csv = read(dir / "drift.csv"), fits = read(dir / "drift_fits.csv");
+  const std::string cmd = "timeout --preserve-status -s INT 1 '" ROTCHECK_BINARY "' study drift --steps 1000000 --seeds 2 --no-progress --out '" +
+                          dir.string() + "' > /dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_EQ(read(dir / "drift.csv"), csv);
+  EXPECT_EQ(read(dir / "drift_fits.csv"), fits);
+  fs::remove_all(dir);
+}
