@@ -25,3 +25,9 @@ rot_add_test(rot_law_power
   SOURCES law_power_test.cpp
   LABELS law-power
   LIBS rapidcheck rot_property_support)
+# The same for the installable gate's adapter laws (rot_check/laws.hpp): one broken adapter
+# of rot's quaternion per law.
+rot_add_test(rot_law_power_gate
+  SOURCES rot_check/law_power_test.cpp
+  LABELS law-power
+  LIBS rapidcheck rot_property_support)
