@@ -33,6 +33,9 @@ void add_report_command(CLI::App& app, Context& ctx) {
       throw usage_error("report: --check-baseline and --update-baseline exclude each other: "
                         "check first, then update explicitly");
     namespace rr = rot::reports;
+    // No study folder: nothing to render, and no empty report left behind.
+    if (!std::filesystem::is_directory(opt->in))
+      throw usage_error("report: the study folder --in " + opt->in + " does not exist (make report writes build/studies)");
     const rr::Dataset data = rr::load_dataset(opt->in);
     rr::ReportOptions ro{opt->in, opt->out, opt->gnuplot, std::nullopt};
     if (opt->check) ro.baseline = rr::check_baseline(data, opt->baseline);

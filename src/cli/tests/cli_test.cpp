@@ -632,3 +632,13 @@ TEST(StagedOutput, anInterruptedDriftRerunKeepsTheFinishedDriftCsv) {
   EXPECT_EQ(read(dir / "drift_fits.csv"), fits);
   fs::remove_all(dir);
 }
+
+TEST(ExitStatus, aReportWithoutItsStudyFolderIsAUsageErrorAndWritesNothing) {
+  namespace fs = std::filesystem;
+  const fs::path out = fs::path(::testing::TempDir()) / ("rotcheck_report_none_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const Result r = run({"report", "--in", "/nonexistent/rotcheck-studies", "--out", out.string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("the study folder --in /nonexistent/rotcheck-studies does not exist"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out / "index.html"));
+}
