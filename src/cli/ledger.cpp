@@ -198,7 +198,9 @@ Entry decide(const Claim& c, const rot::reports::Dataset& data, const std::map<s
     std::string list;
     for (const auto& m : e.missing) list += (list.empty() ? "" : ", ") + m;
     e.verdict = Verdict::not_measured;
-    e.text = fmt::format("{} not found in the evidence folder: run {} (make report runs it)", list, c.command);
+    const bool by_report = c.command.rfind("rotcheck study", 0) == 0;
+    e.text = fmt::format("{} not found in the evidence folder: run {} ({})", list, c.command,
+                         by_report ? "make report runs it" : "it writes into build/studies, where make report's prove reads it");
     return e;
   }
   Evidence ev(data, std::move(mine));
