@@ -84,6 +84,15 @@ std::optional<std::pair<double, double>> c20_speed(Evidence& e, const std::strin
   return std::pair{lo, hi};
 }
 
+// The lecture's acos sine form (C19, C21) between the identity and a rotation 1e-8 rad away:
+// the relative error of its midpoint against rot::slerp's (q.r rounds to 1 in double).
+double sine_form_near_identity_error(Evidence& e) {
+  const Q r = rot::from_axis_angle_unit(V{1, 0, 0}, 1e-8);
+  const Q mid = rot::slerp(Q::identity(), r, 0.5);
+  return e.measured("relative error of slerp_sine's midpoint, q = 1, r = 1e-8 rad about x",
+                    rot::angular_distance(rot::slerp_sine(Q::identity(), r, 0.5), mid) / rot::angular_distance(Q::identity(), mid));
+}
+
 // ---- C26: stability of composition chains, per measure, matrix against quaternion -------
 struct Comparison {
   std::string what;
@@ -351,10 +360,7 @@ const std::vector<Claim>& claims() {
        [](Evidence& e) {
          const auto sn = e.accuracy_worst("double", "slerp", "sine-acos", "max_u"), rt = e.accuracy_worst("double", "slerp", "rot", "max_u");
          if (!sn || !rt) return Decision{Verdict::not_measured, "accuracy.csv has no slerp sine-acos / rot max_u rows in double"};
-         const Q r = rot::from_axis_angle_unit(V{1, 0, 0}, 1e-8);
-         const double truth = rot::angular_distance(Q::identity(), rot::slerp(Q::identity(), r, 0.5));
-         const double err = e.measured("relative error of the sine form's midpoint, q = 1, r = 1e-8 rad about x",
-                                       rot::angular_distance(rot::slerp_sine(Q::identity(), r, 0.5), rot::slerp(Q::identity(), r, 0.5)) / truth);
+         const double err = sine_form_near_identity_error(e);
          return Decision{sn->first > 10 * rt->first ? Verdict::qualified : Verdict::holds,
                          fmt::format("The laws pass. Equal in exact arithmetic, but theta = acos(q.r) loses the small angles: worst error in double {}u ({}) against {}u for rot::slerp ({}); for rotations 1e-8 rad apart q.r rounds to 1 and the form's midpoint is off by {} of the interpolated angle; and 0/0 at theta = 0 (C21).",
                                      g(sn->first), sn->second, g(rt->first), rt->second, fmt::format("{:.0f}%", 100 * err))};
@@ -376,10 +382,7 @@ const std::vector<Claim>& claims() {
        {"Regressions.slerpOfNearlyEqualQuaternionsIsAccurate", "Regressions.slerpOfAntipodalQuaternionsStaysPut"}, {},
        "holds iff the laws pass; qualified when the acos sine form already returns q0 for distinct, nearly equal endpoints (measured at 1e-8 rad, an error over 1% of the interpolated angle)", "",
        [](Evidence& e) {
-         const Q r = rot::from_axis_angle_unit(V{1, 0, 0}, 1e-8);
-         const double truth = rot::angular_distance(Q::identity(), rot::slerp(Q::identity(), r, 0.5));
-         const double err = e.measured("relative error of slerp_sine's midpoint, q = 1, r = 1e-8 rad about x",
-                                       rot::angular_distance(rot::slerp_sine(Q::identity(), r, 0.5), rot::slerp(Q::identity(), r, 0.5)) / truth);
+         const double err = sine_form_near_identity_error(e);
          return Decision{err > 0.01 ? Verdict::qualified : Verdict::holds,
                          fmt::format("The limit is q0, and rot's slerp, slerp_sine and slerp_power return q0 exactly (also for q1 = -q0: the laws and known answers pass); but nearly equal endpoints need care too: for rotations 1e-8 rad apart the acos sine form's midpoint is off by {} of the interpolated angle (C19).",
                                      fmt::format("{:.0f}%", 100 * err))};

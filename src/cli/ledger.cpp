@@ -190,10 +190,9 @@ Entry decide(const Claim& c, const rot::reports::Dataset& data, const std::map<s
              " shows the output)";
     return e;
   }
-  for (const auto& f : c.inputs) {
-    const auto it = data.present.find(f);
-    if (it == data.present.end() || !it->second) e.missing.push_back(f);
-  }
+  Evidence ev(data, std::move(mine));
+  for (const auto& f : c.inputs)
+    if (!ev.has(f)) e.missing.push_back(f);
   if (!e.missing.empty()) {
     std::string list;
     for (const auto& m : e.missing) list += (list.empty() ? "" : ", ") + m;
@@ -203,7 +202,6 @@ Entry decide(const Claim& c, const rot::reports::Dataset& data, const std::map<s
                          by_report ? "make report runs it" : "it writes into build/studies, where make report's prove reads it");
     return e;
   }
-  Evidence ev(data, std::move(mine));
   const Decision d = c.decide(ev);
   e.verdict = d.verdict;
   e.text = d.text;

@@ -557,20 +557,14 @@ TEST(StagedOutput, anInterruptedRerunKeepsThePreviousResults) {
   fs::remove_all(dir);
   const Result first = run({"study", "accuracy", "--preset", "quick", "--only", "slerp", "--out", dir.string()});
   ASSERT_EQ(first.exit_code, 0) << first.err;
-  const auto read = [](const fs::path& p) {
-    std::ifstream f(p, std::ios::binary);
-    std::ostringstream s;
-    s << f.rdbuf();
-    return s.str();
-  };
-  const std::string before = read(dir / "accuracy.csv");
+  const std::string before = slurp(dir / "accuracy.csv");
   ASSERT_GT(before.size(), 100u);
   const std::string cmd = "timeout --preserve-status -s INT 2 '" ROTCHECK_BINARY "' study accuracy --preset default --no-progress --out '" + dir.string() +
                           "' > /dev/null 2>&1";
   const int status = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 130);
-  EXPECT_EQ(read(dir / "accuracy.csv"), before) << "the interrupted run replaced the previous accuracy.csv";
+  EXPECT_EQ(slurp(dir / "accuracy.csv"), before) << "the interrupted run replaced the previous accuracy.csv";
   int partial = 0;
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string n = e.path().filename().string();
@@ -616,20 +610,14 @@ TEST(StagedOutput, anInterruptedDriftRerunKeepsTheFinishedDriftCsv) {
   fs::remove_all(dir);
   const Result first = run({"study", "drift", "--preset", "quick", "--no-progress", "--out", dir.string()});
   ASSERT_EQ(first.exit_code, 0) << first.err;
-  const auto read = [](const fs::path& p) {
-    std::ifstream f(p, std::ios::binary);
-    std::ostringstream s;
-    s << f.rdbuf();
-    return s.str();
-  };
-  const std::string csv = read(dir / "drift.csv"), fits = read(dir / "drift_fits.csv");
+  const std::string csv = slurp(dir / "drift.csv"), fits = slurp(dir / "drift_fits.csv");
   const std::string cmd = "timeout --preserve-status -s INT 1 '" ROTCHECK_BINARY "' study drift --steps 1000000 --seeds 2 --no-progress --out '" +
                           dir.string() + "' > /dev/null 2>&1";
   const int status = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 130);
-  EXPECT_EQ(read(dir / "drift.csv"), csv);
-  EXPECT_EQ(read(dir / "drift_fits.csv"), fits);
+  EXPECT_EQ(slurp(dir / "drift.csv"), csv);
+  EXPECT_EQ(slurp(dir / "drift_fits.csv"), fits);
   fs::remove_all(dir);
 }
 
