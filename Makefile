@@ -11,7 +11,7 @@
 #   make reynolds  Reynolds 2020 reproduced with his whole trial schedule (a few minutes),
 #                  recorded in studies/reynolds/last-run (the report shows that recorded run)
 #   make drift-sweep  the 10^7-step drift sweep through a throw-away one-node Slurm
-#                  (tools/drift-sweep-on-local-slurm.sh; about an hour per generator on 2 cores)
+#                  (tools/drift-sweep-on-local-slurm.sh; its time per generator: studies/drift/SWEEP.md)
 #
 # PRESET selects the CMake preset for test/report (default: ci, warnings as errors).
 # SKIP_DEPS=1 skips the package check (for non-Debian systems with the packages installed).
@@ -109,7 +109,10 @@ drift-sweep: build
 	@st=0; tools/drift-sweep-on-local-slurm.sh $(SWEEP_DIR) $(ROTCHECK) || st=$$?; \
 	  for d in $(SWEEP_DIR)/*/; do g=$$(basename $$d); \
 	    if [ -f $$d/drift_fits.csv ] && [ -f $$d/drift.json ]; then mkdir -p studies/drift/last-run/drift-sweep/$$g && \
-	      cp $$d/drift_fits.csv $$d/drift.json studies/drift/last-run/drift-sweep/$$g/ && echo "drift-sweep: recorded $$g"; fi; done; \
+	      cp $$d/drift_fits.csv $$d/drift.json studies/drift/last-run/drift-sweep/$$g/ && \
+	      awk -F, 'NR == 1 || $$8 == "angle_u"' $$d/drift.csv > studies/drift/last-run/drift-sweep/$$g/drift_angle_u.csv.tmp && \
+	      mv studies/drift/last-run/drift-sweep/$$g/drift_angle_u.csv.tmp studies/drift/last-run/drift-sweep/$$g/drift_angle_u.csv && \
+	      echo "drift-sweep: recorded $$g"; fi; done; \
 	  $(ROTCHECK) readme --update studies/drift/SWEEP.md || true; exit $$st
 
 bench: deps

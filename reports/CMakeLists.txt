@@ -51,6 +51,16 @@ target_compile_definitions(rot_report_test PRIVATE
   ROT_CHROMIUM="${ROT_CHROMIUM}"
   ROT_REPORT_LAYOUT_PROBE="${CMAKE_CURRENT_SOURCE_DIR}/tests/layout_probe.js")
 
+# The recorded drift sweep (studies/drift/last-run/drift-sweep): its size, and the report's
+# and SWEEP.md's law table, summary, cost and projection recomputed from its files.
+rot_add_test(rot_sweep_test
+  SOURCES tests/sweep_test.cpp
+  LABELS report
+  LIBS rot_reports nlohmann_json::nlohmann_json fmt::fmt)
+target_compile_definitions(rot_sweep_test PRIVATE
+  ROT_DRIFT_LAST_RUN="${CMAKE_SOURCE_DIR}/studies/drift/last-run"
+  ROT_REPORT_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/test-out")
+
 # The quick studies -> report -> regression gate -> Chromium, through the built rotcheck
 # (skipped, exit 77, while `rotcheck study drift/accuracy` or reports/baseline.json are missing).
 add_test(NAME report.quick_studies_gate

@@ -9,8 +9,8 @@
 #   tools/drift-sweep-on-local-slurm.sh OUT [ROTCHECK]
 # Environment: STEPS (10000000), SEEDS (16), SHARDS (16 per generator), GENERATORS
 # ("uniform small:0.1 fixed:0.1"), POLICIES (none,exact:1,exact:100,rescale: the four that apply to both representations).
-# Needs root and the Slurm packages (make deps). On this project's 2-core machine the default
-# sweep takes about an hour (studies/drift/README.md, "The 10⁷-step sweep").
+# Needs root and the Slurm packages (make deps). What each generator cost on this project's
+# 2-core machine: studies/drift/SWEEP.md (its cost table, from the merged drift.json files).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 # shellcheck source=../tests/cluster/slurm_cluster.sh

@@ -389,6 +389,19 @@ Dataset load_dataset(const std::filesystem::path& dir) {
                [&](const auto& f, const auto& n, std::size_t ln) {
                  d.sweep_fits.push_back({f[1], f[2], f[3], f[4], f[5], n[6], n[7], n[8], n[9], n[10], n[11], n[12], ln});
                });
+      if (std::filesystem::exists(dir / (base + "drift_angle_u.csv")))
+        read_csv(d,
+                 {base + "drift_angle_u.csv", "drift",
+                  {"study", "scalar", "representation", "policy", "generator", "seed", "step", "metric", "value"},
+                  {"seed", "step", "value"}},
+                 [&](const auto& f, const auto& n, std::size_t ln) {
+                   if (f[7] != "angle_u") {
+                     add(d, Diagnostic::Level::error, base + "drift_angle_u.csv",
+                         fmt::format("line {}: metric {}, expected angle_u only", ln, f[7]));
+                     return;
+                   }
+                   d.sweep_points.push_back({f[1], f[2], f[3], f[4], f[7], static_cast<long long>(n[5]), n[6], n[8], ln});
+                 });
       if (auto j = read_json(d, base + "drift.json", false)) d.sweep_runs[g] = std::move(*j);
     }
   }

@@ -107,7 +107,29 @@ bool draw(Figure& fig, const std::filesystem::path& out_dir, const std::string& 
   gp += "# Drawn by `rotcheck report` from " + fig.data_file + "; rerun: gnuplot figures/" +
         fig.id + ".gp\n";
   gp += "set encoding utf8\n";
-  const int key_strip = fig.shared_key ? 60 : 0;  // px: room for two rows of legend
+  // The shared legend's strip: as many rows as its entries need at the figure's width (an
+  // entry ≈ 8 px per character of its name + 70 px for the sample and the gaps, at 13 px
+  // DejaVu Sans), 26 px per row; at least two rows' room.
+  int key_rows = 2;
+  if (fig.shared_key) {
+    std::vector<std::string> names;
+    std::size_t longest = 0;
+    for (const Panel& panel : fig.panels)
+      for (const Series& series : panel.series)
+        if (std::find(names.begin(), names.end(), series.name) == names.end()) {
+          names.push_back(series.name);
+          longest = std::max(longest, series.name.size());
+        }
+    for (const Panel& panel : fig.panels)
+      for (const auto& guide : panel.guides)
+        if (std::find(names.begin(), names.end(), guide.second) == names.end()) {
+          names.push_back(guide.second);
+          longest = std::max(longest, guide.second.size());
+        }
+    const int per_row = std::max(1, (fig.width - 40) / (static_cast<int>(longest) * 8 + 70));
+    key_rows = std::max(2, static_cast<int>((names.size() + static_cast<std::size_t>(per_row) - 1) / static_cast<std::size_t>(per_row)));
+  }
+  const int key_strip = fig.shared_key ? 26 * key_rows + 8 : 0;  // px
   const int total_height = fig.row_height * rows + key_strip;
   gp += fmt::format("set terminal svg size {},{} font \"DejaVu Sans,13\" enhanced background rgb \"white\"\n",
                     fig.width, total_height);
@@ -207,8 +229,8 @@ bool draw(Figure& fig, const std::filesystem::path& out_dir, const std::string& 
     // The shared legend: every kind of series once, in a strip under the panels.
     gp += fmt::format("reset\nset origin 0,0\nset size 1,{:.6f}\nunset border\nunset tics\nset xrange [0:1]\nset yrange [0:1]\n"
                       "set lmargin 2\nset rmargin 2\nset tmargin 0\nset bmargin 0\n"
-                      "set key center center horizontal noenhanced box lc rgb \"#bbbbbb\" spacing 1.1 samplen 3 width 1 maxrows 2\nplot ",
-                      static_cast<double>(key_strip) / total_height);
+                      "set key center center horizontal noenhanced box lc rgb \"#bbbbbb\" spacing 1.1 samplen 3 width 1 maxrows {}\nplot ",
+                      static_cast<double>(key_strip) / total_height, key_rows);
     for (std::size_t i = 0; i < key_items.size(); ++i) gp += (i ? ", " : "") + key_items[i].second;
     gp += "\n";
   }

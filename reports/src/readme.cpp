@@ -235,6 +235,32 @@ std::string drift_sweep_table(const Dataset& d) {
   return out;
 }
 
+// The sweep in a few lines (the drift README): its size, the laws of the fits and where √N
+// starts and breaks, per generator.
+std::string drift_sweep_summary(const Dataset& d) {
+  using namespace detail;
+  if (d.sweep_fits.empty()) throw std::runtime_error("drift-sweep/*/drift_fits.csv is missing");
+  std::string out;
+  for (const auto& [g, j] : d.sweep_runs)
+    if (const auto* c = j.contains("configuration") ? &j["configuration"] : nullptr)
+      out += fmt::format("- {}: {:.0e} steps × {} seeds, {} families.\n", c->value("generator", g), c->value("steps", 0.0), c->value("seeds", 0),
+                         j.value("families_total", 0));
+  for (const auto& line : sweep_law_summary(d)) out += "- Fit over N ≥ 10, " + line + "\n";
+  for (const auto& line : sweep_growth_summary(d)) out += "- " + line + "\n";
+  return out;
+}
+
+// Where the law starts and stops: the seeds' RMS per decade (drift_angle_u.csv).
+std::string drift_sweep_growth(const Dataset& d) {
+  using namespace detail;
+  if (d.sweep_points.empty()) throw std::runtime_error("drift-sweep/*/drift_angle_u.csv is missing");
+  std::vector<std::string> head;
+  const auto rows = sweep_growth_rows(d, head);
+  std::string out = markdown_table(head, rows) + "\n";
+  for (const auto& line : sweep_growth_summary(d)) out += "- " + line + "\n";
+  return out;
+}
+
 std::string drift_sweep_cost(const Dataset& d) {
   using namespace detail;
   if (d.sweep_runs.empty()) throw std::runtime_error("drift-sweep/*/drift.json is missing");
@@ -435,6 +461,8 @@ std::string render_readme_block(const std::string& name, const Dataset& data) {
   if (name == "reynolds-table") return reynolds_table(data);
   if (name == "drift-sweep-table") return drift_sweep_table(data);
   if (name == "drift-sweep-cost") return drift_sweep_cost(data);
+  if (name == "drift-sweep-growth") return drift_sweep_growth(data);
+  if (name == "drift-sweep-summary") return drift_sweep_summary(data);
   throw std::invalid_argument("unknown generated block '" + name + "'");
 }
 
@@ -447,15 +475,22 @@ ReadmeCheck regenerate_readme(const std::string& text, const std::string& file, 
     out.problems.push_back(file + ": no '<!-- readme data: DIR -->' line: the README names no data folder");
     return out;
   }
-  const Dataset d = load_dataset(root / m[1].str());
-  // Bad content of a file the folder has (a folder holds one study's outputs: the absence of the
-  // others is not a problem; a block or value that needs a missing file says so itself).
-  for (const auto& diag : d.diagnostics) {
-    const auto it = d.present.find(diag.file);
-    if (diag.level == Diagnostic::Level::error && it != d.present.end() && it->second)
-      out.problems.push_back(file + ": data folder " + m[1].str() + ": " + to_string(diag));
-  }
-  if (!std::filesystem::is_directory(root / m[1].str())) out.problems.push_back(file + ": the data folder " + m[1].str() + " does not exist");
+  // The blocks and values read the folder of the last '<!-- readme data: DIR -->' line above
+  // them (a README may switch folders: the drift README's default run, then its sweep).
+  Dataset d;
+  const auto use_folder = [&](const std::string& rel) {
+    d = load_dataset(root / rel);
+    // Bad content of a file the folder has (a folder holds one study's outputs: the absence of
+    // the others is not a problem; a block or value that needs a missing file says so itself).
+    for (const auto& diag : d.diagnostics) {
+      const auto it = d.present.find(diag.file);
+      if (diag.level == Diagnostic::Level::error && it != d.present.end() && it->second)
+        out.problems.push_back(file + ": data folder " + rel + ": " + to_string(diag));
+    }
+    if (!std::filesystem::is_directory(root / rel)) out.problems.push_back(file + ": the data folder " + rel + " does not exist");
+  };
+  std::string folder = m[1].str();
+  use_folder(folder);
 
   std::vector<std::string> lines;
   {
@@ -471,6 +506,10 @@ ReadmeCheck regenerate_readme(const std::string& text, const std::string& file, 
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const std::string& l = lines[i];
     const std::string where = fmt::format("{}:{}", file, i + 1);
+    if (std::regex_search(l, m, data_decl) && m[1].str() != folder) {
+      folder = m[1].str();
+      use_folder(folder);
+    }
     if (std::regex_search(l, m, begin)) {
       const std::string name = m[1];
       std::size_t j = i + 1;

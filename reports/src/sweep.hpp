@@ -133,6 +133,150 @@ inline std::vector<std::string> sweep_law_summary(const Dataset& d) {
   return out;
 }
 
+// ---- where the law starts and stops: the growth of the seeds' RMS per stretch of N ----------
+// For a random walk it is the RMS over seeds that grows exactly like c·√N (each seed's error
+// is one draw of it); its log–log slope is read over the checkpoints in [lo, hi].
+struct SweepGrowth {
+  std::string generator, scalar, representation, policy;
+  int seeds = 0;                      // seeds present at every checkpoint used
+  std::vector<double> decade_slope;   // slope over [10^k, 10^(k+1)], k = 1 … ; NaN where undefined
+  std::vector<double> tail_slope;     // slope over the two decades [10^k, 10^(k+2)], k = 1 …
+  double n_max = 0;
+  std::string tail_law;               // the rule over the last two decades
+  int law_from = 0;                   // smallest k such that every two-decade window from 10^k' (k' ≥ k) gives tail_law; 0: none
+  std::map<double, double> rms;       // N → the seeds' RMS angle error in u (checkpoints every seed has)
+};
+
+inline double sweep_slope(const std::map<double, double>& rms, double lo, double hi) {
+  std::vector<double> x, y;
+  for (const auto& [n, v] : rms)
+    if (n >= lo * (1 - 1e-12) && n <= hi * (1 + 1e-12) && v > 0) {
+      x.push_back(std::log(n));
+      y.push_back(std::log(v));
+    }
+  if (x.size() < 2) return std::nan("");
+  double mx = 0, my = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) mx += x[i], my += y[i];
+  mx /= double(x.size());
+  my /= double(y.size());
+  double sxy = 0, sxx = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) sxy += (x[i] - mx) * (y[i] - my), sxx += (x[i] - mx) * (x[i] - mx);
+  return sxx > 0 ? sxy / sxx : std::nan("");
+}
+
+inline std::vector<SweepGrowth> sweep_growth(const Dataset& d) {
+  static const std::map<std::string, int> scalar_rank{{"float", 0}, {"double", 1}, {"long-double", 2}};
+  using Key = std::tuple<std::string, int, std::string, std::string, std::string>;  // gen, scalar rank, rep, policy, scalar
+  std::map<Key, std::map<double, std::vector<double>>> by;
+  for (const auto& p : d.sweep_points) {
+    const int rank = scalar_rank.count(p.scalar) ? scalar_rank.at(p.scalar) : 9;
+    by[{p.generator, rank, p.representation, p.policy, p.scalar}][p.step].push_back(p.value);
+  }
+  std::vector<SweepGrowth> out;
+  for (const auto& [k, pts] : by) {
+    SweepGrowth g{std::get<0>(k), std::get<4>(k), std::get<2>(k), std::get<3>(k), 0, {}, {}, 0, "", 0, {}};
+    std::size_t most = 0;
+    for (const auto& [n, v] : pts) most = std::max(most, v.size());
+    std::map<double, double> rms;
+    for (const auto& [n, v] : pts) {
+      if (v.size() != most) continue;  // a checkpoint some seeds lack is left out
+      double ss = 0;
+      for (double x : v) ss += x * x;
+      rms[n] = std::sqrt(ss / double(v.size()));
+    }
+    g.seeds = int(most);
+    g.rms = rms;
+    g.n_max = rms.empty() ? 0 : rms.rbegin()->first;
+    for (int e = 1; std::pow(10.0, e + 1) <= g.n_max * (1 + 1e-12); ++e) g.decade_slope.push_back(sweep_slope(rms, std::pow(10.0, e), std::pow(10.0, e + 1)));
+    for (int e = 1; std::pow(10.0, e + 2) <= g.n_max * (1 + 1e-12); ++e) g.tail_slope.push_back(sweep_slope(rms, std::pow(10.0, e), std::pow(10.0, e + 2)));
+    if (!g.tail_slope.empty() && std::isfinite(g.tail_slope.back())) {
+      g.tail_law = sweep_law(g.tail_slope.back());
+      int from = int(g.tail_slope.size());
+      while (from >= 1 && std::isfinite(g.tail_slope[std::size_t(from - 1)]) && sweep_law(g.tail_slope[std::size_t(from - 1)]) == g.tail_law) --from;
+      g.law_from = from + 1;  // windows are indexed from k = 1
+    }
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
+inline std::string power_of_ten(int k) {
+  static const char* sup[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+  return k >= 0 && k <= 9 ? std::string("10") + sup[k] : fmt::format("10^{}", k);
+}
+
+// Rows: generator, scalar, representation, policy, seeds, slope per decade…, the law of the last
+// two decades, and from where on it holds.
+inline std::vector<std::vector<std::string>> sweep_growth_rows(const Dataset& d, std::vector<std::string>& head) {
+  const auto gs = sweep_growth(d);
+  std::size_t decades = 0;
+  for (const auto& g : gs) decades = std::max(decades, g.decade_slope.size());
+  head = {"generator", "scalar", "representation", "policy", "seeds"};
+  for (std::size_t k = 0; k < decades; ++k) head.push_back(power_of_ten(int(k) + 1) + "–" + power_of_ten(int(k) + 2));
+  head.push_back("last two decades");
+  head.push_back("holds from N =");
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& g : gs) {
+    std::vector<std::string> r{g.generator, g.scalar, g.representation, g.policy, fmt::format("{}", g.seeds)};
+    for (std::size_t k = 0; k < decades; ++k)
+      r.push_back(k < g.decade_slope.size() && std::isfinite(g.decade_slope[k]) ? fmt::format("{:.2f}", g.decade_slope[k]) : "–");
+    r.push_back(g.tail_law.empty() ? "–" : fmt::format("{} ({:.2f})", g.tail_law, g.tail_slope.back()));
+    r.push_back(g.law_from ? power_of_ten(g.law_from) : "–");
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+// One sentence per generator: the law of the last two decades, counted; the configurations
+// that are not √N there, grouped by their law and from where it holds (their slope in
+// brackets); and from where √N holds in the others, counted per onset.
+inline std::vector<std::string> sweep_growth_summary(const Dataset& d) {
+  struct Gen {
+    std::map<std::string, int> count;
+    std::map<std::pair<std::string, int>, std::vector<std::string>> off;  // (law, from) → names
+    std::map<int, int> walk_from;                                          // from → configurations
+    double n_max = 0;
+  };
+  std::map<std::string, Gen> by;
+  for (const auto& g : sweep_growth(d)) {
+    if (g.tail_law.empty()) continue;
+    Gen& x = by[g.generator];
+    ++x.count[g.tail_law];
+    x.n_max = g.n_max;
+    if (g.tail_law == "√N")
+      ++x.walk_from[g.law_from];
+    else
+      x.off[{g.tail_law, g.law_from}].push_back(fmt::format("{} {} {} ({:.2f})", g.scalar, g.representation, g.policy, g.tail_slope.back()));
+  }
+  std::vector<std::string> out;
+  for (const auto& [gen, x] : by) {
+    int total = 0;
+    for (const auto& [law, n] : x.count) total += n;
+    const int top = int(std::lround(std::log10(x.n_max)));
+    std::string line = fmt::format("{}, N = {}–{}: the seeds' RMS grows like √N in {} of {} configurations", gen, power_of_ten(top - 2),
+                                   power_of_ten(top), x.count.count("√N") ? x.count.at("√N") : 0, total);
+    if (x.count.count("N")) line += fmt::format(", like N in {}", x.count.at("N"));
+    if (x.count.count("neither")) line += fmt::format(", like neither in {}", x.count.at("neither"));
+    line += ".";
+    for (const auto& [key, names] : x.off) {
+      line += fmt::format(" {} from {}:", key.first, power_of_ten(key.second));
+      for (std::size_t i = 0; i < names.size(); ++i) line += (i ? ", " : " ") + names[i];
+      line += ".";
+    }
+    if (!x.walk_from.empty()) {
+      line += " √N holds from";
+      bool first = true;
+      for (const auto& [from, n] : x.walk_from) {
+        line += fmt::format("{} {} in {}", first ? "" : ",", power_of_ten(from), n);
+        first = false;
+      }
+      line += ".";
+    }
+    out.push_back(line);
+  }
+  return out;
+}
+
 // The cost rows: generator, scalar, representation, families, reference ns/step, self-check
 // ns/step, all policies' chains ns/step, one family at N.
 inline std::vector<std::vector<std::string>> sweep_cost_rows(const Dataset& d) {

@@ -100,6 +100,9 @@ struct Dataset {
   // merged drift_fits.csv and drift.json (studies/drift/last-run/drift-sweep, SWEEP.md), and
   // sweep.json (tools/drift-sweep-on-local-slurm.sh: how it ran).
   std::vector<DriftFitRow> sweep_fits;
+  // drift-sweep/<generator>/drift_angle_u.csv (optional): the merged drift.csv's angle_u rows,
+  // every seed at every checkpoint, for the growth per decade (where √N starts and stops).
+  std::vector<DriftRow> sweep_points;
   std::map<std::string, nlohmann::json> sweep_runs;  // generator folder name → its drift.json
   std::optional<nlohmann::json> sweep;
   // Which inputs were found and read (file name -> true), for the "what was run" header.

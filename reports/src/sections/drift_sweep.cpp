@@ -3,6 +3,11 @@
 // and what longer chains would cost on more nodes (sweep.hpp computes all of it).
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "../figure.hpp"
 #include "../sweep.hpp"
 #include "common.hpp"
 
@@ -32,7 +37,7 @@ Section drift_sweep_section(const Dataset& d) {
       for (const auto& x : *p) policies += (policies.empty() ? "" : ", ") + x.get<std::string>();
     how = fmt::format(" Recorded: {} steps, {} seeds per configuration, policies {}; generators merged: {}; {} shards ran {} in all "
                       "(tools/drift-sweep-on-local-slurm.sh: `rotcheck study drift --plan slurm` on a throw-away one-node Slurm{}).",
-                      show(json_path(*config, "steps")), show(json_path(*config, "seeds")), policies, gens, shards,
+                      json_path(*config, "steps") ? fmt::format("{:.0e}", json_path(*config, "steps")->get<double>()) : std::string("?"), show(json_path(*config, "seeds")), policies, gens, shards,
                       human_seconds(shard_seconds),
                       d.sweep ? ", " + human_seconds(d.sweep->value("wall_seconds", std::nan(""))) + " of wall time" : std::string());
   }
@@ -57,6 +62,54 @@ Section drift_sweep_section(const Dataset& d) {
   ts.place = Table::Place::summary;
   ts.in_summary = true;
   s.table(std::move(ts));
+  // Where the law starts and stops (drift_angle_u.csv: every seed at every checkpoint).
+  if (!d.sweep_points.empty()) {
+    s.paragraph("Where √N starts and where it breaks: the log–log slope of the seeds' RMS angle error (the quantity a random walk "
+                "makes grow exactly like c·√N) over each decade of N, and over the last two decades, with the same rule; "
+                "“holds from” is the smallest 10^k from which every two-decade window [10^k′, 10^(k′+2)], k′ ≥ k, gives that law.");
+    for (const auto& line : sweep_growth_summary(d)) s.paragraph(line);
+    std::vector<std::string> head;
+    const auto rows = sweep_growth_rows(d, head);
+    Table g{"drift-sweep-growth", "Growth of the seeds' RMS angle error per decade of N (drift-sweep/*/drift_angle_u.csv)",
+            "slope of log RMS against log N over the checkpoints of each decade; ½ is a random walk, 1 a coherent drift.", head, {}};
+    for (const auto& r : rows) {
+      std::vector<Cell> row;
+      for (std::size_t i = 0; i < r.size(); ++i) row.push_back({r[i], i >= 4 && i + 2 < r.size() ? "num" : ""});
+      g.rows.push_back(row);
+    }
+    g.place = Table::Place::folded;
+    s.table(std::move(g));
+    // The figure: RMS / √N against N, one panel per generator, double (float and long double
+    // are in the table): flat is a random walk, a rise of slope ½ a coherent drift.
+    Figure f{"drift-sweep-growth", "The seeds' RMS angle error divided by √N, in u, against N (double)", "", {}, 3, 1180, 420};
+    f.shared_key = true;
+    static const std::vector<std::string> policies{"none", "exact:1", "exact:100", "rescale"};
+    std::map<std::string, Panel> panels;
+    for (const auto& gr : sweep_growth(d)) {
+      if (gr.scalar != "double") continue;
+      Panel& p = panels.try_emplace(gr.generator, Panel{gr.generator, "N (steps)", "RMS angle error / (√N·u)", true, true, {}, {}, ""})
+                     .first->second;
+      const auto at = std::find(policies.begin(), policies.end(), gr.policy);
+      Series se{gr.representation + " " + gr.policy, {}, {}, {}, {}, "linespoints", int(at - policies.begin()),
+                gr.representation == "matrix" ? 1 : 2};
+      for (const auto& [n, v] : gr.rms)
+        if (v > 0) {
+          se.x.push_back(n);
+          se.y.push_back(v / std::sqrt(n));
+        }
+      p.series.push_back(std::move(se));
+    }
+    for (auto& [gen, p] : panels) f.panels.push_back(std::move(p));
+    f.caption = "What to look at: a flat line is √N (a random walk); a line rising with slope ½ on these axes is N (coherent). "
+                "Solid: matrices, dashed: quaternions; colour: the renormalization policy.";
+    if (!f.panels.empty()) s.figure(std::move(f));
+    Table gs{"drift-sweep-growth-summary", "Where the drift sweep's √N law holds and breaks, per generator",
+             "the seeds' RMS over the last two decades; the rule: |slope − ½| ≤ 0.1 √N, ≥ 0.9 N.", {"generator: where √N holds"}, {}};
+    for (const auto& line : sweep_growth_summary(d)) gs.rows.push_back({{line}});
+    gs.place = Table::Place::summary;
+    gs.in_summary = true;
+    s.table(std::move(gs));
+  }
   Table c{"drift-sweep-cost", "Cost per step and per chain family (drift.json run.timing of the merged shards)",
           "reference: the 256-bit MPFR chain, shared by the policies of a family; self-check: the 320-bit run over the first "
           "10^5 steps; chains: all policies together.",

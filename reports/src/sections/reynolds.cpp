@@ -64,8 +64,11 @@ Section reynolds_section(const Dataset& d) {
   // The figure: angle in u against the number of products, his traces and ours (max, RMS);
   // one panel for quaternions, one for matrices (the normalized series is in the table only).
   Figure f{"reynolds-angle", "Angle left after the palindromic chain, in u, against the number of products", "", {}, 2, 1180, 460};
-  Panel pq{"quaternions", "products (2n − 1)", "angle error / u", true, true, {}, {}, "set key inside top left\n"};
-  Panel pm{"matrices", "products (2n − 1)", "angle error / u", true, true, {}, {}, "set key inside top left\n"};
+  // One legend strip under both panels: inside a panel the ten names covered the traces (the
+  // page check in Chromium saw them over the plot area).
+  f.shared_key = true;
+  Panel pq{"quaternions", "products (2n − 1)", "angle error / u", true, true, {}, {}, ""};
+  Panel pm{"matrices", "products (2n − 1)", "angle error / u", true, true, {}, {}, ""};
   constexpr double kRadPerDeg = 0.017453292519943295769236907684886;
   std::set<std::string> ours_drawn;
   int color = 0;
