@@ -18,6 +18,7 @@ option(ROT_WARNINGS_AS_ERRORS "Treat warnings as errors on rotcheck's own target
 option(ROT_SANITIZE "Build rotcheck's own targets with AddressSanitizer + UBSan" OFF)
 option(ROT_BUILD_TESTS "Build the tests, properties and studies" ON)
 option(ROT_BUILD_BENCH "Build the benchmarks (studies/bench)" OFF)
+option(ROT_ECOSYSTEM_PEERS "Build rot_peers_ecosystem: the adapter laws over Bullet, tf2, Assimp, OSG, OGRE, Irrlicht, KDL, Ceres, Boost.QVM (make peers)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(RotHelpers)

@@ -36,3 +36,11 @@ add_test(NAME peers.rotcheckPeersWritesPeersJson
          COMMAND ${CMAKE_COMMAND} -DROTCHECK=$<TARGET_FILE:rotcheck> -DOUT=${CMAKE_BINARY_DIR}/peers-out
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_peers_json.cmake)
 set_tests_properties(peers.rotcheckPeersWritesPeersJson PROPERTIES LABELS "peers;cli" TIMEOUT 300)
+
+# The ecosystem's rotation libraries (issue 18; make peers): optional, OFF by default so that
+# `make test` is not made longer. Each library found adds its adapter's laws (peer_<lib>.cpp)
+# and its known-answer tests (<lib>_known_answers_test.cpp) to rot_peers_ecosystem; a library
+# not found is skipped with the Debian package to install (tools/deps-peers.sh).
+if(ROT_ECOSYSTEM_PEERS)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/ecosystem.cmake)
+endif()

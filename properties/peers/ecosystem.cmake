@@ -1,0 +1,48 @@
+# rot_peers_ecosystem (label ecosystem): one peer_<lib>.cpp and one <lib>_known_answers_test.cpp
+# per library found. Included from CMakeLists.txt when ROT_ECOSYSTEM_PEERS is ON.
+find_package(PkgConfig REQUIRED)
+
+set(ROT_ECO_SOURCES ecosystem_main.cpp)
+set(ROT_ECO_LIBS rapidcheck rot_property_support)
+set(ROT_ECO_FOUND "")
+set(ROT_ECO_SKIPPED "")
+
+# rot_eco_skip(<library> <debian package>)
+macro(rot_eco_skip lib pkg)
+  message(STATUS "rot_peers_ecosystem: ${lib} not found, skipped (Debian: apt-get install ${pkg}, or make peers)")
+  list(APPEND ROT_ECO_SKIPPED ${lib})
+endmacro()
+# rot_eco_add(<library> <tag> <link libs...>): peer_<tag>.cpp and <tag>_known_answers_test.cpp.
+macro(rot_eco_add lib tag)
+  list(APPEND ROT_ECO_SOURCES peer_${tag}.cpp ${tag}_known_answers_test.cpp)
+  list(APPEND ROT_ECO_LIBS ${ARGN})
+  list(APPEND ROT_ECO_FOUND ${lib})
+endmacro()
+
+# Bullet (libbullet-dev) ships two builds, bullet.pc (btScalar = float) and bullet-float64.pc
+# (-DBT_USE_DOUBLE_PRECISION, btScalar = double). btQuaternion is one class name in both: the
+# two cannot share an executable (ODR), so the double build is checked in rot_peers_ecosystem
+# and the float build in rot_peers_ecosystem_bullet_float.
+pkg_check_modules(ROT_BULLET64 QUIET IMPORTED_TARGET bullet-float64)
+pkg_check_modules(ROT_BULLET32 QUIET IMPORTED_TARGET bullet)
+if(ROT_BULLET64_FOUND)
+  rot_eco_add(Bullet bullet PkgConfig::ROT_BULLET64)
+else()
+  rot_eco_skip(Bullet libbullet-dev)
+endif()
+
+if(ROT_ECO_FOUND)
+  message(STATUS "rot_peers_ecosystem: checking ${ROT_ECO_FOUND}")
+endif()
+rot_add_test(rot_peers_ecosystem SOURCES ${ROT_ECO_SOURCES} LABELS ecosystem LIBS ${ROT_ECO_LIBS})
+if(ROT_TEST_COMPILE_OPTIONS)
+  target_compile_options(rot_peers_ecosystem PRIVATE -O0)  # as rot_peers: build time over run time
+endif()
+
+if(ROT_BULLET32_FOUND)
+  rot_add_test(rot_peers_ecosystem_bullet_float SOURCES ecosystem_main.cpp peer_bullet.cpp bullet_known_answers_test.cpp
+               LABELS ecosystem LIBS rapidcheck rot_property_support PkgConfig::ROT_BULLET32)
+  if(ROT_TEST_COMPILE_OPTIONS)
+    target_compile_options(rot_peers_ecosystem_bullet_float PRIVATE -O0)
+  endif()
+endif()

@@ -1,0 +1,24 @@
+// Bullet's btQuaternion under the adapter laws, for the btScalar of this executable's build
+// (double in rot_peers_ecosystem, float in rot_peers_ecosystem_bullet_float; ecosystem.cmake).
+// The known failures are findings about Bullet, asserted so that a change in Bullet is noticed.
+#include "bullet_adapter.hpp"
+#include "add_peer.hpp"
+
+namespace {
+const std::vector<std::string> conventions = {
+    "storage x,y,z,w; constructor btQuaternion(x,y,z,w) (btQuaternion.h:82)",
+    "q1*q2 Hamilton (btQuaternion.h:712); quatRotate(q,v) = q v q^-1 active, conjugate inverse (:926, :497)",
+    "btMatrix3x3 rows m_el[3] (btMatrix3x3.h:52); setRotation/getRotation (:215, :420)",
+    "slerp: shortest path; returns q1 for |q1.q2| >= 1-SIMD_EPSILON (btQuaternion.h:577-605)",
+    "getEulerYPR = intrinsic ZYX (yaw z, pitch y, roll x), atan2/asin/atan2 (btMatrix3x3.h:526)"};
+// Bug: getEulerYPR (btMatrix3x3.h:529-531) takes yaw = atan2(m10, m00) and roll = atan2(m21, m22),
+// four entries that are all O(cos pitch), i.e. rounding noise at and near pitch = +-pi/2, and
+// pitch = asin(-m20), which loses sqrt(eps) there; the entries that carry yaw +- roll at the
+// lock (m01, m02, m11, m12) are never read. Seed 20260001: b = -pi/2 + 2^-42 gives
+// (pi, -pi/2, pi), 1024 eps off (double); at the lock with c = 1/4096, 2047 eps off (float).
+const std::vector<rot::check::known_failure> known = {
+    {"eulerAnglesReproduceTheRotation",
+     "bug: getEulerYPR (btMatrix3x3.h:529-531) reads yaw and roll from atan2 of O(cos pitch) entries and pitch from asin(-m20): "
+     "at and near gimbal lock the angles do not reproduce the rotation"}};
+const bool registered = rot_peers::add_peer<btQuaternion>("Bullet", rot_peers::bullet_version(), conventions, known);
+}  // namespace
