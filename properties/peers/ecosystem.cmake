@@ -31,6 +31,16 @@ else()
   rot_eco_skip(Bullet libbullet-dev)
 endif()
 
+# tf2 (libtf2-dev): its LinearMath headers only (inline; libtf2 itself is not linked).
+pkg_check_modules(ROT_TF2 QUIET tf2)
+find_path(ROT_TF2_INCLUDE tf2/LinearMath/Quaternion.h)
+if(ROT_TF2_INCLUDE)
+  rot_eco_add(tf2 tf2)
+  set_source_files_properties(peer_tf2.cpp PROPERTIES COMPILE_DEFINITIONS "ROT_TF2_VERSION=\"${ROT_TF2_VERSION}\"")
+else()
+  rot_eco_skip(tf2 libtf2-dev)
+endif()
+
 if(ROT_ECO_FOUND)
   message(STATUS "rot_peers_ecosystem: checking ${ROT_ECO_FOUND}")
 endif()
