@@ -76,6 +76,7 @@ TEST(BULLET_KAT, slerpTakesTheShortArc) {
 }
 
 // For |q1·q2| ≥ 1 − SIMD_EPSILON slerp returns q1 whatever t (btQuaternion.h:603): exact.
+// (The laws see it at max_success=3000: slerp(a, b, 1) = a for angles below ~sqrt(eps).)
 TEST(BULLET_KAT, slerpOfNearlyEqualEndpointsReturnsTheFirst) {
   const btQuaternion a(0, 0, 0, 1), b(0, 0, std::sqrt(SIMD_EPSILON) / 4, 1);
   const btQuaternion s = slerp(a, b.normalized(), S(1));

@@ -41,6 +41,16 @@ else()
   rot_eco_skip(tf2 libtf2-dev)
 endif()
 
+# Assimp (libassimp-dev): its math headers only (templates; libassimp itself is not linked).
+pkg_check_modules(ROT_ASSIMP QUIET assimp)
+find_path(ROT_ASSIMP_INCLUDE assimp/quaternion.inl)
+if(ROT_ASSIMP_INCLUDE)
+  rot_eco_add(Assimp assimp)
+  set_source_files_properties(peer_assimp.cpp PROPERTIES COMPILE_DEFINITIONS "ROT_ASSIMP_VERSION=\"${ROT_ASSIMP_VERSION}\"")
+else()
+  rot_eco_skip(Assimp libassimp-dev)
+endif()
+
 if(ROT_ECO_FOUND)
   message(STATUS "rot_peers_ecosystem: checking ${ROT_ECO_FOUND}")
 endif()

@@ -82,9 +82,19 @@ TEST(Tf2KnownAnswers, slerpOfNearlyEqualEndpointsInterpolates) {
   EXPECT_TRUE(near(s.w(), static_cast<double>(b.w()), 4));
 }
 
-// getRPY(roll, pitch, yaw) is intrinsic ZYX (yaw, pitch, roll): R_z(1/4) R_y(1/8) R_x(1/16) gives (1/4, 1/8, 1/16) (the
-// comment "around YXZ", Matrix3x3.h:290, would not). The matrix is built by setRPY's own formula and read back
-// through atan2/asin: 8 ε.
+// ... but θ = acos(q1·q2) is exactly 0 once q1·q2 rounds to 1, i.e. for angles below about
+// √ε: slerp(1, R_x(2^-30), 1) returns 1, not R_x(2^-30) (Quaternion.h:318-338; cos(2^-31)
+// = 1 − 2^-63 rounds to 1). Found by the laws at max_success=3000; exact.
+TEST(Tf2KnownAnswers, slerpOfTinyAngleReturnsTheFirst) {
+  const tf2::Quaternion a(0, 0, 0, 1), b(std::sin(std::ldexp(S(1), -31)), 0, 0, std::cos(std::ldexp(S(1), -31)));
+  const tf2::Quaternion s = tf2::slerp(a, b, S(1));
+  EXPECT_EQ(s.x(), S(0));
+  EXPECT_EQ(s.w(), S(1));
+}
+
+// getRPY(roll, pitch, yaw) is intrinsic ZYX (yaw, pitch, roll): R_z(1/4) R_y(1/8) R_x(1/16)
+// gives (1/4, 1/8, 1/16) (the comment "around YXZ", Matrix3x3.h:290, would not). The matrix
+// is built by setRPY's own formula and read back through atan2/asin: 8 ε.
 TEST(Tf2KnownAnswers, getRpyIsIntrinsicZyx) {
   tf2::Matrix3x3 m;
   m.setRPY(S(1) / 16, S(1) / 8, S(1) / 4);
