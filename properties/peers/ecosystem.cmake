@@ -51,6 +51,15 @@ else()
   rot_eco_skip(Assimp libassimp-dev)
 endif()
 
+# OpenSceneGraph (libopenscenegraph-dev): osg::Quat, osg::Matrixd; slerp and the matrix
+# conversions live in libosg.
+pkg_check_modules(ROT_OSG QUIET IMPORTED_TARGET openscenegraph-osg)
+if(ROT_OSG_FOUND)
+  rot_eco_add(OpenSceneGraph osg PkgConfig::ROT_OSG)
+else()
+  rot_eco_skip(OpenSceneGraph libopenscenegraph-dev)
+endif()
+
 if(ROT_ECO_FOUND)
   message(STATUS "rot_peers_ecosystem: checking ${ROT_ECO_FOUND}")
 endif()
