@@ -60,6 +60,14 @@ else()
   rot_eco_skip(OpenSceneGraph libopenscenegraph-dev)
 endif()
 
+# OGRE 1.12 (libogre-1.12-dev): Ogre::Quaternion, Ogre::Matrix3; links libOgreMain.
+pkg_check_modules(ROT_OGRE QUIET IMPORTED_TARGET OGRE)
+if(ROT_OGRE_FOUND)
+  rot_eco_add(OGRE ogre PkgConfig::ROT_OGRE)
+else()
+  rot_eco_skip(OGRE libogre-1.12-dev)
+endif()
+
 if(ROT_ECO_FOUND)
   message(STATUS "rot_peers_ecosystem: checking ${ROT_ECO_FOUND}")
 endif()
