@@ -68,6 +68,14 @@ else()
   rot_eco_skip(OGRE libogre-1.12-dev)
 endif()
 
+# Irrlicht (libirrlicht-dev): quaternion.h and matrix4.h are inline; libIrrlicht is not linked.
+find_path(ROT_IRRLICHT_INCLUDE irrlicht/quaternion.h)
+if(ROT_IRRLICHT_INCLUDE)
+  rot_eco_add(Irrlicht irrlicht)
+else()
+  rot_eco_skip(Irrlicht libirrlicht-dev)
+endif()
+
 if(ROT_ECO_FOUND)
   message(STATUS "rot_peers_ecosystem: checking ${ROT_ECO_FOUND}")
 endif()
