@@ -76,6 +76,14 @@ else()
   rot_eco_skip(Irrlicht libirrlicht-dev)
 endif()
 
+# Orocos KDL (liborocos-kdl-dev): KDL::Rotation; links liborocos-kdl (its .pc adds Eigen's path).
+pkg_check_modules(ROT_KDL QUIET IMPORTED_TARGET orocos-kdl)
+if(ROT_KDL_FOUND)
+  rot_eco_add(KDL kdl PkgConfig::ROT_KDL)
+else()
+  rot_eco_skip(KDL liborocos-kdl-dev)
+endif()
+
 if(ROT_ECO_FOUND)
   message(STATUS "rot_peers_ecosystem: checking ${ROT_ECO_FOUND}")
 endif()
