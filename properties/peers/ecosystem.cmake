@@ -84,6 +84,14 @@ else()
   rot_eco_skip(KDL liborocos-kdl-dev)
 endif()
 
+# Ceres (libceres-dev): rotation.h is templates; Ceres::ceres brings its include paths (glog).
+find_package(Ceres QUIET)
+if(Ceres_FOUND)
+  rot_eco_add(Ceres ceres Ceres::ceres)
+else()
+  rot_eco_skip(Ceres libceres-dev)
+endif()
+
 if(ROT_ECO_FOUND)
   message(STATUS "rot_peers_ecosystem: checking ${ROT_ECO_FOUND}")
 endif()

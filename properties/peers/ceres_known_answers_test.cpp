@@ -1,0 +1,93 @@
+// Known answers for the conventions ceres_adapter.hpp states, through Ceres' own functions,
+// in float and double.
+#include "ceres_adapter.hpp"
+#include "known_answers.hpp"
+
+namespace {
+using rot_kat::near;
+template <class T>
+class CeresKnownAnswers : public ::testing::Test {
+ protected:
+  const T h = static_cast<T>(rot_kat::half_sqrt2);
+  const T Rz90[4] = {h, 0, 0, h}, Rx90[4] = {h, h, 0, 0};  // w, x, y, z
+};
+using Scalars = ::testing::Types<float, double>;
+TYPED_TEST_SUITE(CeresKnownAnswers, Scalars);
+}  // namespace
+
+// q[0] is w: QuaternionToRotation of (1, 0, 0, 0) is the identity and of (0, 0, 0, 1) (a half
+// turn about z) is diag(−1, −1, 1). Exact.
+TYPED_TEST(CeresKnownAnswers, scalarIsFirst) {
+  using T = TypeParam;
+  const T one[4] = {1, 0, 0, 0}, kz[4] = {0, 0, 0, 1};
+  T R[9];
+  ceres::QuaternionToRotation(one, R);
+  EXPECT_EQ(R[0], T(1));
+  EXPECT_EQ(R[8], T(1));
+  ceres::QuaternionToRotation(kz, R);
+  EXPECT_EQ(R[0], T(-1));
+  EXPECT_EQ(R[4], T(-1));
+  EXPECT_EQ(R[8], T(1));
+}
+
+// Active: UnitQuaternionRotatePoint(R_z(90°), (1, 0, 0)) = (0, 1, 0). 4 ε.
+TYPED_TEST(CeresKnownAnswers, rotatePointIsActive) {
+  using T = TypeParam;
+  const T p[3] = {1, 0, 0};
+  T r[3];
+  ceres::UnitQuaternionRotatePoint(this->Rz90, p, r);
+  EXPECT_TRUE(near(r[0], 0, 4));
+  EXPECT_TRUE(near(r[1], 1, 4));
+  EXPECT_TRUE(near(r[2], 0, 4));
+}
+
+// QuaternionProduct(z, w) applies w first: (R_z(90°) R_x(90°)) (0, 0, 1) = (1, 0, 0). 8 ε.
+TYPED_TEST(CeresKnownAnswers, productAppliesTheSecondFirst) {
+  using T = TypeParam;
+  T zw[4], r[3];
+  const T p[3] = {0, 0, 1};
+  ceres::QuaternionProduct(this->Rz90, this->Rx90, zw);
+  ceres::UnitQuaternionRotatePoint(zw, p, r);
+  EXPECT_TRUE(near(r[0], 1, 8));
+  EXPECT_TRUE(near(r[1], 0, 8));
+  EXPECT_TRUE(near(r[2], 0, 8));
+}
+
+// QuaternionToRotation writes row major: R_z(90°) has R[1] (row 0, column 1) = −1 and R[3] =
+// +1. RotationMatrixToQuaternion(const T*) reads column major: given that same array it
+// returns R_z(−90°) = (h, 0, 0, −h), the inverse; through RowMajorAdapter3x3 it returns
+// R_z(90°). Normalised by |q|², square roots: 4 ε.
+TYPED_TEST(CeresKnownAnswers, toRotationIsRowMajorFromRotationPointerIsColumnMajor) {
+  using T = TypeParam;
+  T R[9], q[4];
+  ceres::QuaternionToRotation(this->Rz90, R);
+  EXPECT_TRUE(near(R[1], -1, 4));
+  EXPECT_TRUE(near(R[3], 1, 4));
+  ceres::RotationMatrixToQuaternion(static_cast<const T*>(R), q);
+  EXPECT_TRUE(near(q[0], rot_kat::half_sqrt2, 4));
+  EXPECT_TRUE(near(q[3], -rot_kat::half_sqrt2, 4));
+  ceres::RotationMatrixToQuaternion(ceres::RowMajorAdapter3x3(static_cast<const T*>(R)), q);
+  EXPECT_TRUE(near(q[0], rot_kat::half_sqrt2, 4));
+  EXPECT_TRUE(near(q[3], rot_kat::half_sqrt2, 4));
+}
+
+// The adapter's slerp (Ceres' log/exp, the adapter's sign choice) takes the shorter arc:
+// slerp(1, −R_z(90°), 1/2) = R_z(45°) = (cos(π/8), 0, 0, sin(π/8)). atan2, sin, cos: 8 ε.
+TYPED_TEST(CeresKnownAnswers, adapterSlerpTakesTheShortArc) {
+  using T = TypeParam;
+  using A = rot::check::adapter<rot_peers::CeresQuat<T>>;
+  const auto s = A::slerp(A::from_wxyz(1, 0, 0, 0), A::from_wxyz(-this->h, 0, 0, -this->h), T(0.5));
+  EXPECT_TRUE(near(s.q[0], rot_kat::cos_pi_8, 8));
+  EXPECT_TRUE(near(s.q[3], rot_kat::sin_pi_8, 8));
+}
+
+// QuaternionToAngleAxis keeps the angle in [−π, π] (rotation.h:300-303): (−h, 0, 0, −h), the
+// same rotation as R_z(90°) with w < 0, gives (0, 0, π/2), not (0, 0, −3π/2). atan2: 4 ε.
+TYPED_TEST(CeresKnownAnswers, toAngleAxisTakesTheShortAngle) {
+  using T = TypeParam;
+  const T q[4] = {-this->h, 0, 0, -this->h};
+  T aa[3];
+  ceres::QuaternionToAngleAxis(q, aa);
+  EXPECT_TRUE(near(aa[2], 1.5707963267948966, 4));
+  EXPECT_TRUE(near(aa[0], 0, 4));
+}
