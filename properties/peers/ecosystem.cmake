@@ -92,6 +92,14 @@ else()
   rot_eco_skip(Ceres libceres-dev)
 endif()
 
+# Boost.QVM (libboost-dev, already a rotcheck dependency): header-only.
+find_path(ROT_QVM_INCLUDE boost/qvm/quat.hpp)
+if(ROT_QVM_INCLUDE)
+  rot_eco_add(Boost.QVM qvm)
+else()
+  rot_eco_skip(Boost.QVM libboost-dev)
+endif()
+
 if(ROT_ECO_FOUND)
   message(STATUS "rot_peers_ecosystem: checking ${ROT_ECO_FOUND}")
 endif()
