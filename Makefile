@@ -12,6 +12,9 @@
 #                  recorded in studies/reynolds/last-run (the report shows that recorded run)
 #   make drift-sweep  the 10^7-step drift sweep through a throw-away one-node Slurm
 #                  (tools/drift-sweep-on-local-slurm.sh; about an hour per generator on 2 cores)
+#   make peers     the optional ecosystem peers (Bullet, tf2, Assimp, OSG, OGRE, Irrlicht,
+#                  KDL, Ceres, Boost.QVM): their packages (tools/deps-peers.sh), build/peers,
+#                  ctest -L ecosystem (properties/peers/README.md)
 #
 # PRESET selects the CMake preset for test/report (default: ci, warnings as errors).
 # SKIP_DEPS=1 skips the package check (for non-Debian systems with the packages installed).
@@ -23,12 +26,12 @@ ROTCHECK = $(BUILD_DIR)/src/cli/rotcheck
 STUDY_DIR ?= build/studies
 REPORT_DIR ?= reports/latest
 
-.PHONY: all deps configure build test report asan bench properties-thorough accuracy-full reynolds drift-sweep clean help
+.PHONY: all deps configure build test report asan bench properties-thorough accuracy-full reynolds drift-sweep peers clean help
 
 all: build
 
 help:
-	@sed -n '1,17p' Makefile
+	@sed -n '1,20p' Makefile
 
 deps:
 ifeq ($(SKIP_DEPS),1)
@@ -111,6 +114,24 @@ drift-sweep: build
 	    if [ -f $$d/drift_fits.csv ] && [ -f $$d/drift.json ]; then mkdir -p studies/drift/last-run/drift-sweep/$$g && \
 	      cp $$d/drift_fits.csv $$d/drift.json studies/drift/last-run/drift-sweep/$$g/ && echo "drift-sweep: recorded $$g"; fi; done; \
 	  $(ROTCHECK) readme --update studies/drift/SWEEP.md || true; exit $$st
+
+# The ecosystem peers in their own build folder, so that the default build (make test) is not
+# made longer: ROT_ECOSYSTEM_PEERS=ON, the libraries found are checked, the others skipped
+# with a message at configure time.
+PEERS_DIR ?= build/peers
+peers:
+ifeq ($(SKIP_DEPS),1)
+	@echo "deps: skipped (SKIP_DEPS=1)"
+else
+	@tools/deps.sh
+	@tools/deps-peers.sh
+endif
+	@mkdir -p $(PEERS_DIR)
+	@cmake --preset $(PRESET) -B $(PEERS_DIR) -DROT_ECOSYSTEM_PEERS=ON > $(PEERS_DIR)/configure.log 2>&1 || \
+	  { cat $(PEERS_DIR)/configure.log; exit 1; }
+	@grep 'rot_peers_ecosystem' $(PEERS_DIR)/configure.log
+	cmake --build $(PEERS_DIR) -j $(JOBS) --target rot_ecosystem_peers rotcheck
+	ctest --test-dir $(PEERS_DIR) -L ecosystem -j $(JOBS) --output-on-failure
 
 bench: deps
 	cmake --preset release >/dev/null

@@ -115,3 +115,10 @@ if(ROT_BULLET32_FOUND)
     target_compile_options(rot_peers_ecosystem_bullet_float PRIVATE -O0)
   endif()
 endif()
+
+# One target for `make peers`: every ecosystem executable this configuration has.
+add_custom_target(rot_ecosystem_peers)
+add_dependencies(rot_ecosystem_peers rot_peers_ecosystem)
+if(TARGET rot_peers_ecosystem_bullet_float)
+  add_dependencies(rot_ecosystem_peers rot_peers_ecosystem_bullet_float)
+endif()
