@@ -14,7 +14,7 @@
 #                  (tools/drift-sweep-on-local-slurm.sh; about an hour per generator on 2 cores)
 #   make peers     the optional ecosystem peers (Bullet, tf2, Assimp, OSG, OGRE, Irrlicht,
 #                  KDL, Ceres, Boost.QVM): their packages (tools/deps-peers.sh), build/peers,
-#                  ctest -L ecosystem (properties/peers/README.md)
+#                  ctest -L ecosystem, rotcheck peers --ecosystem (properties/peers/README.md)
 #
 # PRESET selects the CMake preset for test/report (default: ci, warnings as errors).
 # SKIP_DEPS=1 skips the package check (for non-Debian systems with the packages installed).
@@ -130,8 +130,10 @@ endif
 	@cmake --preset $(PRESET) -B $(PEERS_DIR) -DROT_ECOSYSTEM_PEERS=ON > $(PEERS_DIR)/configure.log 2>&1 || \
 	  { cat $(PEERS_DIR)/configure.log; exit 1; }
 	@grep 'rot_peers_ecosystem' $(PEERS_DIR)/configure.log
-	cmake --build $(PEERS_DIR) -j $(JOBS) --target rot_ecosystem_peers rotcheck
+	cmake --build $(PEERS_DIR) -j $(JOBS) --target rot_ecosystem_peers rotcheck rot_peers
 	ctest --test-dir $(PEERS_DIR) -L ecosystem -j $(JOBS) --output-on-failure
+	$(PEERS_DIR)/src/cli/rotcheck peers --ecosystem --out $(PEERS_DIR)/ecosystem-peers > $(PEERS_DIR)/ecosystem-peers.txt
+	@echo "peers: rotcheck peers --ecosystem: $(PEERS_DIR)/ecosystem-peers.txt, $(PEERS_DIR)/ecosystem-peers/peers.json"
 
 bench: deps
 	cmake --preset release >/dev/null

@@ -3,7 +3,7 @@
 find_package(PkgConfig REQUIRED)
 
 set(ROT_ECO_SOURCES ecosystem_main.cpp)
-set(ROT_ECO_LIBS rapidcheck rot_property_support)
+set(ROT_ECO_LIBS rapidcheck rot_property_support nlohmann_json::nlohmann_json)
 set(ROT_ECO_FOUND "")
 set(ROT_ECO_SKIPPED "")
 
@@ -110,7 +110,7 @@ endif()
 
 if(ROT_BULLET32_FOUND)
   rot_add_test(rot_peers_ecosystem_bullet_float SOURCES ecosystem_main.cpp peer_bullet.cpp bullet_known_answers_test.cpp
-               LABELS ecosystem LIBS rapidcheck rot_property_support PkgConfig::ROT_BULLET32)
+               LABELS ecosystem LIBS rapidcheck rot_property_support nlohmann_json::nlohmann_json PkgConfig::ROT_BULLET32)
   if(ROT_TEST_COMPILE_OPTIONS)
     target_compile_options(rot_peers_ecosystem_bullet_float PRIVATE -O0)
   endif()

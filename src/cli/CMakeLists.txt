@@ -21,5 +21,14 @@ set_source_files_properties(prove.cpp PROPERTIES
 # `rotcheck peers` (src/cli/peers.cpp): runs the built rot_peers executable as a subprocess.
 target_sources(rotcheck PRIVATE peers.cpp)
 set_source_files_properties(peers.cpp PROPERTIES COMPILE_DEFINITIONS "ROT_PEERS_EXE=\"$<TARGET_FILE:rot_peers>\"")
+# With ROT_ECOSYSTEM_PEERS (make peers), `rotcheck peers --ecosystem` also runs the ecosystem
+# executables (../../properties/peers/ecosystem.cmake), ':'-separated.
+if(TARGET rot_peers_ecosystem)
+  set(ROT_ECO_EXES "$<TARGET_FILE:rot_peers_ecosystem>")
+  if(TARGET rot_peers_ecosystem_bullet_float)
+    string(APPEND ROT_ECO_EXES ":$<TARGET_FILE:rot_peers_ecosystem_bullet_float>")
+  endif()
+  set_property(SOURCE peers.cpp APPEND PROPERTY COMPILE_DEFINITIONS "ROT_PEERS_ECOSYSTEM_EXES=\"${ROT_ECO_EXES}\"")
+endif()
 # CLI tests (label cli): run the built rotcheck binary.
 add_subdirectory(tests)

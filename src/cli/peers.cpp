@@ -9,6 +9,10 @@
 // A peer failing a law is a finding, not an error: the exit status is 0 unless the run
 // itself fails; it is 1 when a peer's verdict differs from what the project's tests assert
 // (the peer's behaviour changed).
+// --ecosystem adds the ecosystem peers (Bullet, tf2, Assimp, OSG, OGRE, Irrlicht, KDL, Ceres,
+// Boost.QVM; properties/peers/README.md) from rot_peers_ecosystem --json, when this build has
+// them (ROT_ECOSYSTEM_PEERS, make peers) or ROT_PEERS_ECOSYSTEM_EXES names them (':'-separated);
+// they have no differential rows.
 #include <fmt/format.h>
 #include <sys/wait.h>
 
@@ -27,6 +31,9 @@
 
 #ifndef ROT_PEERS_EXE
 #define ROT_PEERS_EXE ""
+#endif
+#ifndef ROT_PEERS_ECOSYSTEM_EXES
+#define ROT_PEERS_ECOSYSTEM_EXES ""
 #endif
 
 namespace rotcheck::cli {
@@ -89,6 +96,7 @@ void add_peers_command(CLI::App& app, Context& ctx) {
   struct Options {
     std::string out;
     bool json = false;
+    bool ecosystem = false;
     int cases = 0;
     unsigned long long seed = 20260001ULL;
   };
@@ -97,6 +105,9 @@ void add_peers_command(CLI::App& app, Context& ctx) {
   cmd->add_option("--out", opt->out, "write DIR/peers.json (the report's input folder)")
       ->default_str("(none: the text on standard output only)");
   cmd->add_flag("--json", opt->json, "print peers.json instead of the text summary");
+  cmd->add_flag("--ecosystem", opt->ecosystem,
+                "also the ecosystem peers (Bullet, tf2, Assimp, OSG, OGRE, Irrlicht, KDL, Ceres, Boost.QVM): a build with "
+                "ROT_ECOSYSTEM_PEERS=ON (make peers), or ROT_PEERS_ECOSYSTEM_EXES");
   cmd->add_option("--cases", opt->cases, "RapidCheck cases per law (RC_PARAMS max_success)")
       ->default_str("100")
       ->check(CLI::Range(1, 100000000));
@@ -120,6 +131,31 @@ void add_peers_command(CLI::App& app, Context& ctx) {
       j = nlohmann::json::parse(out);
     } catch (const nlohmann::json::exception& e) {
       throw std::runtime_error(std::string("peers: '") + exe + " --json' printed no valid JSON: " + e.what());
+    }
+    if (opt->ecosystem) {
+      std::string list = ROT_PEERS_ECOSYSTEM_EXES;
+      if (const char* e = std::getenv("ROT_PEERS_ECOSYSTEM_EXES")) list = e;
+      if (list.empty())
+        throw std::runtime_error("peers: --ecosystem, but this build has no ecosystem peers: configure with -DROT_ECOSYSTEM_PEERS=ON "
+                                 "(make peers) or set ROT_PEERS_ECOSYSTEM_EXES");
+      for (std::size_t a = 0, b; a <= list.size(); a = b + 1) {
+        b = list.find(':', a);
+        if (b == std::string::npos) b = list.size();
+        const std::string eco = list.substr(a, b - a);
+        if (eco.empty()) continue;
+        if (access(eco.c_str(), X_OK) != 0)
+          throw std::runtime_error("peers: the ecosystem executable '" + eco + "' is not built: cmake --build BUILD --target rot_ecosystem_peers");
+        int st = 0;
+        const std::string eo = capture_output({eco, "--json"}, rc, Stderr::discard, "peers", st);
+        if (!WIFEXITED(st) || WEXITSTATUS(st) != 0)
+          throw std::runtime_error("peers: '" + eco + " --json' failed (status " + std::to_string(st) + ")");
+        try {
+          const nlohmann::json e = nlohmann::json::parse(eo);  // named: a temporary's member would dangle in the loop
+          for (const auto& p : e.at("peers")) j["peers"].push_back(p);
+        } catch (const nlohmann::json::exception& e) {
+          throw std::runtime_error("peers: '" + eco + " --json' printed no valid JSON: " + e.what());
+        }
+      }
     }
     nlohmann::json doc{{"tool", "rotcheck peers"}, {"tool_version", "0.1.0"}, {"git", j.value("git", "unknown")},
                        {"seed", opt->seed},      {"cases", opt->cases > 0 ? opt->cases : 100},
