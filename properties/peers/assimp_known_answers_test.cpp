@@ -81,7 +81,7 @@ TYPED_TEST(AssimpKnownAnswers, interpolateTakesTheShortArc) {
 }
 
 // For 1 − cos θ ≤ 1e-4 Interpolate blends linearly without renormalising
-// (quaternion.inl:247-251): between 1 and R_z(1/64) (1 − cos(1/128) = 3.05e-5) at t = 1/2 the
+// (quaternion.inl:240, :248-253): between 1 and R_z(1/64) (1 − cos(1/128) = 3.05e-5) at t = 1/2 the
 // result is ((1 + cos(1/128))/2, 0, 0, sin(1/128)/2), of norm cos(1/256) = 1 − 7.63e-6, not 1.
 // Each component: one multiply-add of exact halves: 2 ε.
 TYPED_TEST(AssimpKnownAnswers, interpolateOfCloseEndpointsIsNotRenormalised) {

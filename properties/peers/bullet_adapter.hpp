@@ -3,7 +3,9 @@
 // (-DBT_USE_DOUBLE_PRECISION, /usr/include/bullet/LinearMath/btScalar.h:37); one build per
 // executable (ecosystem.cmake).
 //
-// Conventions, read from /usr/include/bullet/LinearMath (checked in bullet_known_answers_test.cpp):
+// Conventions, read from /usr/include/bullet/LinearMath (checked in bullet_known_answers_test.cpp).
+// The scalar code paths are the ones compiled: BT_USE_SSE_IN_API, which selects the SIMD
+// variants below, is defined only on Apple (btScalar.h:219-222; commented out elsewhere, :135).
 // - Storage x, y, z, w: btQuaternion(x, y, z, w) (btQuaternion.h:82) over btQuadWord's
 //   m_floats[4] (btQuadWord.h:67); getW() is m_floats[3] (btQuaternion.h:614).
 // - q1 * q2 is the Hamilton product, q2 applied first (btQuaternion.h:712-716, the scalar

@@ -7,7 +7,7 @@
 //   scalar last (quaternion.h:34).
 // - a * b is NOT the Hamilton product a·b: operator* (quaternion.h:294-303) computes
 //   X = b.W a.X + b.X a.W + b.Y a.Z − b.Z a.Y, the Hamilton product b·a (a applied first;
-//   operator*= is other * this, :321-324). compose(a, b) here is b * a.
+//   operator*= is other * this, :327). compose(a, b) here is b * a.
 // - q * v (quaternion.h:634-646, "nVidia SDK implementation") is v + 2W(q×v) + 2q×(q×v): the
 //   active rotation of a unit q.
 // - makeInverse() negates X, Y, Z (quaternion.h:438-442): the inverse of a unit quaternion only.

@@ -74,7 +74,7 @@ TEST(IrrlichtKnownAnswers, slerpTakesTheShortArcByNegatingTheFirst) {
   EXPECT_TRUE(near(s0.W, -1, 2));  // at time = 0 it returns −q1 (sin θ / sin θ: 2 ε)
 }
 
-// For q1·q2 > 1 − 0.05 slerp is lerp, not renormalised (quaternion.h:545-551): between 1 and
+// For q1·q2 > 1 − 0.05 slerp is lerp, not renormalised (quaternion.h:550-551): between 1 and
 // R_z(1/2) (cos(1/4) = 0.969 > 0.95) at 1/2 it gives ((1 + cos(1/4))/2, 0, 0, sin(1/4)/2), of
 // norm cos(1/8) = 0.9922. Two products and a sum: 2 ε.
 TEST(IrrlichtKnownAnswers, slerpBelowTheThresholdIsAnUnnormalisedLerp) {

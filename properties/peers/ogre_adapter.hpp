@@ -19,7 +19,7 @@
 // - Slerp(t, p, q, shortestPath = false) (OgreQuaternion.h:285-300): by default NOT the
 //   shortest path ("torque-minimal (unless shortestPath=false)"). The adapter calls it as a
 //   user does, with the default.
-// - Matrix3::ToEulerAnglesZYX(yaw, pitch, roll) (OgreMatrix3.h:231-247): "The decomposition
+// - Matrix3::ToEulerAnglesZYX(yaw, pitch, roll) (OgreMatrix3.h:234-247): "The decomposition
 //   is yaw*pitch*roll", i.e. R = R_z(yaw) R_y(pitch) R_x(roll), rot's intrinsic ZYX. The
 //   header states no ranges; declared here are atan2's and asin's, [−π, π] × [−π/2, π/2] ×
 //   [−π, π], and the law checks them.
@@ -65,7 +65,7 @@ struct rot::check::adapter<Ogre::Quaternion> {
   static Q slerp(const Q& a, const Q& b, S t) { return Q::Slerp(t, a, b); }  // shortestPath = false, the default
   static std::vector<rot::check::euler_convention> euler_conventions() {
     return {{rot::parse_euler_sequence("ZYX"), {{{-1, 1}, {-0.5, 0.5}, {-1, 1}}},
-             "Matrix3::ToEulerAnglesZYX: yaw*pitch*roll (OgreMatrix3.h:231); ranges not stated, atan2/asin assumed and checked"}};
+             "Matrix3::ToEulerAnglesZYX: yaw*pitch*roll (OgreMatrix3.h:234); ranges not stated, atan2/asin assumed and checked"}};
   }
   static std::array<S, 3> to_euler(const Q& q, const rot::EulerSequence&) {
     Ogre::Matrix3 m;

@@ -15,7 +15,7 @@ const std::vector<std::string> conventions = {
 // toEuler of R_y(-pi/2) (q = (-h, 0, h, 0)) returns Z = 2 atan2(X, W) = 2 pi.
 const std::string slerp_sign =
     "bug: slerp makes the path short by negating q1, not q2 (quaternion.h:537-541), so slerp(q1, q2, 0) = -q1 where its "
-    "comment promises q1 (:146-148); and for q1.q2 > 0.95 it is an unnormalised lerp (:545-551, KAT)";
+    "comment promises q1 (:146-148); and for q1.q2 > 0.95 it is an unnormalised lerp (:550-551, KAT)";
 const std::vector<rot::check::known_failure> known = {
     {"matrixRoundTripReturnsTheRotation",
      "bug: quaternion(matrix4) takes the trace branch when trace + 1 > 0 (quaternion.h:236-238), also when it is rounding "

@@ -9,7 +9,7 @@ const std::vector<std::string> conventions = {
     "q1*q2: order not in the header (OgreQuaternion.h:185), KAT: Hamilton; q*v active (:225)",
     "Matrix3 m[row][col], M*v on columns, active RX/RY/RZ (OgreMatrix3.h:38-50, :96, :315)",
     "Slerp(t,p,q,shortestPath=false): not the shortest path by default (OgreQuaternion.h:285-300); called with the default",
-    "ToEulerAnglesZYX: yaw*pitch*roll = intrinsic ZYX (OgreMatrix3.h:231-247); ranges not stated"};
+    "ToEulerAnglesZYX: yaw*pitch*roll = intrinsic ZYX (OgreMatrix3.h:234-247); ranges not stated"};
 // Documented convention: Slerp's shortestPath defaults to false (OgreQuaternion.h:299-300,
 // "torque-minimal (unless shortestPath=false)"): from q0 = (0,0,0,-1) to q1 = R_z(90°) it takes
 // the longer arc (seed 20260001, t = 1/1024: 25736 eps off the shorter one).

@@ -10,12 +10,12 @@ const std::vector<std::string> conventions = {
     "Matrix3x3 rows m_el[3] (Matrix3x3.h:36); setRotation/getRotation (:148, :245)",
     "slerp: shortest path, theta = acos(|q1.q2|); returns q1 only for theta == 0 (Quaternion.h:316-340)",
     "getRPY(roll,pitch,yaw) = intrinsic ZYX (yaw z, pitch y, roll x); lock: yaw = 0, roll = atan2(m21, m22) (Matrix3x3.h:294-369)"};
-// Bug (inaccuracy): getEulerYPR (Matrix3x3.h:308, :330) reads the pitch from m20 alone, by the
+// Bug (inaccuracy): getEulerYPR (Matrix3x3.h:309, :333) reads the pitch from m20 alone, by the
 // test |m20| >= 1 and -asin(m20): within sqrt(eps) of the lock m20 rounds to +-1 and the pitch
 // loses up to sqrt(eps). Seed 20260001: b = -pi/2 + 2^-42 gives (0, -pi/2, 0), 1024 eps off.
 const std::vector<rot::check::known_failure> known = {
     {"eulerAnglesReproduceTheRotation",
-     "bug: getRPY/getEulerYPR (Matrix3x3.h:308, :330) take the pitch from m20 alone (|m20| >= 1 test, -asin(m20)): "
+     "bug: getRPY/getEulerYPR (Matrix3x3.h:309, :333) take the pitch from m20 alone (|m20| >= 1 test, -asin(m20)): "
      "near gimbal lock the pitch loses sqrt(eps), the rebuilt rotation is ~1024 eps off"}};
 const bool registered = rot_peers::add_peer<tf2::Quaternion>("tf2", ROT_TF2_VERSION, conventions, known);
 }  // namespace

@@ -18,7 +18,7 @@
 //   pitch = −asin(m20), roll = atan2(m21/cos, m22/cos), yaw = atan2(m10/cos, m00/cos), i.e.
 //   R = R_z(yaw) R_y(pitch) R_x(roll): rot's intrinsic ZYX (yaw, pitch, roll), ranges
 //   [−π, π] × [−π/2, π/2] × [−π, π]. For |m20| ≥ 1 (the lock) yaw = 0, pitch = ∓π/2 and
-//   roll = atan2(m21, m22) (Matrix3x3.h:308-326).
+//   roll = atan2(m21, m22) (Matrix3x3.h:309-327).
 #pragma once
 
 #include <tf2/LinearMath/Matrix3x3.h>
