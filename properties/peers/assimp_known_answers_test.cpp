@@ -109,3 +109,13 @@ TYPED_TEST(AssimpKnownAnswers, decomposeIsIntrinsicZyx) {
   EXPECT_TRUE(near(angles.y, 0.125, 16));
   EXPECT_TRUE(near(angles.z, 0.25, 16));
 }
+
+// GetMatrix assumes |q| = 1 (quaternion.inl:170-183: 1 − 2(y² + z²), no division by |q|²):
+// for 2·R_z(90°) = (2h, 0, 0, 2h) a1 = 1 − 2·(2h)² = −3, not 0. From (2h)² = 2 ± 2ε: 8 ε.
+TYPED_TEST(AssimpKnownAnswers, matrixAssumesAUnitQuaternion) {
+  using S = TypeParam;
+  const aiQuaterniont<S> q(2 * this->h, 0, 0, 2 * this->h);
+  const aiMatrix3x3t<S> m = q.GetMatrix();
+  EXPECT_TRUE(near(m.a1, -3, 8));
+  EXPECT_TRUE(near(m.c3, 1, 8));
+}

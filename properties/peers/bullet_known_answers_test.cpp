@@ -100,3 +100,12 @@ TEST(BULLET_KAT, getEulerYprIsIntrinsicZyx) {
   EXPECT_TRUE(near(pitch, 0.125, 8));
   EXPECT_TRUE(near(roll, 0.0625, 8));
 }
+
+// setRotation scales by 2/|q|² (btMatrix3x3.h:215-218): 2·R_z(90°) gives the matrix of R_z(90°).
+// s = 2/4 exact, entries from (2h)² = 2 ± 2ε: 4 ε.
+TEST(BULLET_KAT, matrixOfANonUnitQuaternionIsNormalised) {
+  const btMatrix3x3 m(btQuaternion(0, 0, 2 * h, 2 * h));
+  EXPECT_TRUE(near(m[0][1], -1, 4));
+  EXPECT_TRUE(near(m[0][0], 0, 4));
+  EXPECT_TRUE(near(m[2][2], 1, 4));
+}

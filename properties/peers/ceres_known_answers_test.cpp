@@ -91,3 +91,17 @@ TYPED_TEST(CeresKnownAnswers, toAngleAxisTakesTheShortAngle) {
   EXPECT_TRUE(near(aa[2], 1.5707963267948966, 4));
   EXPECT_TRUE(near(aa[0], 0, 4));
 }
+
+// QuaternionToRotation divides by |q|² (rotation.h:502-515): 2·R_z(90°) gives the matrix of
+// R_z(90°), while QuaternionToScaledRotation gives |q|² = 4 times it. (2h)² = 2 ± 2ε: 8 ε.
+TYPED_TEST(CeresKnownAnswers, toRotationNormalisesToScaledRotationDoesNot) {
+  using T = TypeParam;
+  const T q[4] = {2 * this->h, 0, 0, 2 * this->h};
+  T R[9], Rs[9];
+  ceres::QuaternionToRotation(q, R);
+  ceres::QuaternionToScaledRotation(q, Rs);
+  EXPECT_TRUE(near(R[1], -1, 8));
+  EXPECT_TRUE(near(R[8], 1, 8));
+  EXPECT_TRUE(near(Rs[1], -4, 8));
+  EXPECT_TRUE(near(Rs[8], 4, 8));
+}
