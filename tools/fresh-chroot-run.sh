@@ -8,7 +8,7 @@
 #   tools/fresh-chroot-run.sh [CHROOT_DIR]        (default /var/tmp/rotcheck-bookworm)
 #   tools/fresh-chroot-run.sh --record CHROOT_DIR  only record the results of an earlier run
 # NOTE="..." is recorded with the times (say what else the machine was doing).
-# The chroot is kept (delete it with: umount CHROOT_DIR/{proc,sys,dev/pts,dev,src}; rm -rf CHROOT_DIR).
+# The chroot is kept (delete it with: umount -R CHROOT_DIR/sys/fs/cgroup; umount CHROOT_DIR/{proc,sys,dev/pts,dev,src}; rm -rf CHROOT_DIR).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 record_only=0
@@ -23,6 +23,8 @@ if [ $record_only = 0 ]; then
   cp /etc/resolv.conf "$C/etc/resolv.conf"
   mountpoint -q "$C/proc" || mount -t proc proc "$C/proc"
   mountpoint -q "$C/sys" || mount -t sysfs sys "$C/sys"
+  # slurmd (the cluster test) needs the cgroup file system a booted machine has mounted.
+  mountpoint -q "$C/sys/fs/cgroup" || mount --rbind /sys/fs/cgroup "$C/sys/fs/cgroup"
   mountpoint -q "$C/dev" || mount --bind /dev "$C/dev"
   mountpoint -q "$C/dev/pts" || mount --bind /dev/pts "$C/dev/pts"
   mkdir -p "$C/src"

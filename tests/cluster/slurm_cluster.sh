@@ -28,6 +28,13 @@ slurm_cluster_check_tools() {
     slurm_cluster_fail "the throw-away Slurm runs its jobs as SlurmUser=root: run this test as root"
     return 1
   fi
+  # Debian 12's slurmd (22.05) initialises its cgroup plugin even with proctrack/linuxproc and
+  # task/none, and exits ("No filesystem mounted on /sys/fs/cgroup") when no cgroup file system
+  # is mounted there: true of every booted Debian 12 and container, not of a bare chroot.
+  if ! grep -qs ' /sys/fs/cgroup ' /proc/mounts; then
+    slurm_cluster_fail "no cgroup file system is mounted on /sys/fs/cgroup, and slurmd (22.05) will not start without one (in a chroot: mount --rbind /sys/fs/cgroup CHROOT/sys/fs/cgroup)"
+    return 1
+  fi
 }
 
 # A free TCP port on 127.0.0.1 at or above $1 (bash's /dev/tcp: a refused connection is free).
