@@ -119,10 +119,12 @@ void add_study_accuracy_command(CLI::App& study, Context& ctx) {
     }
     if (opts->out.empty()) throw usage_error("study accuracy: --out DIR is required");
     const std::string start = rot::studies::utc_now_iso8601();
+    // Ctrl-C handled from before the staging folder exists: a signal between the two left the
+    // folder behind (the default action ended the process), seen in a clean-clone run.
+    rot::studies::InterruptScope interrupt;
     StagedOutput staged(opts->out, "accuracy");
     std::unique_ptr<rot::studies::Progress> bar;
     std::size_t last = 0;
-    rot::studies::InterruptScope interrupt;
     const acc::Result r = acc::run(config, [&](std::size_t done, std::size_t total, const std::string&) {
       if (!bar) bar = std::make_unique<rot::studies::Progress>("accuracy", total, !opts->no_progress);
       bar->add(done - last);

@@ -61,9 +61,11 @@ void add_study_reynolds_command(CLI::App& study, Context& ctx) {
     } catch (const sr::config_error& e) {
       throw usage_error(std::string("study reynolds: ") + e.what());
     }
+    // Ctrl-C handled from before the staging folder exists: a signal between the two left the
+    // folder behind (the default action ended the process), seen in a clean-clone run.
+    rot::studies::InterruptScope interrupt;
     StagedOutput staged(o->out, "reynolds");
     c.out = staged.dir();
-    rot::studies::InterruptScope interrupt;
     const sr::RunSummary s = sr::run(c);
     if (!s.complete) {
       staged.keep_partial("interrupted");

@@ -560,8 +560,11 @@ TEST(StagedOutput, anInterruptedRerunKeepsThePreviousResults) {
   ASSERT_EQ(first.exit_code, 0) << first.err;
   const std::string before = slurp(dir / "accuracy.csv");
   ASSERT_GT(before.size(), 100u);
-  const std::string cmd = "timeout --preserve-status -s INT 2 '" ROTCHECK_BINARY "' study accuracy --preset default --no-progress --out '" + dir.string() +
-                          "' > /dev/null 2>&1";
+  // Ctrl-C once the run is under way (its staging folder exists), then its exit status: a
+  // fixed delay instead sent it, on a slow first start, before the study had begun.
+  const std::string cmd = "sh -c '\"$0\" study accuracy --preset default --no-progress --out \"$1\" > /dev/null 2>&1 & p=$!; i=0; "
+                          "while [ $i -lt 600 ] && ! ls -d \"$1\"/.staging-accuracy-* > /dev/null 2>&1; do sleep 0.1; i=$((i+1)); done; "
+                          "sleep 0.5; kill -INT $p; wait $p' '" ROTCHECK_BINARY "' '" + dir.string() + "'";
   const int status = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 130);
