@@ -29,6 +29,8 @@ add_library(rot_reports STATIC
   src/readme.cpp
   src/baseline.cpp)
 target_include_directories(rot_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# studies/common/fit.hpp (header only): the growth-law fit the drift study uses, for sweep.hpp.
+target_include_directories(rot_reports PRIVATE ${CMAKE_SOURCE_DIR}/studies)
 target_link_libraries(rot_reports
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt rot_project_options)
@@ -57,6 +59,7 @@ rot_add_test(rot_sweep_test
   SOURCES tests/sweep_test.cpp
   LABELS report
   LIBS rot_reports nlohmann_json::nlohmann_json fmt::fmt)
+target_include_directories(rot_sweep_test PRIVATE ${CMAKE_SOURCE_DIR}/studies)
 target_compile_definitions(rot_sweep_test PRIVATE
   ROT_DRIFT_LAST_RUN="${CMAKE_SOURCE_DIR}/studies/drift/last-run"
   ROT_REPORT_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/test-out")

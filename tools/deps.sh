@@ -2,9 +2,27 @@
 # Installs exactly the Debian 12 packages that rotcheck needs and that are missing.
 # As root it runs apt-get; otherwise through sudo when sudo works without a password;
 # otherwise it prints the exact apt-get line and exits non-zero.
-# Usage: tools/deps.sh [--check]   (--check: only report, never install)
+# Usage: tools/deps.sh [--peers] [--check]
+#   --peers: the optional ecosystem peers' packages instead (make peers; tools/deps-peers.sh)
+#   --check: only report, never install
 set -euo pipefail
 
+name=deps after="'make test SKIP_DEPS=1' or 'make report SKIP_DEPS=1'"
+if [ "${1:-}" = "--peers" ]; then
+  shift
+  name=deps-peers after="'make peers SKIP_DEPS=1'"
+  PACKAGES=(
+    libbullet-dev           # Bullet 3.24: btQuaternion, btMatrix3x3 (float and double builds)
+    libtf2-dev              # tf2: tf2::Quaternion, tf2::Matrix3x3
+    libassimp-dev           # Assimp: aiQuaterniont, aiMatrix3x3t
+    libopenscenegraph-dev   # OpenSceneGraph: osg::Quat, osg::Matrixd
+    libogre-1.12-dev        # OGRE 1.12: Ogre::Quaternion, Ogre::Matrix3
+    libirrlicht-dev         # Irrlicht: irr::core::quaternion
+    liborocos-kdl-dev       # Orocos KDL: KDL::Rotation
+    libceres-dev            # Ceres Solver: ceres/rotation.h
+    libboost-dev            # Boost.QVM
+  )
+else
 PACKAGES=(
   cmake g++ make ninja-build pkg-config git
   libgtest-dev libgmock-dev librapidcheck-dev
@@ -14,12 +32,13 @@ PACKAGES=(
   gnuplot-nox chromium
   slurmctld slurmd slurm-client munge   # the cluster test's throw-away Slurm (tests/cluster)
 )
+fi
 
 if ! command -v dpkg-query >/dev/null 2>&1 || ! command -v apt-get >/dev/null 2>&1; then
-  echo "deps: this is not a Debian system (no dpkg-query/apt-get)." >&2
-  echo "deps: install these (Debian 12 names; use your system's equivalents):" >&2
+  echo "$name: this is not a Debian system (no dpkg-query/apt-get)." >&2
+  echo "$name: install these (Debian 12 names; use your system's equivalents):" >&2
   echo "  ${PACKAGES[*]}" >&2
-  echo "deps: then run 'make test SKIP_DEPS=1' or 'make report SKIP_DEPS=1'." >&2
+  echo "$name: then run $after." >&2
   exit 2
 fi
 
@@ -30,14 +49,14 @@ for p in "${PACKAGES[@]}"; do
 done
 
 if [ ${#missing[@]} -eq 0 ]; then
-  echo "deps: all ${#PACKAGES[@]} packages present."
+  echo "$name: all ${#PACKAGES[@]} packages present."
   exit 0
 fi
 
 line="apt-get install -y --no-install-recommends ${missing[*]}"
 if [ "${1:-}" = "--check" ]; then
-  echo "deps: missing: ${missing[*]}" >&2
-  echo "deps: run: $line" >&2
+  echo "$name: missing: ${missing[*]}" >&2
+  echo "$name: run: $line" >&2
   exit 1
 fi
 
@@ -46,14 +65,14 @@ if [ "$(id -u)" -eq 0 ]; then
 elif command -v sudo >/dev/null 2>&1 && sudo -n true 2>/dev/null; then
   SUDO=(sudo -n)
 else
-  echo "deps: missing packages: ${missing[*]}" >&2
-  echo "deps: not root and no password-less sudo; run as root:" >&2
+  echo "$name: missing packages: ${missing[*]}" >&2
+  echo "$name: not root and no password-less sudo; run as root:" >&2
   echo "  apt-get update && $line" >&2
   exit 1
 fi
 
-echo "deps: installing: ${missing[*]}"
+echo "$name: installing: ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 "${SUDO[@]}" apt-get update -qq
 "${SUDO[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
-echo "deps: installed ${#missing[@]} package(s)."
+echo "$name: installed ${#missing[@]} package(s)."

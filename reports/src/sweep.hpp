@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include "common/fit.hpp"
 #include "rot_reports/report.hpp"
 
 namespace rot::reports::detail {
@@ -148,20 +149,14 @@ struct SweepGrowth {
 };
 
 inline double sweep_slope(const std::map<double, double>& rms, double lo, double hi) {
-  std::vector<double> x, y;
-  for (const auto& [n, v] : rms)
-    if (n >= lo * (1 - 1e-12) && n <= hi * (1 + 1e-12) && v > 0) {
-      x.push_back(std::log(n));
-      y.push_back(std::log(v));
+  std::vector<double> n, v;
+  for (const auto& [x, y] : rms)
+    if (x >= lo * (1 - 1e-12) && x <= hi * (1 + 1e-12)) {
+      n.push_back(x);
+      v.push_back(y);
     }
-  if (x.size() < 2) return std::nan("");
-  double mx = 0, my = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) mx += x[i], my += y[i];
-  mx /= double(x.size());
-  my /= double(y.size());
-  double sxy = 0, sxx = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) sxy += (x[i] - mx) * (y[i] - my), sxx += (x[i] - mx) * (x[i] - mx);
-  return sxx > 0 ? sxy / sxx : std::nan("");
+  const rot::studies::LineFit f = rot::studies::loglog_fit(n, v);  // the drift study's own fit
+  return f.points >= 2 ? f.slope : std::nan("");
 }
 
 inline std::vector<SweepGrowth> sweep_growth(const Dataset& d) {
