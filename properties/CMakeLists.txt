@@ -31,3 +31,8 @@ rot_add_test(rot_law_power_gate
   SOURCES rot_check/law_power_test.cpp
   LABELS law-power
   LIBS rapidcheck rot_property_support)
+# The convention hints (rot_check/hints.hpp) on adapters with one wrong convention each.
+rot_add_test(rot_check_hints
+  SOURCES rot_check/hints_test.cpp
+  LABELS law-power
+  LIBS rapidcheck rot_property_support)

@@ -12,7 +12,7 @@ endif()
 
 # One TU per peer so that they compile in parallel; double and float only (the peers' types).
 rot_add_test(rot_peers
-  SOURCES peers_main.cpp peer_rot.cpp peer_eigen.cpp peer_glm.cpp differential.cpp differential_test.cpp
+  SOURCES peers_main.cpp peer_rot.cpp peer_eigen.cpp peer_glm.cpp differential.cpp differential_test.cpp differential_classified_test.cpp peer_findings_test.cpp
   LABELS peers
   LIBS rapidcheck rot_property_support Eigen3::Eigen glm::glm nlohmann_json::nlohmann_json)
 set_source_files_properties(peers_main.cpp PROPERTIES

@@ -14,14 +14,6 @@ const std::vector<rot_peers::DiffRow>& rows() {
   return r;
 }
 
-TEST(Differential, everyInputIsClassified) {
-  ASSERT_FALSE(rows().empty());
-  for (const auto& r : rows()) {
-    EXPECT_EQ(r.inputs, r.agree + r.double_cover + r.convention + r.inaccuracy) << r.operation << " " << r.peer;
-    EXPECT_EQ(r.inaccuracy, r.peer_closer + r.rot_closer) << r.operation << " " << r.peer;
-  }
-}
-
 const rot_peers::DiffRow& row(const std::string& op, const std::string& peer) {
   for (const auto& r : rows())
     if (r.operation == op && r.peer == peer) return r;

@@ -2,7 +2,7 @@
 # per library found. Included from CMakeLists.txt when ROT_ECOSYSTEM_PEERS is ON.
 find_package(PkgConfig REQUIRED)
 
-set(ROT_ECO_SOURCES ecosystem_main.cpp)
+set(ROT_ECO_SOURCES ecosystem_main.cpp differential.cpp differential_classified_test.cpp peer_findings_test.cpp)
 set(ROT_ECO_LIBS rapidcheck rot_property_support nlohmann_json::nlohmann_json)
 set(ROT_ECO_FOUND "")
 set(ROT_ECO_SKIPPED "")
@@ -10,7 +10,7 @@ set(ROT_ECO_SKIPPED "")
 # rot_eco_skip(<library> <debian package>)
 macro(rot_eco_skip lib pkg)
   message(STATUS "rot_peers_ecosystem: ${lib} not found, skipped (Debian: apt-get install ${pkg}, or make peers)")
-  list(APPEND ROT_ECO_SKIPPED ${lib})
+  list(APPEND ROT_ECO_SKIPPED "${lib}=${pkg}")
 endmacro()
 # rot_eco_add(<library> <tag> <link libs...>): peer_<tag>.cpp and <tag>_known_answers_test.cpp.
 macro(rot_eco_add lib tag)
@@ -107,9 +107,13 @@ rot_add_test(rot_peers_ecosystem SOURCES ${ROT_ECO_SOURCES} LABELS ecosystem LIB
 if(ROT_TEST_COMPILE_OPTIONS)
   target_compile_options(rot_peers_ecosystem PRIVATE -O0)  # as rot_peers: build time over run time
 endif()
+# The libraries not found, "Lib=package,...": rot_peers_ecosystem --json lists them as not
+# installed, with the apt line (peers.json "not_installed").
+string(REPLACE ";" "," ROT_ECO_NOT_INSTALLED "${ROT_ECO_SKIPPED}")
+target_compile_definitions(rot_peers_ecosystem PRIVATE ROT_ECO_NOT_INSTALLED="${ROT_ECO_NOT_INSTALLED}")
 
 if(ROT_BULLET32_FOUND)
-  rot_add_test(rot_peers_ecosystem_bullet_float SOURCES ecosystem_main.cpp peer_bullet.cpp bullet_known_answers_test.cpp
+  rot_add_test(rot_peers_ecosystem_bullet_float SOURCES ecosystem_main.cpp differential.cpp peer_findings_test.cpp peer_bullet.cpp bullet_known_answers_test.cpp
                LABELS ecosystem LIBS rapidcheck rot_property_support nlohmann_json::nlohmann_json PkgConfig::ROT_BULLET32)
   if(ROT_TEST_COMPILE_OPTIONS)
     target_compile_options(rot_peers_ecosystem_bullet_float PRIVATE -O0)

@@ -2,9 +2,10 @@
 // rotation libraries (Bullet, tf2, Assimp, OpenSceneGraph, OGRE, Irrlicht, KDL, Ceres,
 // Boost.QVM), each compiled in only when CMake found it (ROT_ECOSYSTEM_PEERS, README.md).
 //   rot_peers_ecosystem [gtest flags]   each law holds, or fails as known; each KAT holds
-//   rot_peers_ecosystem --json          every law run once, JSON on stdout in rot_peers'
-//                                       format without the differential table (what
-//                                       `rotcheck peers --ecosystem` adds to peers.json)
+//   rot_peers_ecosystem --json          every law run once and the double types' differential
+//                                       rows against rot, JSON on stdout in rot_peers' format
+//                                       (what `rotcheck peers --ecosystem` adds to peers.json),
+//                                       and the libraries not installed
 // RC_PARAMS (seed=, max_success=) applies as in rot_peers.
 #include <gtest/gtest.h>
 
@@ -13,8 +14,14 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "differential.hpp"
+#include "peer_json.hpp"
 #include "registry.hpp"
 #include "run_law.hpp"
+
+#ifndef ROT_ECO_NOT_INSTALLED
+#define ROT_ECO_NOT_INSTALLED ""
+#endif
 
 namespace rot_peers {
 LawResult run_law(const std::string& id, void (*body)()) { return run_law_through_rapidcheck(id, body); }
@@ -22,38 +29,24 @@ LawResult run_law(const std::string& id, void (*body)()) { return run_law_throug
 
 namespace {
 
-// The same rows as rot_peers --json (peers_main.cpp), one per registered suite.
+// The same rows as rot_peers --json (peer_json.hpp), one per registered suite, and the
+// libraries this build does not have.
 int run_json(const char* exe) {
   nlohmann::json out;
   out["peers"] = nlohmann::json::array();
-  for (const rot_peers::PeerSuite& s : rot_peers::suites()) {
-    nlohmann::json p{{"peer", s.peer}, {"version", s.version}, {"type", s.type}, {"scalar", s.scalar}, {"conventions", s.conventions}};
-    p["properties"] = nlohmann::json::array();
-    for (const rot_peers::Law& law : s.laws) {
-      bool known = false;
-      for (const auto& k : s.known) known = known || k.first == law.name;
-      nlohmann::json r{{"property", law.name}, {"expected", law.body ? (known ? "fails" : "holds") : "not-declared"},
-                       {"cases", 0}, {"failure", ""}, {"counterexample", ""}, {"replay", ""}};
-      if (!law.body) {
-        r["verdict"] = "not-declared";
-      } else {
-        const std::string id = s.suite + "." + law.name;
-        const rot_peers::LawResult o = rot_peers::run_law(id, law.body);
-        r["verdict"] = o.passed ? "holds" : "fails";
-        r["cases"] = o.cases;
-        if (!o.passed) {
-          r["failure"] = o.failure;
-          r["counterexample"] = o.counterexample;
-          r["replay"] = std::string("RC_PARAMS=\"") + (std::getenv("RC_PARAMS") ? std::getenv("RC_PARAMS") : "") + "\" " + exe +
-                        " --gtest_filter='" + id + "'";
-        }
-      }
-      for (const auto& k : s.known)
-        if (k.first == law.name) r["finding"] = k.second;
-      p["properties"].push_back(r);
-    }
-    out["peers"].push_back(p);
+  for (const rot_peers::PeerSuite& s : rot_peers::suites()) out["peers"].push_back(rot_peers::suite_json(s, exe));
+  // The libraries CMake did not find (ecosystem.cmake): listed with their Debian package, not dropped.
+  out["not_installed"] = nlohmann::json::array();
+  const std::string missing = ROT_ECO_NOT_INSTALLED;
+  for (std::size_t a = 0, b; a < missing.size(); a = b + 1) {
+    b = missing.find(',', a);
+    if (b == std::string::npos) b = missing.size();
+    const std::string item = missing.substr(a, b - a);
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos) continue;
+    out["not_installed"].push_back({{"peer", item.substr(0, eq)}, {"install", "apt-get install " + item.substr(eq + 1)}});
   }
+  out["differential"] = rot_peers::differential_json(20260001ULL, 2000);
   std::cout << out.dump(1) << std::endl;
   return 0;
 }

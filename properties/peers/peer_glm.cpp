@@ -13,11 +13,13 @@ const std::vector<std::string> conventions = {
 // at the lock are atan2 of two rounding-noise values; the rotation rebuilt from the angles
 // is off by ~1e-13 (double, 1e-10 from lock) up to a half turn (float, at lock).
 const rot::check::known_failure euler_lock{"eulerAnglesReproduceTheRotation",
-                                           "eulerAngles near gimbal lock does not reproduce the rotation (asin of the middle angle, "
-                                           "atan2 of rounding noise for the outer ones)"};
+                                           "bug: eulerAngles near gimbal lock does not reproduce the rotation: yaw() is asin of the "
+                                           "middle angle's sine (gtc/quaternion.inl:37), pitch() and roll() atan2 of rounding noise "
+                                           "(gtc/quaternion.inl:18, :31)"};
 // pitch() at the singularity returns 2*atan2(x, w), in (-2pi, 2pi]: outside atan2's range.
 const rot::check::known_failure euler_range{"eulerAnglesAreInTheDeclaredRanges",
-                                            "pitch() at gimbal lock returns 2*atan2(x, w), outside [-pi, pi]"};
+                                            "bug: pitch() at gimbal lock returns 2*atan2(x, w) (gtc/quaternion.inl:28-29), in (-2pi, 2pi], "
+                                            "outside atan2's [-pi, pi]"};
 const std::vector<rot::check::known_failure> known_double = {euler_lock, euler_range};
 const std::vector<rot::check::known_failure> known_float = {euler_lock, euler_range};
 const bool registered_d = rot_peers::add_peer<glm::dquat>("glm", rot_peers::glm_version(), conventions, known_double);

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "differential.hpp"
+#include "peer_json.hpp"
 #include "registry.hpp"
 
 #ifndef ROT_PEERS_GIT_REVISION
@@ -24,32 +25,7 @@ int run_json(const char* exe) {
   nlohmann::json out;
   out["git"] = ROT_PEERS_GIT_REVISION;
   out["peers"] = nlohmann::json::array();
-  for (const rot_peers::PeerSuite& s : rot_peers::suites()) {
-    nlohmann::json p{{"peer", s.peer}, {"version", s.version}, {"type", s.type}, {"scalar", s.scalar}, {"conventions", s.conventions}};
-    p["properties"] = nlohmann::json::array();
-    for (const rot_peers::Law& law : s.laws) {
-      bool known = false;
-      for (const auto& k : s.known) known = known || k.first == law.name;
-      nlohmann::json r{{"property", law.name}, {"expected", law.body ? (known ? "fails" : "holds") : "not-declared"},
-                       {"cases", 0}, {"failure", ""}, {"counterexample", ""}, {"replay", ""}};
-      if (!law.body) {
-        r["verdict"] = "not-declared";
-      } else {
-        const std::string id = s.suite + "." + law.name;
-        const rot_peers::LawResult o = rot_peers::run_law(id, law.body);
-        r["verdict"] = o.passed ? "holds" : "fails";
-        r["cases"] = o.cases;
-        if (!o.passed) {
-          r["failure"] = o.failure;
-          r["counterexample"] = o.counterexample;
-          r["replay"] = std::string("RC_PARAMS=\"") + (std::getenv("RC_PARAMS") ? std::getenv("RC_PARAMS") : "") + "\" " + exe +
-                        " --gtest_filter='" + id + "'";
-        }
-      }
-      p["properties"].push_back(r);
-    }
-    out["peers"].push_back(p);
-  }
+  for (const rot_peers::PeerSuite& s : rot_peers::suites()) out["peers"].push_back(rot_peers::suite_json(s, exe));
   out["differential"] = rot_peers::differential_json(20260001ULL, 2000);
   std::cout << out.dump(1) << std::endl;
   return 0;

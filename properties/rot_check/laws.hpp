@@ -383,7 +383,14 @@ void eulerAnglesReproduceTheRotation() {
                        rot_props::tol::trig<S>(static_cast<double>(e[0])) + rot_props::tol::trig<S>(static_cast<double>(e[1])) +
                        rot_props::tol::trig<S>(static_cast<double>(e[2]));
   within<S>(ref::in_u<S>(ref::mdiff(back, ref::matrix(A))), bound, rot::to_string(seq) + " Euler angles back to a rotation against R(q)", [&] {
-    return "angles (" + rot_props::show_scalar(e[0]) + ", " + rot_props::show_scalar(e[1]) + ", " + rot_props::show_scalar(e[2]) + ")";
+    // Where the case is: at or near gimbal lock (the returned middle angle within 2^-4 of it,
+    // the generator's widest near-lock offset) or away from it (hints.hpp reads this).
+    const ref::O lock = rot_props::euler::lock_distance(seq, rot_props::promote(e[1]));
+    const std::string where = lock == 0 ? "at gimbal lock"
+                              : lock <= ldexp(ref::O(1), -4)
+                                  ? "near gimbal lock: the middle angle is " + rot_props::show_scalar(static_cast<double>(lock)) + " rad from it"
+                                  : "away from gimbal lock";
+    return "angles (" + rot_props::show_scalar(e[0]) + ", " + rot_props::show_scalar(e[1]) + ", " + rot_props::show_scalar(e[2]) + "); " + where;
   });
 }
 

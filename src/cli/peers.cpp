@@ -12,7 +12,8 @@
 // --ecosystem adds the ecosystem peers (Bullet, tf2, Assimp, OSG, OGRE, Irrlicht, KDL, Ceres,
 // Boost.QVM; properties/peers/README.md) from rot_peers_ecosystem --json, when this build has
 // them (ROT_ECOSYSTEM_PEERS, make peers) or ROT_PEERS_ECOSYSTEM_EXES names them (':'-separated);
-// they have no differential rows.
+// their double types' differential rows against rot are appended, and the libraries this
+// build lacks are listed under "not_installed" with their apt line.
 #include <fmt/format.h>
 #include <sys/wait.h>
 
@@ -62,6 +63,14 @@ void print_text(const nlohmann::json& j) {
       } else {
         fmt::print("  FAILS  {}  (after {} cases{})\n    {}\n", name, r["cases"].get<int>(),
                    r["expected"] == "fails" ? ", a known finding" : ", NOT expected", r["failure"].get<std::string>());
+        if (r.contains("error_eps") && r["error_eps"].is_number())
+          fmt::print("    error against the MPFR oracle: {:.4g} eps (bound {:.4g} eps)\n", r["error_eps"].get<double>(),
+                     r["bound_eps"].get<double>());
+        else if (r.contains("check"))
+          fmt::print("    an exact check (no rounding bound)\n");
+        if (r.contains("classification"))
+          fmt::print("    {}{}\n", r["classification"].get<std::string>(),
+                     r.value("source", std::string()).empty() ? "" : " (" + r["source"].get<std::string>() + ")");
         std::string ce = r["counterexample"];
         while (!ce.empty() && ce.back() == '\n') ce.pop_back();
         for (std::size_t a = 0, b; a < ce.size(); a = b + 1) {
@@ -74,7 +83,12 @@ void print_text(const nlohmann::json& j) {
     fmt::print("  holds ({}):", holds.size());
     for (const auto& h : holds) fmt::print(" {}", h);
     fmt::print("\n");
+    if (p.contains("hints"))
+      for (const auto& h : p["hints"]) fmt::print("  hint: {}\n", h.get<std::string>());
   }
+  if (j.contains("not_installed"))
+    for (const auto& n : j["not_installed"])
+      fmt::print("{}: not installed ({})\n", n["peer"].get<std::string>(), n["install"].get<std::string>());
   fmt::print("\ndifferential (same inputs through rot and the peer; errors vs MPFR in units of eps)\n"
              "  agree: rot and the peer within twice rot's error bound of each other; cover: they differ, but agree once\n"
              "  the peer's quaternion is negated (q and -q are one rotation: the double cover); conv: they differ by a\n"
@@ -132,6 +146,7 @@ void add_peers_command(CLI::App& app, Context& ctx) {
     } catch (const nlohmann::json::exception& e) {
       throw std::runtime_error(std::string("peers: '") + exe + " --json' printed no valid JSON: " + e.what());
     }
+    j["not_installed"] = nlohmann::json::array();
     if (opt->ecosystem) {
       std::string list = ROT_PEERS_ECOSYSTEM_EXES;
       if (const char* e = std::getenv("ROT_PEERS_ECOSYSTEM_EXES")) list = e;
@@ -152,6 +167,10 @@ void add_peers_command(CLI::App& app, Context& ctx) {
         try {
           const nlohmann::json e = nlohmann::json::parse(eo);  // named: a temporary's member would dangle in the loop
           for (const auto& p : e.at("peers")) j["peers"].push_back(p);
+          if (e.contains("differential"))
+            for (const auto& d : e["differential"]) j["differential"].push_back(d);
+          if (e.contains("not_installed"))
+            for (const auto& n : e["not_installed"]) j["not_installed"].push_back(n);
         } catch (const nlohmann::json::exception& e) {
           throw std::runtime_error("peers: '" + eco + " --json' printed no valid JSON: " + e.what());
         }
@@ -161,7 +180,8 @@ void add_peers_command(CLI::App& app, Context& ctx) {
                        {"seed", opt->seed},      {"cases", opt->cases > 0 ? opt->cases : 100},
                        {"start_time", start},
                        {"run_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()},
-                       {"peers", j["peers"]},    {"differential", j["differential"]}};
+                       {"peers", j["peers"]},    {"not_installed", j["not_installed"]},
+                       {"differential", j["differential"]}};
     bool changed = false;
     for (const auto& p : doc["peers"])
       for (const auto& r : p["properties"]) changed = changed || r["verdict"] != r["expected"];
