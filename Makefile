@@ -14,7 +14,8 @@
 #                  (tools/drift-sweep-on-local-slurm.sh; its time per generator: studies/drift/SWEEP.md)
 #   make peers     the optional ecosystem peers (Bullet, tf2, Assimp, OSG, OGRE, Irrlicht,
 #                  KDL, Ceres, Boost.QVM): their packages (tools/deps-peers.sh), build/peers,
-#                  ctest -L ecosystem, rotcheck peers --ecosystem (properties/peers/README.md)
+#                  ctest -L ecosystem, rotcheck peers --ecosystem, recorded in
+#                  properties/peers/last-run, and its report (properties/peers/README.md)
 #
 # PRESET selects the CMake preset for test/report (default: ci, warnings as errors).
 # SKIP_DEPS=1 skips the package check (for non-Debian systems with the packages installed).
@@ -72,6 +73,8 @@ report: build
 	  studies/reynolds/last-run/reynolds_compare.csv $(STUDY_DIR)/
 	rm -rf $(STUDY_DIR)/drift-sweep && cp -r studies/drift/last-run/drift-sweep $(STUDY_DIR)/drift-sweep
 	$(ROTCHECK) peers --out $(STUDY_DIR)
+	@# The ecosystem's libraries from the recorded make peers run (optional packages).
+	@if [ -f properties/peers/last-run/peers.json ]; then cp properties/peers/last-run/peers.json $(STUDY_DIR)/peers-ecosystem.json; fi
 	@# The claim ledger last: its verdicts are computed from the study outputs written above
 	@# (and bench.json when make bench has run). prove exits 1 when a law misbehaves; the
 	@# ledger and the report are still written, so that the report shows which, and then make
@@ -136,7 +139,16 @@ endif
 	cmake --build $(PEERS_DIR) -j $(JOBS) --target rot_ecosystem_peers rotcheck rot_peers
 	ctest --test-dir $(PEERS_DIR) -L ecosystem -j $(JOBS) --output-on-failure
 	$(PEERS_DIR)/src/cli/rotcheck peers --ecosystem --out $(PEERS_DIR)/ecosystem-peers > $(PEERS_DIR)/ecosystem-peers.txt
-	@echo "peers: rotcheck peers --ecosystem: $(PEERS_DIR)/ecosystem-peers.txt, $(PEERS_DIR)/ecosystem-peers/peers.json"
+	@# Recorded, as make reynolds and make drift-sweep record theirs: make report shows the
+	@# recorded run beside its own peers (peers-ecosystem.json), properties/peers/README.md's
+	@# generated tables read it.
+	@mkdir -p properties/peers/last-run
+	cp $(PEERS_DIR)/ecosystem-peers/peers.json properties/peers/last-run/peers.json.tmp
+	mv properties/peers/last-run/peers.json.tmp properties/peers/last-run/peers.json
+	$(PEERS_DIR)/src/cli/rotcheck readme --update properties/peers/README.md
+	$(PEERS_DIR)/src/cli/rotcheck report --in $(PEERS_DIR)/ecosystem-peers --out $(PEERS_DIR)/report > $(PEERS_DIR)/report.log 2>&1 || \
+	  { cat $(PEERS_DIR)/report.log; exit 1; }
+	@echo "peers: $(PEERS_DIR)/ecosystem-peers.txt, $(PEERS_DIR)/ecosystem-peers/peers.json (recorded in properties/peers/last-run), report $(PEERS_DIR)/report/index.html"
 
 bench: deps
 	cmake --preset release >/dev/null

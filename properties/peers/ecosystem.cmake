@@ -56,6 +56,7 @@ endif()
 pkg_check_modules(ROT_OSG QUIET IMPORTED_TARGET openscenegraph-osg)
 if(ROT_OSG_FOUND)
   rot_eco_add(OpenSceneGraph osg PkgConfig::ROT_OSG)
+  list(APPEND ROT_ECO_SOURCES osg_naive_adapter_test.cpp)  # the README's walkthrough
 else()
   rot_eco_skip(OpenSceneGraph libopenscenegraph-dev)
 endif()

@@ -12,9 +12,8 @@
 #include <iostream>
 
 #include "rot_check/hints.hpp"
-#include "rot_check/laws.hpp"
 #include "rot_check/rot_adapter.hpp"
-#include "support/check.hpp"
+#include "rot_check/run_laws.hpp"
 
 namespace wrong {
 enum Convention {
@@ -97,23 +96,7 @@ namespace {
 
 template <class Q>
 std::vector<std::string> hints_for() {
-  rc::detail::TestParams p = rc::detail::configuration().testParams;
-  const char* env = std::getenv("RC_PARAMS");
-  if (!(env && std::strstr(env, "seed="))) p.seed = 20260001;
-  p.maxSuccess = 200;
-  std::vector<rot::check::law_outcome> results;
-  for (const rot::check::property& law : rot::check::properties<Q>()) {
-    if (!law.body) {
-      results.push_back({law.name, false, true, "", ""});
-      continue;
-    }
-    const rot_props::Outcome o = rot_props::run_property("Hints." + law.name, law.body, p);
-    std::string shown;
-    for (const auto& [type, value] : o.counterexample) shown += value + "\n";
-    results.push_back({law.name, true, o.passed, o.failure, shown});
-    if (!o.passed) std::cout << "  fails: " << law.name << ": " << o.failure << "\n";
-  }
-  const std::vector<std::string> h = rot::check::convention_hints(results);
+  const std::vector<std::string> h = rot::check::convention_hints(rot::check::run_laws<Q>("Hints"));
   for (const std::string& s : h) std::cout << "  hint: " << s << "\n";
   return h;
 }

@@ -446,6 +446,11 @@ Dataset load_dataset(const std::filesystem::path& dir) {
     add(d, Diagnostic::Level::error, "peers.json", "is not the output of rotcheck peers (no \"peers\" list)");
     d.peers.reset();
   }
+  d.peers_ecosystem = read_json(d, "peers-ecosystem.json", true);
+  if (d.peers_ecosystem && (!d.peers_ecosystem->is_object() || !d.peers_ecosystem->contains("peers") || !(*d.peers_ecosystem)["peers"].is_array())) {
+    add(d, Diagnostic::Level::error, "peers-ecosystem.json", "is not the output of rotcheck peers --ecosystem (no \"peers\" list)");
+    d.peers_ecosystem.reset();
+  }
   return d;
 }
 

@@ -448,6 +448,101 @@ std::string lower(std::string s) {
   return s;
 }
 
+
+// ---- peers (properties/peers/README.md: the recorded make peers run) -------------------
+const Json& peers_json(const Dataset& d) {
+  if (!d.peers) throw std::runtime_error("peers.json is missing");
+  return *d.peers;
+}
+std::string js(const Json& o, const char* k) {
+  if (!o.is_object() || !o.contains(k) || o[k].is_null()) return "–";
+  return o[k].is_string() ? o[k].get<std::string>() : o[k].dump();
+}
+std::string md_cell(std::string s) {
+  for (std::size_t at = 0; (at = s.find('|', at)) != std::string::npos; at += 2) s.replace(at, 1, "\\|");
+  for (auto& c : s)
+    if (c == '\n') c = ' ';
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+// One row per suite (a library in one scalar type): laws held / failed / not declared, the
+// cases run, the laws it fails.
+std::string peers_table(const Dataset& d) {
+  const Json& P = peers_json(d);
+  std::set<std::string> libraries;
+  std::string out = "| library | version | type | laws held | failed | not declared | cases run | fails |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const auto& p : P["peers"]) {
+    libraries.insert(js(p, "peer"));
+    int held = 0, failed = 0, undeclared = 0;
+    long cases = 0;
+    std::string fails;
+    for (const auto& q : p["properties"]) {
+      const std::string v = js(q, "verdict");
+      held += v == "holds";
+      undeclared += v == "not-declared";
+      if (q.contains("cases") && q["cases"].is_number()) cases += q["cases"].get<long>();
+      if (v == "fails") {
+        ++failed;
+        fails += (fails.empty() ? "" : ", ") + js(q, "property");
+      }
+    }
+    const int declared = held + failed;
+    out += fmt::format("| {} | {} | `{}` | {}/{} | {} | {} | {} | {} |\n", js(p, "peer"), js(p, "version"), js(p, "type"), held, declared,
+                       failed, undeclared, cases, fails.empty() ? "–" : fails);
+  }
+  std::string missing;
+  if (P.contains("not_installed"))
+    for (const auto& n : P["not_installed"]) missing += (missing.empty() ? "" : ", ") + js(n, "peer") + " (`" + js(n, "install") + "`)";
+  out += fmt::format("\n{} libraries, {} suites; seed {}, {} cases per law; git {}.{}\n", libraries.size(), P["peers"].size(), js(P, "seed"),
+                     js(P, "cases"), js(P, "git"), missing.empty() ? "" : " Not installed: " + missing + ".");
+  return out;
+}
+
+// One row per failure: its classification, the error against the MPFR oracle and its bound
+// in ε (or "exact" for the checks without rounding), the source the finding cites.
+std::string peers_findings(const Dataset& d) {
+  const Json& P = peers_json(d);
+  std::map<std::string, int> by_class;
+  std::string out = "| library | scalar | law | classification | error (ε) | bound (ε) | source |\n| --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const auto& p : P["peers"])
+    for (const auto& q : p["properties"]) {
+      if (js(q, "verdict") != "fails") continue;
+      const std::string cls = q.contains("classification") ? js(q, "classification") : "unclassified";
+      ++by_class[cls];
+      const bool measured = q.contains("error_eps") && q["error_eps"].is_number();
+      out += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", js(p, "peer"), js(p, "scalar"), js(q, "property"), cls,
+                         measured ? fmt::format("{:.4g}", q["error_eps"].get<double>()) : "exact check", measured ? fmt::format("{:.4g}", q["bound_eps"].get<double>()) : "–",
+                         md_cell(q.contains("source") ? js(q, "source") : "–"));
+    }
+  std::string classes;
+  int total = 0;
+  for (const auto& [k, n] : by_class) classes += (classes.empty() ? "" : ", ") + fmt::format("{} {}", n, k), total += n;
+  out += fmt::format("\n{} failures: {}.\n", total, classes.empty() ? "none" : classes);
+  return out;
+}
+
+// The differential rows where a library and rot disagree by an inaccuracy: who is closer.
+std::string peers_differential(const Dataset& d) {
+  const Json& P = peers_json(d);
+  std::string out = "| operation | library | inputs | agree | double cover | convention | inaccuracy | rot closer | library closer | rot max (ε) | library max (ε) |\n"
+                    "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  int shown = 0, rows = 0;
+  std::set<std::string> libraries;
+  if (P.contains("differential"))
+    for (const auto& r : P["differential"]) {
+      ++rows;
+      libraries.insert(js(r, "peer"));
+      if (!r.contains("inaccuracy") || !r["inaccuracy"].is_number() || r["inaccuracy"].get<long>() == 0) continue;
+      ++shown;
+      out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", js(r, "operation"), js(r, "peer"), js(r, "inputs"), js(r, "agree"),
+                         js(r, "double_cover"), js(r, "convention"), js(r, "inaccuracy"), js(r, "rot_closer"), js(r, "peer_closer"),
+                         g3(r.value("rot_max_u", std::nan(""))), g3(r.value("peer_max_u", std::nan(""))));
+    }
+  out += fmt::format("\n{} of the {} differential rows ({} libraries, double) have inaccuracies; the others agree with rot up to "
+                     "the double cover or a stated convention.\n", shown, rows, libraries.size());
+  return out;
+}
 }  // namespace
 
 std::string render_readme_block(const std::string& name, const Dataset& data) {
@@ -463,6 +558,9 @@ std::string render_readme_block(const std::string& name, const Dataset& data) {
   if (name == "drift-sweep-cost") return drift_sweep_cost(data);
   if (name == "drift-sweep-growth") return drift_sweep_growth(data);
   if (name == "drift-sweep-summary") return drift_sweep_summary(data);
+  if (name == "peers-table") return peers_table(data);
+  if (name == "peers-findings") return peers_findings(data);
+  if (name == "peers-differential") return peers_differential(data);
   throw std::invalid_argument("unknown generated block '" + name + "'");
 }
 

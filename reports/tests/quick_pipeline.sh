@@ -29,12 +29,13 @@ if "$R" opcount --help >/dev/null 2>&1; then
     { echo "FAIL: opcount --json"; exit 1; }
 fi
 # The recorded runs `make report` shows beside its own (Reynolds 2020 reproduced, the long drift
-# sweep), copied the same way, so that their sections are checked in the page too.
+# sweep, the ecosystem peers of make peers), copied the same way, so that their sections are checked in the page too.
 src=$(cd "$(dirname "$0")/../.." && pwd)
 for f in reynolds.json reynolds.csv reynolds_compare.csv; do
   cp "$src/studies/reynolds/last-run/$f" "$W/studies/" || { echo "FAIL: studies/reynolds/last-run/$f is missing"; exit 1; }
 done
 cp -r "$src/studies/drift/last-run/drift-sweep" "$W/studies/drift-sweep" || { echo "FAIL: studies/drift/last-run/drift-sweep is missing"; exit 1; }
+cp "$src/properties/peers/last-run/peers.json" "$W/studies/peers-ecosystem.json" || { echo "FAIL: properties/peers/last-run/peers.json is missing"; exit 1; }
 if "$R" prove --help >/dev/null 2>&1; then
   # The claim ledger, after every study it reads; prove exits 1 when a verdict is unexpected, which the page then shows.
   # An empty output (no property executables built) is not installed: the page then says

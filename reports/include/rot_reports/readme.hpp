@@ -36,7 +36,8 @@ struct ReadmeCheck {
 ReadmeCheck regenerate_readme(const std::string& text, const std::string& file, const std::filesystem::path& root);
 
 // One generated block's markdown (names: accuracy-summary, accuracy-table, accuracy-euler-table,
-// accuracy-peers-table, blend-table, lecture-summary); throws std::invalid_argument for an
+// accuracy-peers-table, blend-table, lecture-summary, peers-table, peers-findings,
+// peers-differential, ...); throws std::invalid_argument for an
 // unknown name.
 std::string render_readme_block(const std::string& name, const Dataset& data);
 

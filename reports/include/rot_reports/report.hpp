@@ -110,8 +110,10 @@ struct Dataset {
   // Sidecars by study name ("drift", "accuracy", "lecture", "blend"), when readable.
   std::map<std::string, nlohmann::json> sidecars;
   // bench.json (-O2) and bench_native.json (-O3 -march=native): Google Benchmark JSON, both
-  // optional; peers.json: `rotcheck peers` (API.md), optional.
-  std::optional<nlohmann::json> opcount, claims, bench, bench_native, peers;
+  // optional; peers.json: `rotcheck peers` (API.md), optional; peers-ecosystem.json: the
+  // recorded `make peers` run (properties/peers/last-run/peers.json, copied by make report),
+  // optional: its suites not in peers.json are shown beside this run's.
+  std::optional<nlohmann::json> opcount, claims, bench, bench_native, peers, peers_ecosystem;
   // properties-thorough.json: the summary `make properties-thorough` writes (schema
   // "rotcheck-property-summary/1", tools/property-summary.sh), optional.
   std::optional<nlohmann::json> thorough;
