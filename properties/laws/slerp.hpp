@@ -30,12 +30,33 @@ std::ostream& operator<<(std::ostream& os, const SlerpCase<S>& c) {
 
 // t = k/2^10 in [0, 1] (0 and 1 included), the endpoint pairs in the SLERP regimes: generic,
 // identical, antipodal (q1 = −q0), nearly identical and nearly antipodal (q1 = ±q0·d with d
-// a tiny rotation), and 90° apart in S³ (a half turn between the rotations).
+// a tiny rotation, |V| ≤ 2^-20), 90° apart in S³ (a half turn between the rotations), and
+// close endpoints: q1 = ±q0·d with |V| = k/256·2^-e, e from 4 to the scalar's digits, the
+// angles between 10⁻¹ and ε where implementations switch to a fallback (a lerp below
+// 1 − cos θ = 10⁻⁴, "return q1" once q0·q1 rounds to 1: Assimp, OSG, Bullet, tf2) whose error
+// is far above rounding there. The tiny rotations start at 2^-20, so without this regime the
+// band is drawn in under 1% of the cases.
+template <class S>
+rc::Gen<RotationCase<S>> gen_rotation_close() {
+  return rc::gen::exec([] {
+    const Ints4 a = *gen_axis_ints(4);
+    const int e = *gen_pick(4, std::numeric_limits<S>::digits);
+    const int k = *gen_pick(1, 255);
+    using std::sqrt;
+    const Vec3<S> n = unit_of(Vec3<S>{S(a.a), S(a.b), S(a.c)});
+    const S t = ldexp_s(S(k) / S(256), -e);
+    const S w = S(sqrt(S(S(1) - t * t)));
+    return RotationCase<S>{Quaternion<S>{w, t * n.x, t * n.y, t * n.z}, "close",
+                           "axis(" + std::to_string(a.a) + "," + std::to_string(a.b) + "," + std::to_string(a.c) + ") |V|=" + std::to_string(k) +
+                               "/256*2^-" + std::to_string(e)};
+  });
+}
+
 template <class S>
 rc::Gen<SlerpCase<S>> gen_slerp_case() {
   return rc::gen::exec([] {
     const auto a = *gen_rotation<S>();
-    const int kind = *rc::gen::weightedElement<int>({{4, 0}, {1, 1}, {1, 2}, {2, 3}, {2, 4}, {1, 5}});
+    const int kind = *rc::gen::weightedElement<int>({{4, 0}, {1, 1}, {1, 2}, {2, 3}, {2, 4}, {1, 5}, {2, 6}, {1, 7}});
     const int k = *rc::gen::inRange(0, 1025);
     const S t = ldexp_s(S(k), -10);
     Quaternion<S> b;
@@ -51,6 +72,12 @@ rc::Gen<SlerpCase<S>> gen_slerp_case() {
     } else if (kind == 2) {
       b = -a.q;
       regime = "antipodal endpoints";
+    } else if (kind >= 6) {
+      const auto d = *gen_rotation_close<S>();
+      b = unit_of(Quaternion<S>(a.q * d.q));
+      if (kind == 7) b = -b;
+      regime = kind == 6 ? "close endpoints" : "close antipodal endpoints";
+      recipe += " / " + d.recipe;
     } else {
       const auto d = *gen_rotation_tiny<S>();
       b = unit_of(Quaternion<S>(a.q * (d.q.w < S(0) ? Quaternion<S>(-d.q) : d.q)));

@@ -17,7 +17,14 @@ const std::vector<std::string> conventions = {
 const rot::check::known_failure euler_asin{"eulerAnglesReproduceTheRotation",
                                            "bug: aiMatrix4x4t::Decompose takes the middle angle as asin(-m20) (matrix4x4.inl:439): "
                                            "near gimbal lock it loses up to sqrt(eps), the rebuilt rotation is beyond the bound"};
-const std::vector<rot::check::known_failure> known_double = {euler_asin};
+// Bug (inaccuracy): Interpolate (quaternion.inl:222-259) blends linearly for 1 - cos(theta) <=
+// 1e-4 (:240, :248) and does not normalise: the result's norm is short by about
+// t(1-t)(1 - cos theta). Seed 20260001 (close endpoints, double): q1 = q0 (1, 6.1e-5, 0, 0)
+// (|V| = 2^-14), t = 1/1024: 8184 eps off, the norm defect t(1-t)(1 - cos theta) exactly.
+const rot::check::known_failure slerp_lerp{"slerpMatchesTheShortestGeodesic",
+                                           "bug: Interpolate switches to a linear blend it does not normalise for 1 - cos(theta) <= "
+                                           "1e-4 (quaternion.inl:240, :248): the result is short of unit norm by t(1-t)(1-cos theta)"};
+const std::vector<rot::check::known_failure> known_double = {euler_asin, slerp_lerp};
 const std::vector<rot::check::known_failure> known_float = {euler_asin};
 const bool registered_d = rot_peers::add_peer<aiQuaterniont<double>>("Assimp", ROT_ASSIMP_VERSION, conventions, known_double);
 const bool registered_f = rot_peers::add_peer<aiQuaterniont<float>>("Assimp", ROT_ASSIMP_VERSION, conventions, known_float);

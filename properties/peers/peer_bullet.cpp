@@ -16,9 +16,20 @@ const std::vector<std::string> conventions = {
 // pitch = asin(-m20), which loses sqrt(eps) there; the entries that carry yaw +- roll at the
 // lock (m01, m02, m11, m12) are never read. Seed 20260001: b = -pi/2 + 2^-42 gives
 // (pi, -pi/2, pi), 1024 eps off (double); at the lock with c = 1/4096, 2047 eps off (float).
+// Bug: slerp (btQuaternion.h:577-605) returns *this unchanged, whatever t, once
+// |q1.q2|/(|q1||q2|) >= 1 - SIMD_EPSILON (:585, :604), against its own comment "if t=1 the
+// result is q" (:575): for endpoints within about 2 sqrt(2 eps) of each other slerp(a, b, 1)
+// is a. Seed 20260001 (close endpoints): q0 = (2.9e-11, 1, 0, 0), q1 = (-2.9e-11, 1, 0, 0),
+// slerp(q0, q1, 1) = q0, 262144 eps off (double); the float build fails the same three laws.
+const std::string slerp_close =
+    "bug: slerp returns the first endpoint unchanged, whatever t, once |q1.q2| >= 1 - SIMD_EPSILON (btQuaternion.h:585, :604), "
+    "against its comment 'if t=1 the result is q' (btQuaternion.h:575)";
 const std::vector<rot::check::known_failure> known = {
     {"eulerAnglesReproduceTheRotation",
      "bug: getEulerYPR (btMatrix3x3.h:529-531) reads yaw and roll from atan2 of O(cos pitch) entries and pitch from asin(-m20): "
-     "at and near gimbal lock the angles do not reproduce the rotation"}};
+     "at and near gimbal lock the angles do not reproduce the rotation"},
+    {"slerpStartsAtTheFirstAndEndsAtTheSecond", slerp_close},
+    {"slerpMatchesTheShortestGeodesic", slerp_close},
+    {"slerpHasConstantAngularSpeed", slerp_close}};
 const bool registered = rot_peers::add_peer<btQuaternion>("Bullet", rot_peers::bullet_version(), conventions, known);
 }  // namespace

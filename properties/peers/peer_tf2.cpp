@@ -13,9 +13,20 @@ const std::vector<std::string> conventions = {
 // Bug (inaccuracy): getEulerYPR (Matrix3x3.h:309, :333) reads the pitch from m20 alone, by the
 // test |m20| >= 1 and -asin(m20): within sqrt(eps) of the lock m20 rounds to +-1 and the pitch
 // loses up to sqrt(eps). Seed 20260001: b = -pi/2 + 2^-42 gives (0, -pi/2, 0), 1024 eps off.
+// Bug: slerp (Quaternion.h:316-339) returns *this, whatever t, when theta =
+// angleShortestPath(q)/2 is 0 (:319, :338); angleShortestPath is 2 acos(q1.q2/s) (:220-227),
+// and acos of a dot within eps of 1 is 0 for angles below about sqrt(eps). Seed 20260001
+// (close endpoints): q0 = (2.9e-11, 1, 0, 0), q1 = (-2.9e-11, 1, 0, 0), slerp(q0, q1, 1) = q0,
+// 262144 eps off.
+const std::string slerp_close =
+    "bug: slerp returns *this, whatever t, when theta = angleShortestPath/2 is 0 (Quaternion.h:319, :338), which its "
+    "acos (Quaternion.h:225-227) gives for endpoints closer than about sqrt(eps)";
 const std::vector<rot::check::known_failure> known = {
     {"eulerAnglesReproduceTheRotation",
      "bug: getRPY/getEulerYPR (Matrix3x3.h:309, :333) take the pitch from m20 alone (|m20| >= 1 test, -asin(m20)): "
-     "near gimbal lock the pitch loses sqrt(eps), the rebuilt rotation is ~1024 eps off"}};
+     "near gimbal lock the pitch loses sqrt(eps), the rebuilt rotation is ~1024 eps off"},
+    {"slerpStartsAtTheFirstAndEndsAtTheSecond", slerp_close},
+    {"slerpMatchesTheShortestGeodesic", slerp_close},
+    {"slerpHasConstantAngularSpeed", slerp_close}};
 const bool registered = rot_peers::add_peer<tf2::Quaternion>("tf2", ROT_TF2_VERSION, conventions, known);
 }  // namespace
