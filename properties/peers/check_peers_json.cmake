@@ -1,5 +1,5 @@
 # `rotcheck peers --out DIR` writes a valid peers.json (API.md): every peer with its version,
-# glm's Euler findings with their shrunk counterexamples, and the differential rows.
+# glm's findings (Euler, axis-angle) with their shrunk counterexamples, and the differential rows.
 #   cmake -DROTCHECK=... -DOUT=... -P check_peers_json.cmake
 execute_process(COMMAND ${ROTCHECK} peers --out ${OUT} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
@@ -37,8 +37,8 @@ foreach(i RANGE ${last})
     endif()
   endforeach()
 endforeach()
-if(NOT glm_failures EQUAL 4)
-  message(FATAL_ERROR "peers.json: expected glm's 4 Euler findings (2 laws x double/float), got ${glm_failures}")
+if(NOT glm_failures EQUAL 6)
+  message(FATAL_ERROR "peers.json: expected glm's 6 findings (2 Euler laws and to_axis_angle, x double/float), got ${glm_failures}")
 endif()
 string(JSON d LENGTH "${j}" differential)
 if(d LESS 14)

@@ -61,4 +61,23 @@ struct rot::check::adapter<Eigen::Quaternion<S>> {
     const Eigen::Matrix<S, 3, 1> e = q.toRotationMatrix().eulerAngles(seq.axes[0], seq.axes[1], seq.axes[2]);
     return {e(0), e(1), e(2)};  // intrinsic only (the conventions above)
   }
+  // Optional capabilities (Eigen 3.4.0 headers, /usr/include/eigen3/Eigen/src/Geometry):
+  // - AngleAxis(q) (AngleAxis.h:170-190): angle 2 atan2(|V|, |w|) in [0, π], axis V/±|V|
+  //   (the sign of w folded into the axis), (1, 0, 0) for the identity; "implicitly
+  //   normalizes the quaternion". Used for angle and to_axis_angle.
+  // - Quaternion(AngleAxis) (Quaternion.h:561-569): (cos(θ/2), sin(θ/2) axis), the axis used
+  //   as given (AngleAxis.h:80 stores it; the class requires it normalized).
+  // - angularDistance (Quaternion.h:764-769): 2 atan2(|(a b*).vec|, |(a b*).w|), [0, π].
+  // - normalized() (Quaternion.h:132): coeffs().normalized(), i.e. q/|q| with |q| = sqrt of
+  //   the squared norm (no scaling).
+  // No nlerp and no rotation vector in Eigen's Geometry module: not declared.
+  static S angle(const Q& q) { return Eigen::AngleAxis<S>(q).angle(); }
+  static constexpr double angle_range_in_pi = 1;
+  static std::pair<S, std::array<S, 3>> to_axis_angle(const Q& q) {
+    const Eigen::AngleAxis<S> a(q);
+    return {a.angle(), {a.axis()(0), a.axis()(1), a.axis()(2)}};
+  }
+  static Q from_axis_angle(const std::array<S, 3>& n, S angle) { return Q(Eigen::AngleAxis<S>(angle, Eigen::Matrix<S, 3, 1>(n[0], n[1], n[2]))); }
+  static S angular_distance(const Q& a, const Q& b) { return a.angularDistance(b); }
+  static Q normalize(const Q& q) { return q.normalized(); }
 };

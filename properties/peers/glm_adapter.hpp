@@ -59,4 +59,22 @@ struct rot::check::adapter<glm::qua<S, glm::defaultp>> {
     const glm::vec<3, S, glm::defaultp> e = glm::eulerAngles(q);  // (pitch x, yaw y, roll z)
     return {e.z, e.y, e.x};
   }
+  // Optional capabilities (glm 0.9.9.8 headers, /usr/include/glm/ext):
+  // - angle(q) (quaternion_trigonometric.inl:6-14): 2 asin(|V|) when |w| > cos(1/2), else
+  //   2 acos(w): the angle of q itself, in [0, 2π] (declared 2).
+  // - axis(q) (quaternion_trigonometric.inl:17-24): V/sqrt(1 − w²), (0, 0, 1) when 1 − w² ≤ 0.
+  //   to_axis_angle = (angle(q), axis(q)), both of q itself (no sign folding).
+  // - angleAxis(angle, axis) (quaternion_trigonometric.inl:27-33): (cos(a/2), sin(a/2) axis),
+  //   "a normalized axis" (quaternion_trigonometric.hpp:50).
+  // - normalize(q) (quaternion_geometric.inl:17-24): q/length(q), the identity for length ≤ 0.
+  // Not declared: angular distance (none in glm), nlerp (glm::lerp, quaternion_common.inl:29-38,
+  // does not normalize), rotation vector (none; glm::log is the quaternion logarithm).
+  static S angle(const Q& q) { return glm::angle(q); }
+  static constexpr double angle_range_in_pi = 2;
+  static std::pair<S, std::array<S, 3>> to_axis_angle(const Q& q) {
+    const glm::vec<3, S, glm::defaultp> n = glm::axis(q);
+    return {glm::angle(q), {n.x, n.y, n.z}};
+  }
+  static Q from_axis_angle(const std::array<S, 3>& n, S angle) { return glm::angleAxis(angle, glm::vec<3, S, glm::defaultp>(n[0], n[1], n[2])); }
+  static Q normalize(const Q& q) { return glm::normalize(q); }
 };

@@ -30,6 +30,15 @@ enum Bug {
   slerp_is_nlerp,     // normalized lerp instead of slerp
   euler_reversed,     // to_euler returns (c, b, a)
   euler_unwrapped,    // to_euler adds 2 pi to the first angle (same rotation, out of range)
+  trace_from_matrix,  // from_matrix takes the trace branch whenever 1 + tr > 0 (Irrlicht's)
+  angle_acos,         // angle = 2 acos(|w|): loses sqrt(eps) at tiny angles
+  axis_half_angle,    // to_axis_angle returns atan2(|V|, w), the half angle
+  axis_full_sine,     // from_axis_angle builds (cos angle, sin angle n): the half forgotten
+  distance_acos,      // angular_distance = acos(|a.b|): the factor 2 forgotten
+  nlerp_unnormalized, // nlerp returns the blend without normalizing it
+  normalize_norm2,    // normalize divides by |q|^2
+  rotvec_log,         // to_rotation_vector returns log(q) = (theta/2) n
+  rotvec_exp_full,    // from_rotation_vector returns exp(v), not exp(v/2)
 };
 }  // namespace bugs
 
@@ -80,6 +89,13 @@ struct rot::check::adapter<BrokenQ<B>> {
     return m;
   }
   static Q from_matrix(std::array<std::array<double, 3>, 3> m) {
+    if constexpr (B == bugs::trace_from_matrix) {
+      const double t = 1 + m[0][0] + m[1][1] + m[2][2];
+      if (t > 0) {
+        const double w = std::sqrt(t) / 2, k = 1 / (4 * w);
+        return {{w, (m[2][1] - m[1][2]) * k, (m[0][2] - m[2][0]) * k, (m[1][0] - m[0][1]) * k}};
+      }
+    }
     if constexpr (B == bugs::transposed_from)
       for (int i = 0; i < 3; ++i)
         for (int j = i + 1; j < 3; ++j) std::swap(m[i][j], m[j][i]);
@@ -103,6 +119,49 @@ struct rot::check::adapter<BrokenQ<B>> {
     if constexpr (B == bugs::euler_reversed) std::swap(e[0], e[2]);
     if constexpr (B == bugs::euler_unwrapped) e[0] += 2 * std::numbers::pi;
     return e;
+  }
+  static double angle(const Q& q) {
+    if constexpr (B == bugs::angle_acos) return 2 * std::acos(std::min(1.0, std::abs(q.q.w)));
+    return R::angle(q.q);
+  }
+  static constexpr double angle_range_in_pi = R::angle_range_in_pi;
+  static std::pair<double, std::array<double, 3>> to_axis_angle(const Q& q) {
+    auto a = R::to_axis_angle(q.q);
+    if constexpr (B == bugs::axis_half_angle) a.first /= 2;
+    return a;
+  }
+  static Q from_axis_angle(const std::array<double, 3>& n, double angle) {
+    if constexpr (B == bugs::axis_full_sine) return {{std::cos(angle), std::sin(angle) * n[0], std::sin(angle) * n[1], std::sin(angle) * n[2]}};
+    return {R::from_axis_angle(n, angle)};
+  }
+  static double angular_distance(const Q& a, const Q& b) {
+    if constexpr (B == bugs::distance_acos) return std::acos(std::min(1.0, std::abs(rot::dot(a.q, b.q))));
+    return R::angular_distance(a.q, b.q);
+  }
+  static Q nlerp(const Q& a, const Q& b, double t) {
+    if constexpr (B == bugs::nlerp_unnormalized) {
+      const rot::Quaternion<double> r = rot::dot(a.q, b.q) < 0 ? -b.q : b.q;
+      return {{(1 - t) * a.q.w + t * r.w, (1 - t) * a.q.x + t * r.x, (1 - t) * a.q.y + t * r.y, (1 - t) * a.q.z + t * r.z}};
+    }
+    return {R::nlerp(a.q, b.q, t)};
+  }
+  static constexpr bool nlerp_shortest_path = R::nlerp_shortest_path;
+  static Q normalize(const Q& q) {
+    if constexpr (B == bugs::normalize_norm2) {
+      const double n2 = rot::squared_norm(q.q);
+      return {{q.q.w / n2, q.q.x / n2, q.q.y / n2, q.q.z / n2}};
+    }
+    return {R::normalize(q.q)};
+  }
+  static std::array<double, 3> to_rotation_vector(const Q& q) {
+    auto v = R::to_rotation_vector(q.q);
+    if constexpr (B == bugs::rotvec_log)
+      for (double& x : v) x /= 2;
+    return v;
+  }
+  static Q from_rotation_vector(const std::array<double, 3>& v) {
+    if constexpr (B == bugs::rotvec_exp_full) return {R::from_rotation_vector({2 * v[0], 2 * v[1], 2 * v[2]})};
+    return {R::from_rotation_vector(v)};
   }
 };
 
@@ -173,6 +232,34 @@ TEST(LawPowerGate, eulerAnglesReproduceTheRotation_reversed) {
 }
 TEST(LawPowerGate, eulerAnglesAreInTheDeclaredRanges_unwrapped) {
   expect_caught(&L::eulerAnglesAreInTheDeclaredRanges<BrokenQ<euler_unwrapped>>, "angle 1 = ");
+}
+
+TEST(LawPowerGate, matrixNearTheHalfTurnGivesTheRotation_traceBranch) {
+  expect_caught(&L::matrixNearTheHalfTurnGivesTheRotation<BrokenQ<trace_from_matrix>>, "from_matrix of the rounded matrix of a rotation by pi - 2^-");
+}
+TEST(LawPowerGate, rotationAngleMatchesTheOracle_acos) {
+  expect_caught(&L::rotationAngleMatchesTheOracle<BrokenQ<angle_acos>>, "angle(q) against 2 atan2(|V|, |w|)");
+}
+TEST(LawPowerGate, axisAngleReproducesTheRotation_halfAngle) {
+  expect_caught(&L::axisAngleReproducesTheRotation<BrokenQ<axis_half_angle>>, "to_axis_angle(q) back to a rotation against +-q");
+}
+TEST(LawPowerGate, axisAngleConstructionMatchesTheOracle_fullSine) {
+  expect_caught(&L::axisAngleConstructionMatchesTheOracle<BrokenQ<axis_full_sine>>, "from_axis_angle(n, angle) against");
+}
+TEST(LawPowerGate, angularDistanceMatchesTheOracle_acos) {
+  expect_caught(&L::angularDistanceMatchesTheOracle<BrokenQ<distance_acos>>, "angular_distance(a, b) against the angle of a^-1 b");
+}
+TEST(LawPowerGate, nlerpMatchesTheNormalizedBlend_unnormalized) {
+  expect_caught(&L::nlerpMatchesTheNormalizedBlend<BrokenQ<nlerp_unnormalized>>, "nlerp(a, b, t) against the normalized blend");
+}
+TEST(LawPowerGate, normalizeMatchesTheOracle_norm2) {
+  expect_caught(&L::normalizeMatchesTheOracle<BrokenQ<normalize_norm2>>, "normalize(q) against q/|q|");
+}
+TEST(LawPowerGate, rotationVectorMatchesTheOracle_log) {
+  expect_caught(&L::rotationVectorMatchesTheOracle<BrokenQ<rotvec_log>>, "to_rotation_vector(q) against theta V/|V|");
+}
+TEST(LawPowerGate, rotationVectorConstructionMatchesTheOracle_expFull) {
+  expect_caught(&L::rotationVectorConstructionMatchesTheOracle<BrokenQ<rotvec_exp_full>>, "from_rotation_vector(v) against exp(v/2)");
 }
 
 }  // namespace

@@ -6,9 +6,13 @@
 // glm and a user's type; properties<Q>() lists them in a fixed order.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <functional>
+#include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "../laws/euler.hpp"
@@ -65,6 +69,13 @@ inline ref::M transpose(const ref::M& m) {
   return r;
 }
 inline ref::O unit_defect(const ref::Q& q) { return abs(ref::norm2(q) - 1); }
+// The largest component difference of two oracle quaternions.
+inline ref::O qdiff(const ref::Q& a, const ref::Q& b) {
+  ref::O m = abs(a.w - b.w);
+  for (const ref::O& d : {abs(a.x - b.x), abs(a.y - b.y), abs(a.z - b.z)})
+    if (d > m) m = d;
+  return m;
+}
 template <class S>
 std::string show_ref(const ref::Q& q) {
   return rot_props::show_q(rot::Quaternion<S>{static_cast<S>(q.w), static_cast<S>(q.x), static_cast<S>(q.y), static_cast<S>(q.z)});
@@ -405,6 +416,228 @@ void eulerAnglesAreInTheDeclaredRanges() {
   }
 }
 
+// ---- the half turn, through the mandatory from_matrix ---------------------------------------
+// A rotation by π − 2^-k (k = 1 .. digits + 2, the last ones rounding to π) or exactly π about
+// an integer axis, exact in the oracle: its matrix correctly rounded to S, through from_matrix,
+// against ±q. Where the trace is −1 + O(2^-2k) a trace-based conversion loses w.
+template <adapted Q>
+void matrixNearTheHalfTurnGivesTheRotation() {
+  using S = S_<Q>;
+  const auto a = *rot_props::gen_axis_ints(8);
+  const int digits = std::numeric_limits<S>::digits;
+  const int k = *rc::gen::weightedOneOf<int>({{3, rot_props::gen_pick(1, digits + 2)}, {1, rc::gen::just(0)}});
+  RC_TAG(k == 0 ? "angle pi exactly" : "angle pi - 2^-k");
+  const ref::V ax{ref::O(a.a), ref::O(a.b), ref::O(a.c)};
+  const ref::V n = ref::vscale(ref::O(1) / ref::vnorm(ax), ax);
+  const ref::O theta = k == 0 ? ref::pi() : ref::pi() - ldexp(ref::O(1), -k);
+  const ref::O c = cos(theta / 2), sn = sin(theta / 2);
+  const ref::Q exact{c, sn * n.x, sn * n.y, sn * n.z};
+  const ref::M m = ref::matrix(exact);
+  M3<S> rounded;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) rounded[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = static_cast<S>(m.m[i][j]);
+  const rot::Quaternion<S> got = wxyz<Q>(adapter<Q>::from_matrix(rounded));
+  require(finite(got), "from_matrix returned NaN/inf");
+  within<S>(ref::in_u<S>(ref::diff_up_to_sign(got, exact)), tol::half_turn_matrix,
+            "from_matrix of the rounded matrix of a rotation by pi - 2^-" + std::to_string(k) + " against +-q", [&] {
+              return "axis (" + std::to_string(a.a) + "," + std::to_string(a.b) + "," + std::to_string(a.c) + "), got " + rot_props::show_q(got) +
+                     ", q = " + show_ref<S>(exact);
+            });
+}
+
+// ---- rotation angle --------------------------------------------------------------------------
+// angle(q) against the oracle's 2 atan2(|V|, |w|) ∈ [0, π], absolute; a type declaring
+// [0, 2π] (the angle of q itself, not of the rotation) is folded to 2π − θ above π, in the
+// oracle. Every regime of gen_rotation (tiny angles, near π, ±0 at π) and the declared range.
+template <adapted_with_angle Q>
+void rotationAngleMatchesTheOracle() {
+  using S = S_<Q>;
+  const auto q = *gen_rotation<S>();
+  RC_TAG(q.regime);
+  const S got = adapter<Q>::angle(make<Q>(q.q));
+  require(rot::is_finite(got), "angle returned NaN/inf");
+  const double range = adapter<Q>::angle_range_in_pi;
+  const S hi = S(S(range) * rot_props::pi_s<S>());
+  require(got >= S(0) && got <= hi, "angle(q) = " + rot_props::show_scalar(got) + " is outside the declared [0, " + std::to_string(range) + "]*pi");
+  ref::O g = rot_props::promote(got);
+  if (g > ref::pi()) g = 2 * ref::pi() - g;
+  const ref::O exact = ref::angle(ref::promote(q.q));
+  within<S>(ref::in_u<S>(abs(g - exact)), tol::angle, "angle(q) against 2 atan2(|V|, |w|)",
+            [&] { return "got " + rot_props::show_scalar(got) + ", exact " + rot_props::show_scalar(static_cast<S>(exact)); });
+}
+
+// ---- axis-angle --------------------------------------------------------------------------------
+// to_axis_angle(q) = (θ, n) reproduces the rotation: the oracle's (cos(θ/2), sin(θ/2) n), with n
+// as returned, against ±q/|q| (backward error; an axis off unit length counts).
+template <adapted_with_to_axis_angle Q>
+void axisAngleReproducesTheRotation() {
+  using S = S_<Q>;
+  const auto q = *gen_rotation<S>();
+  RC_TAG(q.regime);
+  const std::pair<S, std::array<S, 3>> aa = adapter<Q>::to_axis_angle(make<Q>(q.q));
+  const S th = aa.first;
+  const std::array<S, 3>& n = aa.second;
+  require(rot::is_finite(th) && rot::is_finite(n[0]) && rot::is_finite(n[1]) && rot::is_finite(n[2]), "to_axis_angle returned NaN/inf");
+  const ref::O h = rot_props::promote(th) / 2, sh = sin(h);
+  const ref::Q back{cos(h), sh * rot_props::promote(n[0]), sh * rot_props::promote(n[1]), sh * rot_props::promote(n[2])};
+  const rot::Quaternion<S> back_s{static_cast<S>(back.w), static_cast<S>(back.x), static_cast<S>(back.y), static_cast<S>(back.z)};
+  const ref::Q U = ref::unit(ref::promote(q.q));
+  const ref::O err = std::min(qdiff(back, U), qdiff(back, ref::scale(ref::O(-1), U)));
+  within<S>(ref::in_u<S>(err), tol::axis_angle_backward, "to_axis_angle(q) back to a rotation against +-q", [&] {
+    return "angle " + rot_props::show_scalar(th) + ", axis " + rot_props::show_v(rot::Vec3<S>{n[0], n[1], n[2]}) + ", back " + rot_props::show_q(back_s);
+  });
+}
+
+// from_axis_angle(n, θ) against (cos(θ/2), sin(θ/2) n/|n|), up to sign: n the support's rounded
+// unit axis, θ every regime of gen_angle (0, tiny, near and at ±π, up to ±2π).
+template <adapted_with_from_axis_angle Q>
+void axisAngleConstructionMatchesTheOracle() {
+  using S = S_<Q>;
+  const auto ai = *rot_props::gen_axis_ints(8);
+  const auto a = *rot_props::gen_angle<S>();
+  RC_TAG(a.regime);
+  const rot::Vec3<S> n = rot_props::unit_of(rot::Vec3<S>{S(ai.a), S(ai.b), S(ai.c)});
+  const rot::Quaternion<S> got = wxyz<Q>(adapter<Q>::from_axis_angle({n.x, n.y, n.z}, a.angle));
+  require(finite(got), "from_axis_angle returned NaN/inf");
+  const ref::V N = ref::promote(n);
+  const ref::O nn = ref::vnorm(N), h = rot_props::promote(a.angle) / 2, sh = sin(h) / nn;
+  const ref::Q exact{cos(h), sh * N.x, sh * N.y, sh * N.z};
+  const double bound = tol::axis_angle_construction + ref::in_u<S>(abs(nn - 1)) + rot_props::tol::trig<S>(static_cast<double>(a.angle) / 2);
+  within<S>(ref::in_u<S>(ref::diff_up_to_sign(got, exact)), bound, "from_axis_angle(n, angle) against (cos(angle/2), sin(angle/2) n)",
+            [&] { return "axis " + rot_props::show_v(n) + ", got " + rot_props::show_q(got) + ", exact " + show_ref<S>(exact); });
+}
+
+// ---- angular distance --------------------------------------------------------------------------
+// angular_distance(a, b), b = a·d rounded to S with d from every regime of gen_rotation (so
+// close pairs and pairs near half a turn apart), against the oracle's angle of a⁻¹b, absolute.
+template <adapted_with_angular_distance Q>
+void angularDistanceMatchesTheOracle() {
+  using S = S_<Q>;
+  const auto a = *gen_rotation<S>(), d = *gen_rotation<S>();
+  RC_TAG(d.regime);
+  const ref::Q A = ref::promote(a.q), P = ref::mul(A, ref::promote(d.q));
+  const rot::Quaternion<S> b{static_cast<S>(P.w), static_cast<S>(P.x), static_cast<S>(P.y), static_cast<S>(P.z)};
+  const S got = adapter<Q>::angular_distance(make<Q>(a.q), make<Q>(b));
+  require(rot::is_finite(got), "angular_distance returned NaN/inf");
+  const ref::O exact = ref::distance(A, ref::promote(b));
+  within<S>(ref::in_u<S>(abs(rot_props::promote(got) - exact)), tol::angular_distance_absolute, "angular_distance(a, b) against the angle of a^-1 b",
+            [&] { return "b = " + rot_props::show_q(b) + ", got " + rot_props::show_scalar(got) + ", exact " + rot_props::show_scalar(static_cast<S>(exact)); });
+}
+
+// ---- nlerp -------------------------------------------------------------------------------------
+// nlerp(a, b, t) against unit((1 − t) a + t b') of the given endpoints, up to sign, b' = ±b with
+// a·b' ≥ 0 when the type declares the shortest path, else b' = b; the bound grows as the blend's
+// norm m shrinks (only possible on the longer arc).
+template <adapted_with_nlerp Q>
+void nlerpMatchesTheNormalizedBlend() {
+  using S = S_<Q>;
+  const auto c = *rot_props::slerp::gen_slerp_case<S>();
+  RC_TAG(c.regime);
+  const ref::Q A = ref::promote(c.q0);
+  ref::Q B = ref::promote(c.q1);
+  if (adapter<Q>::nlerp_shortest_path && ref::qdot(A, B) < 0) B = ref::scale(ref::O(-1), B);
+  const ref::O T = rot_props::promote(c.t);
+  const ref::Q blend = ref::add(ref::scale(1 - T, A), ref::scale(T, B));
+  const ref::O m = ref::norm(blend);
+  if (m < ref::O(1e-3)) return;  // the longer arc through the blend's zero: undefined
+  const rot::Quaternion<S> got = wxyz<Q>(adapter<Q>::nlerp(make<Q>(c.q0), make<Q>(c.q1), c.t));
+  require(finite(got), "nlerp returned NaN/inf");
+  const ref::Q exact = ref::scale(1 / m, blend);
+  const double bound = tol::nlerp_blend / static_cast<double>(m) + tol::nlerp_normalize;
+  ref::O err = ref::diff_up_to_sign(got, exact);
+  // a·b within rounding of 0: either arc is the shorter one (as for slerp).
+  if (adapter<Q>::nlerp_shortest_path && rot_props::slerp::arc_is_ambiguous<S>(A, ref::promote(c.q1))) {
+    const ref::Q other = ref::add(ref::scale(1 - T, A), ref::scale(-T, B));
+    err = std::min(err, ref::diff_up_to_sign(got, ref::unit(other)));
+  }
+  within<S>(ref::in_u<S>(err), bound, "nlerp(a, b, t) against the normalized blend", [&] {
+    ref::Q other = ref::promote(c.q1);
+    if (!adapter<Q>::nlerp_shortest_path && ref::qdot(A, other) < 0) other = ref::scale(ref::O(-1), other);
+    const ref::Q ob = ref::add(ref::scale(1 - T, A), ref::scale(T, other));
+    const bool flip = ref::norm(ob) > 0 && ref::in_u<S>(ref::diff_up_to_sign(got, ref::unit(ob))) <= bound;
+    return "got " + rot_props::show_q(got) + ", expected " + show_ref<S>(exact) +
+           (flip ? (adapter<Q>::nlerp_shortest_path ? "; it took the longer arc" : "; it took the shorter arc") : "");
+  });
+}
+
+// ---- normalize -----------------------------------------------------------------------------------
+// normalize(q) against q/|q|, per component, for q = small integers times 2^e, |e| ≤ 20 (the
+// domain: |q| ∈ [2^-20, 2^24], far from overflow and underflow in float and double).
+template <adapted_with_normalize Q>
+void normalizeMatchesTheOracle() {
+  using S = S_<Q>;
+  const auto q = *rot_props::gen_quaternion<S>(20);
+  RC_TAG(q.regime);
+  const rot::Quaternion<S> got = wxyz<Q>(adapter<Q>::normalize(make<Q>(q.q)));
+  require(finite(got), "normalize returned NaN/inf");
+  const ref::Q exact = ref::unit(ref::promote(q.q));
+  within<S>(ref::in_u<S>(ref::diff(got, exact)), tol::normalize, "normalize(q) against q/|q|",
+            [&] { return "got " + rot_props::show_q(got) + ", q/|q| = " + show_ref<S>(exact); });
+}
+
+// ---- rotation vector -----------------------------------------------------------------------------
+// to_rotation_vector(q) against θ V/|V| (the representative with w ≥ 0, so |θ| ≤ π; either sign
+// at w = 0), relative to θ: full relative accuracy for tiny angles, and near π.
+template <adapted_with_to_rotation_vector Q>
+void rotationVectorMatchesTheOracle() {
+  using S = S_<Q>;
+  const auto q = *gen_rotation<S>();
+  RC_TAG(q.regime);
+  const std::array<S, 3> r = adapter<Q>::to_rotation_vector(make<Q>(q.q));
+  const rot::Vec3<S> got{r[0], r[1], r[2]};
+  require(rot::is_finite(r[0]) && rot::is_finite(r[1]) && rot::is_finite(r[2]), "to_rotation_vector returned NaN/inf");
+  ref::Q P = ref::promote(q.q);
+  if (P.w < 0) P = ref::scale(ref::O(-1), P);
+  const ref::V vp{P.x, P.y, P.z};
+  const ref::O nv = ref::vnorm(vp);
+  if (nv == 0) {
+    require(got.x == 0 && got.y == 0 && got.z == 0, "to_rotation_vector of the identity is " + rot_props::show_v(got) + ", not 0");
+    return;
+  }
+  const ref::O theta = ref::angle(P);
+  const ref::V exact = ref::vscale(theta / nv, vp);
+  ref::O err = ref::diff(got, exact);
+  if (P.w == 0) err = std::min(err, ref::diff(got, ref::vscale(ref::O(-1), exact)));
+  within<S>(ref::in_u<S>(err / theta), tol::rotation_vector, "to_rotation_vector(q) against theta V/|V|, relative to theta",
+            [&] { return "got " + rot_props::show_v(got) + ", exact " + show_ref<S>(exact); });
+}
+
+// from_rotation_vector(v) against exp(v/2) = (cos(θ/2), sin(θ/2) v/θ), up to sign, v = θ n with
+// n a rounded unit axis and θ every regime of gen_angle (0, tiny, near and at ±π, up to ±2π):
+// the vector part relative to sin(θ/2), w absolute.
+template <adapted_with_from_rotation_vector Q>
+void rotationVectorConstructionMatchesTheOracle() {
+  using S = S_<Q>;
+  const auto ai = *rot_props::gen_axis_ints(8);
+  const auto a = *rot_props::gen_angle<S>();
+  RC_TAG(a.regime);
+  const rot::Vec3<S> n = rot_props::unit_of(rot::Vec3<S>{S(ai.a), S(ai.b), S(ai.c)});
+  const rot::Vec3<S> v{S(a.angle * n.x), S(a.angle * n.y), S(a.angle * n.z)};
+  const rot::Quaternion<S> got = wxyz<Q>(adapter<Q>::from_rotation_vector({v.x, v.y, v.z}));
+  require(finite(got), "from_rotation_vector returned NaN/inf");
+  const ref::V V = ref::promote(v);
+  const ref::O th = ref::vnorm(V);
+  ref::Q exact{ref::O(1), ref::O(0), ref::O(0), ref::O(0)};
+  if (th > 0) {
+    const ref::O k = sin(th / 2) / th;
+    exact = ref::Q{cos(th / 2), k * V.x, k * V.y, k * V.z};
+  }
+  const double t = static_cast<double>(th), s = std::abs(std::sin(t / 2)), c = std::abs(std::cos(t / 2));
+  const double vbound = tol::rotation_vector_vpart * s + tol::rotation_vector_half_angle * t * c;
+  const double wbound = tol::rotation_vector_half_angle * t * s + rot_props::tol::trig<S>(t / 2);
+  const ref::Q neg = ref::scale(ref::O(-1), exact);
+  auto excess = [&](const ref::Q& e) {
+    const ref::Q p = ref::promote(got);
+    const double ew = ref::in_u<S>(abs(p.w - e.w)) / wbound;
+    const double ev = ref::in_u<S>(std::max({abs(p.x - e.x), abs(p.y - e.y), abs(p.z - e.z)})) / (vbound > 0 ? vbound : 1e-300);
+    return std::max(ew, ev);
+  };
+  // The worse of the two parts, in units of its bound (≤ 1: within).
+  const double worst = std::min(excess(exact), excess(neg));
+  within<S>(worst, 1.0, "from_rotation_vector(v) against exp(v/2) (error over its bound: vector part relative to sin(theta/2), w absolute)",
+            [&] { return "v = " + rot_props::show_v(v) + ", got " + rot_props::show_q(got) + ", exact " + show_ref<S>(exact); });
+}
+
 }  // namespace laws
 
 // One law: its name (a sentence), and its body (null when the type does not declare the
@@ -438,6 +671,25 @@ std::vector<property> properties() {
     p.push_back({"eulerAnglesReproduceTheRotation", nullptr});
     p.push_back({"eulerAnglesAreInTheDeclaredRanges", nullptr});
   }
+  p.push_back({"matrixNearTheHalfTurnGivesTheRotation", &laws::matrixNearTheHalfTurnGivesTheRotation<Q>});
+  // The optional capabilities (adapter.hpp): null when the type does not declare the operation.
+  auto opt = [&p](const char* name, void (*body)()) { p.push_back({name, body}); };
+  if constexpr (adapted_with_angle<Q>) opt("rotationAngleMatchesTheOracle", &laws::rotationAngleMatchesTheOracle<Q>);
+  else opt("rotationAngleMatchesTheOracle", nullptr);
+  if constexpr (adapted_with_to_axis_angle<Q>) opt("axisAngleReproducesTheRotation", &laws::axisAngleReproducesTheRotation<Q>);
+  else opt("axisAngleReproducesTheRotation", nullptr);
+  if constexpr (adapted_with_from_axis_angle<Q>) opt("axisAngleConstructionMatchesTheOracle", &laws::axisAngleConstructionMatchesTheOracle<Q>);
+  else opt("axisAngleConstructionMatchesTheOracle", nullptr);
+  if constexpr (adapted_with_angular_distance<Q>) opt("angularDistanceMatchesTheOracle", &laws::angularDistanceMatchesTheOracle<Q>);
+  else opt("angularDistanceMatchesTheOracle", nullptr);
+  if constexpr (adapted_with_nlerp<Q>) opt("nlerpMatchesTheNormalizedBlend", &laws::nlerpMatchesTheNormalizedBlend<Q>);
+  else opt("nlerpMatchesTheNormalizedBlend", nullptr);
+  if constexpr (adapted_with_normalize<Q>) opt("normalizeMatchesTheOracle", &laws::normalizeMatchesTheOracle<Q>);
+  else opt("normalizeMatchesTheOracle", nullptr);
+  if constexpr (adapted_with_to_rotation_vector<Q>) opt("rotationVectorMatchesTheOracle", &laws::rotationVectorMatchesTheOracle<Q>);
+  else opt("rotationVectorMatchesTheOracle", nullptr);
+  if constexpr (adapted_with_from_rotation_vector<Q>) opt("rotationVectorConstructionMatchesTheOracle", &laws::rotationVectorConstructionMatchesTheOracle<Q>);
+  else opt("rotationVectorConstructionMatchesTheOracle", nullptr);
   return p;
 }
 

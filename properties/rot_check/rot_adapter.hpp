@@ -41,4 +41,25 @@ struct rot::check::adapter<rot::Quaternion<S>> {
     const rot::EulerAngles<S> e = rot::to_euler(q, seq);
     return {e.a, e.b, e.c};
   }
+  // The optional capabilities (adapter.hpp), all declared: rotation_angle, 2 atan2(|V|, |w|)
+  // in [0, π] (distance.hpp); to_axis_angle with w ≥ 0, angle in [0, π] (convert.hpp);
+  // to_quaternion(AxisAngle) (convert.hpp, normalizes the axis); angular_distance from the
+  // compensated a*b (distance.hpp); nlerp on the shorter arc (slerp.hpp); normalize
+  // (quaternion.hpp); the rotation vector with |v| ≤ π and its exp (convert.hpp).
+  static S angle(const Q& q) { return rot::rotation_angle(q); }
+  static constexpr double angle_range_in_pi = 1;
+  static std::pair<S, std::array<S, 3>> to_axis_angle(const Q& q) {
+    const rot::AxisAngle<S> a = rot::to_axis_angle(q);
+    return {a.angle, {a.axis.x, a.axis.y, a.axis.z}};
+  }
+  static Q from_axis_angle(const std::array<S, 3>& n, S angle) { return rot::to_quaternion(rot::AxisAngle<S>{{n[0], n[1], n[2]}, angle}); }
+  static S angular_distance(const Q& a, const Q& b) { return rot::angular_distance(a, b); }
+  static Q nlerp(const Q& a, const Q& b, S t) { return rot::nlerp(a, b, t); }
+  static constexpr bool nlerp_shortest_path = true;
+  static Q normalize(const Q& q) { return rot::normalize(q); }
+  static std::array<S, 3> to_rotation_vector(const Q& q) {
+    const rot::RotationVector<S> r = rot::to_rotation_vector(q);
+    return {r.v.x, r.v.y, r.v.z};
+  }
+  static Q from_rotation_vector(const std::array<S, 3>& v) { return rot::to_quaternion(rot::RotationVector<S>{{v[0], v[1], v[2]}}); }
 };
