@@ -70,4 +70,15 @@ struct rot::check::adapter<aiQuaterniont<S>> {
     aiMatrix4x4t<S>(q.GetMatrix()).Decompose(scaling, angles, position);
     return {angles.z, angles.y, angles.x};
   }
+  // Optional capabilities (/usr/include/assimp/quaternion.inl):
+  // - aiQuaterniont(axis, angle) (quaternion.h:79, quaternion.inl:189-199): normalizes the
+  //   axis (axis.Normalize()), then (cos(angle/2), sin(angle/2) axis).
+  // - Normalize() (quaternion.inl:263-276): 1/sqrt(x² + y² + z² + w²) times each component, in
+  //   place; the zero quaternion is left as is.
+  // No angle or axis getter, no nlerp, no rotation vector: not declared.
+  static Q from_axis_angle(const std::array<S, 3>& n, S angle) { return Q(aiVector3t<S>(n[0], n[1], n[2]), angle); }
+  static Q normalize(const Q& q) {
+    Q c = q;
+    return c.Normalize();
+  }
 };

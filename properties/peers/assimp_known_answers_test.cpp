@@ -119,3 +119,17 @@ TYPED_TEST(AssimpKnownAnswers, matrixAssumesAUnitQuaternion) {
   EXPECT_TRUE(near(m.a1, -3, 8));
   EXPECT_TRUE(near(m.c3, 1, 8));
 }
+
+// Optional capabilities (assimp_adapter.hpp). aiQuaterniont(axis, angle) normalizes the axis
+// (quaternion.inl:189-199): axis (0, 0, 2) and π/2 give R_z(90°); Normalize() (:263-276)
+// of (2, 0, 0, 2) is R_z(90°) too. cos/sin of π/4, one normalization: 4 ε.
+TYPED_TEST(AssimpKnownAnswers, axisAngleConstructorAndNormalize) {
+  using S = TypeParam;
+  const aiQuaterniont<S> q(aiVector3t<S>(0, 0, 2), static_cast<S>(M_PI / 2));
+  EXPECT_TRUE(near(q.w, rot_kat::half_sqrt2, 4));
+  EXPECT_TRUE(near(q.z, rot_kat::half_sqrt2, 4));
+  aiQuaterniont<S> p(2, 0, 0, 2);
+  p.Normalize();
+  EXPECT_TRUE(near(p.w, rot_kat::half_sqrt2, 4));
+  EXPECT_TRUE(near(p.z, rot_kat::half_sqrt2, 4));
+}

@@ -70,4 +70,24 @@ struct rot::check::adapter<btQuaternion> {
     btMatrix3x3(q).getEulerYPR(yaw, pitch, roll);
     return {yaw, pitch, roll};
   }
+  // Optional capabilities (/usr/include/bullet/LinearMath/btQuaternion.h, scalar paths):
+  // - getAngle() = 2 btAcos(w) (btQuaternion.h:468-472), "the angle [0, 2Pi]" of q itself
+  //   (declared 2); btAcos clamps to [-1, 1] (btScalar.h:445-450 / :501-507).
+  // - getAxis() (btQuaternion.h:486-493) = V/sqrt(1 - w^2), (1, 0, 0) when 1 - w^2 <
+  //   10 SIMD_EPSILON. to_axis_angle = (getAngle(), getAxis()).
+  // - btQuaternion(axis, angle) = setRotation (btQuaternion.h:89-93, :108-115):
+  //   sin(angle/2)/|axis| times the axis, cos(angle/2).
+  // - angleShortestPath(q) (btQuaternion.h:457-466) = 2 acos(|a.b| / sqrt(|a|^2 |b|^2)).
+  // - normalized() (btQuaternion.h:442-445) = q / length().
+  // No nlerp, no rotation vector: not declared. (getEulerZYX, btMatrix3x3.h, is a second
+  // extraction of the same ZYX sequence as getEulerYPR; the interface takes one per sequence.)
+  static S angle(const Q& q) { return q.getAngle(); }
+  static constexpr double angle_range_in_pi = 2;
+  static std::pair<S, std::array<S, 3>> to_axis_angle(const Q& q) {
+    const btVector3 n = q.getAxis();
+    return {q.getAngle(), {n.x(), n.y(), n.z()}};
+  }
+  static Q from_axis_angle(const std::array<S, 3>& n, S angle) { return Q(btVector3(n[0], n[1], n[2]), angle); }
+  static S angular_distance(const Q& a, const Q& b) { return a.angleShortestPath(b); }
+  static Q normalize(const Q& q) { return q.normalized(); }
 };

@@ -109,3 +109,21 @@ TEST(BULLET_KAT, matrixOfANonUnitQuaternionIsNormalised) {
   EXPECT_TRUE(near(m[0][0], 0, 4));
   EXPECT_TRUE(near(m[2][2], 1, 4));
 }
+
+// Optional capabilities (bullet_adapter.hpp). getAngle() = 2 acos(w), the angle of q itself in
+// [0, 2π] (btQuaternion.h:468-472): R_z(90°) gives π/2, −R_z(90°) 3π/2; getAxis() (:486-493)
+// keeps q's own axis, (0, 0, −1) for −R_z(90°). acos of h = √½ ± ε/2, ×2, rounding: 4 ε.
+TEST(BULLET_KAT, getAngleIsTheAngleOfQItselfInZeroToTwoPi) {
+  EXPECT_TRUE(near(Rz90.getAngle(), M_PI / 2, 4));
+  EXPECT_TRUE(near((-Rz90).getAngle(), 3 * M_PI / 2, 4));
+  EXPECT_TRUE(near((-Rz90).getAxis().z(), -1, 4));
+}
+// btQuaternion(axis, angle) divides by |axis| (setRotation, btQuaternion.h:108-115);
+// angleShortestPath(R_z(90°), ±R_x(90°)) = 2 acos(1/2) = 2π/3 (:457-466). 4 ε.
+TEST(BULLET_KAT, axisAngleConstructorNormalisesAndAngleShortestPathIsTheRelativeAngle) {
+  const btQuaternion q(btVector3(0, 0, 2), S(M_PI / 2));
+  EXPECT_TRUE(near(q.z(), h, 2));
+  EXPECT_TRUE(near(q.w(), h, 2));
+  EXPECT_TRUE(near(Rz90.angleShortestPath(Rx90), 2 * M_PI / 3, 4));
+  EXPECT_TRUE(near(Rz90.angleShortestPath(-Rx90), 2 * M_PI / 3, 4));
+}

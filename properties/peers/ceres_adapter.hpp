@@ -78,4 +78,21 @@ struct rot::check::adapter<rot_peers::CeresQuat<T>> {
     ceres::AngleAxisToQuaternion(aa, step.q);
     return compose(a, step);
   }
+  // Optional capabilities (/usr/include/ceres/rotation.h): Ceres' "angle-axis" is the rotation
+  // vector (its norm is the angle, rotation.h:90-97).
+  // - QuaternionToAngleAxis(q, aa) (rotation.h:278-321): "must be a unit quaternion", 2
+  //   atan2(|V|, w) / |V| times V, with atan2(−|V|, −w) for w < 0 (so |aa| ≤ π), and 2V where
+  //   |V|² is 0 (underflow included).
+  // - AngleAxisToQuaternion(aa, q) (rotation.h:249-275): θ = sqrt(|aa|²), (cos(θ/2),
+  //   sin(θ/2)/θ aa); for |aa|² = 0 (underflow included) (1, aa/2).
+  static std::array<T, 3> to_rotation_vector(const Q& q) {
+    T aa[3];
+    ceres::QuaternionToAngleAxis(q.q, aa);
+    return {aa[0], aa[1], aa[2]};
+  }
+  static Q from_rotation_vector(const std::array<T, 3>& v) {
+    Q q;
+    ceres::AngleAxisToQuaternion(v.data(), q.q);
+    return q;
+  }
 };

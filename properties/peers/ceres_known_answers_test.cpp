@@ -105,3 +105,21 @@ TYPED_TEST(CeresKnownAnswers, toRotationNormalisesToScaledRotationDoesNot) {
   EXPECT_TRUE(near(Rs[1], -4, 8));
   EXPECT_TRUE(near(Rs[8], 4, 8));
 }
+
+// Optional capabilities (ceres_adapter.hpp). QuaternionToAngleAxis (rotation.h:278-321) returns
+// the rotation vector with |aa| ≤ π: −R_z(90°) = (−h, 0, 0, −h), the same rotation as R_z(90°),
+// gives (0, 0, π/2), not (0, 0, −3π/2); AngleAxisToQuaternion (:249-275) of (0, 0, π/2) is
+// (h, 0, 0, h). atan2 and the factor 2atan2/|V|, a few roundings: 4 ε.
+TYPED_TEST(CeresKnownAnswers, angleAxisIsTheRotationVectorOfAngleAtMostPi) {
+  using T = TypeParam;
+  const T q[4] = {-this->h, 0, 0, -this->h};
+  T aa[3];
+  ceres::QuaternionToAngleAxis(q, aa);
+  EXPECT_TRUE(near(aa[2], M_PI / 2, 4));
+  EXPECT_TRUE(near(aa[0], 0, 4));
+  const T v[3] = {0, 0, static_cast<T>(M_PI / 2)};
+  T p[4];
+  ceres::AngleAxisToQuaternion(v, p);
+  EXPECT_TRUE(near(p[0], rot_kat::half_sqrt2, 4));
+  EXPECT_TRUE(near(p[3], rot_kat::half_sqrt2, 4));
+}

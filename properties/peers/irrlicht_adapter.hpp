@@ -71,4 +71,42 @@ struct rot::check::adapter<irr::core::quaternion> {
     q.toEuler(e);
     return {e.Z, e.Y, e.X};
   }
+  // Optional capabilities (/usr/include/irrlicht/quaternion.h, all inline):
+  // - toAngleAxis(angle, axis) (quaternion.h:575-594): angle = 2 acosf(W) in [0, 2π] (declared
+  //   2), axis = V/|V|; angle 0 and axis (0, 1, 0) when core::iszero(|V|) (|V| ≤ 1e-6,
+  //   irrMath.h ROUNDING_ERROR_f32) or |W| > 1. Used for angle and to_axis_angle.
+  // - fromAngleAxis(angle, axis) (quaternion.h:562-572): "axis must be unit length",
+  //   (cos(angle/2), sin(angle/2) axis).
+  // - normalize() (quaternion.h:510-519): n = |q|², returned as is when n == 1, else times
+  //   reciprocal_squareroot(n) = 1/sqrt(n) (irrMath.h:503-527 without IRRLICHT_FAST_MATH).
+  // - No nlerp: lerp(q1, q2, t) (quaternion.h:523-527) is (1 − t) q1 + t q2, neither
+  //   normalized nor on the shorter arc; nlerp here is lerp then normalize(), as a user writes
+  //   it (declared not shortest).
+  static S angle(const Q& q) {
+    S a;
+    irr::core::vector3df n;
+    q.toAngleAxis(a, n);
+    return a;
+  }
+  static constexpr double angle_range_in_pi = 2;
+  static std::pair<S, std::array<S, 3>> to_axis_angle(const Q& q) {
+    S a;
+    irr::core::vector3df n;
+    q.toAngleAxis(a, n);
+    return {a, {n.X, n.Y, n.Z}};
+  }
+  static Q from_axis_angle(const std::array<S, 3>& n, S angle) {
+    Q q;
+    return q.fromAngleAxis(angle, irr::core::vector3df(n[0], n[1], n[2]));
+  }
+  static Q nlerp(const Q& a, const Q& b, S t) {
+    Q q;
+    q.lerp(a, b, t);
+    return q.normalize();
+  }
+  static constexpr bool nlerp_shortest_path = false;
+  static Q normalize(const Q& q) {
+    Q c = q;
+    return c.normalize();
+  }
 };

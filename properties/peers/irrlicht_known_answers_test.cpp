@@ -113,3 +113,26 @@ TEST(IrrlichtKnownAnswers, toEulerIsIntrinsicZyx) {
   EXPECT_TRUE(near(e.Y, 0.125, 8));
   EXPECT_TRUE(near(e.Z, 0.25, 8));
 }
+
+// Optional capabilities (irrlicht_adapter.hpp). toAngleAxis (quaternion.h:575-594): angle =
+// 2 acosf(W), the angle of q itself in [0, 2π]: −R_z(90°) = (0, 0, −h, −h) gives 3π/2 about
+// −z; fromAngleAxis(π/2, z) (:563-572) is R_z(90°). acos of h, ×2, roundings: 4 ε.
+TEST(IrrlichtKnownAnswers, toAngleAxisIsTheAngleOfQItselfInZeroToTwoPi) {
+  S a;
+  vector3df n;
+  quaternion(0, 0, -h, -h).toAngleAxis(a, n);
+  EXPECT_TRUE(near(a, 3 * M_PI / 2, 4));
+  EXPECT_TRUE(near(n.Z, -1, 4));
+  quaternion q;
+  q.fromAngleAxis(S(M_PI / 2), vector3df(0, 0, 1));
+  EXPECT_TRUE(near(q.W, rot_kat::half_sqrt2, 4));
+  EXPECT_TRUE(near(q.Z, rot_kat::half_sqrt2, 4));
+}
+// lerp (quaternion.h:523-527) is (1 − t) q1 + t q2, not normalized: lerp(1, R_z(90°), 1/2) =
+// ((1 + h)/2, 0, 0, h/2), of norm 0.92. Exact up to the roundings of h/2: 2 ε.
+TEST(IrrlichtKnownAnswers, lerpIsNotNormalised) {
+  quaternion r;
+  r.lerp(quaternion(0, 0, 0, 1), Rz90, 0.5f);
+  EXPECT_TRUE(near(r.W, (1 + rot_kat::half_sqrt2) / 2, 2));
+  EXPECT_TRUE(near(r.Z, rot_kat::half_sqrt2 / 2, 2));
+}

@@ -76,4 +76,29 @@ struct rot::check::adapter<KDL::Rotation> {
     q.GetRPY(c, b, a);  // (roll, pitch, yaw)
     return {a, b, c};
   }
+  // Optional capabilities (/usr/include/kdl/frames.hpp; compiled into liborocos-kdl,
+  // frames.cpp):
+  // - GetRotAngle(axis, eps) (frames.hpp:379-387): "the rotation angle ... between [0..PI]",
+  //   the axis +-Z at angle 0, the one with positive Z-component at PI. angle and to_axis_angle.
+  // - Rot(rotvec, angle) (frames.hpp:366-370): "not necessary to normalize rotvec"; the identity
+  //   when its norm is too small. from_axis_angle.
+  // - GetRot() (frames.hpp:375-377): "a vector with the direction of the equiv. axis and its
+  //   norm is angle": to_rotation_vector.
+  // No normalize (a matrix), no nlerp, no angular distance, no rotation-vector constructor
+  // (Rot takes an axis and an angle).
+  static S angle(const Q& q) {
+    KDL::Vector n;
+    return q.GetRotAngle(n);
+  }
+  static constexpr double angle_range_in_pi = 1;
+  static std::pair<S, std::array<S, 3>> to_axis_angle(const Q& q) {
+    KDL::Vector n;
+    const S a = q.GetRotAngle(n);
+    return {a, {n.x(), n.y(), n.z()}};
+  }
+  static Q from_axis_angle(const std::array<S, 3>& n, S angle) { return Q::Rot(KDL::Vector(n[0], n[1], n[2]), angle); }
+  static std::array<S, 3> to_rotation_vector(const Q& q) {
+    const KDL::Vector v = q.GetRot();
+    return {v.x(), v.y(), v.z()};
+  }
 };

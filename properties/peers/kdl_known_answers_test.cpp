@@ -80,3 +80,20 @@ TEST(KdlKnownAnswers, getEulerZyzIsIntrinsicZyz) {
   EXPECT_TRUE(near(b, 0.125, 8));
   EXPECT_TRUE(near(c, 0.0625, 8));
 }
+
+// Optional capabilities (kdl_adapter.hpp). GetRotAngle (frames.hpp:379-387) of R_z(90°) is π/2
+// about +z, GetRot() (:375-377) the rotation vector (0, 0, π/2), and Rot(axis, angle) does not
+// need a unit axis (:366-370): Rot((0, 0, 2), π/2) is R_z(90°). A few roundings of entries
+// 0, ±1: 4 ε.
+TEST(KdlKnownAnswers, axisAngleAndRotationVector) {
+  const KDL::Rotation r = KDL::Rotation::RotZ(M_PI / 2);
+  KDL::Vector axis;
+  EXPECT_TRUE(near(r.GetRotAngle(axis), M_PI / 2, 4));
+  EXPECT_TRUE(near(axis.z(), 1, 4));
+  const KDL::Vector v = r.GetRot();
+  EXPECT_TRUE(near(v.z(), M_PI / 2, 4));
+  EXPECT_TRUE(near(v.x(), 0, 4));
+  const KDL::Rotation s = KDL::Rotation::Rot(KDL::Vector(0, 0, 2), M_PI / 2);
+  EXPECT_TRUE(near(s(0, 1), -1, 4));
+  EXPECT_TRUE(near(s(1, 0), 1, 4));
+}

@@ -63,15 +63,64 @@ struct rot::check::adapter<Ogre::Quaternion> {
     return q;
   }
   static Q slerp(const Q& a, const Q& b, S t) { return Q::Slerp(t, a, b); }  // shortestPath = false, the default
+  // Matrix3::ToEulerAngles{XYZ, XZY, YXZ, YZX, ZXY, ZYX}(a, b, c) (OgreMatrix3.h:234-248): "The
+  // decomposition is yaw*pitch*roll", the first angle about the first letter's axis, so
+  // R = R_A(a) R_B(b) R_C(c): rot's intrinsic ABC (the KAT checks ZYX and XYZ). Ranges not
+  // stated: atan2's and asin's declared, and checked by the law.
   static std::vector<rot::check::euler_convention> euler_conventions() {
-    return {{rot::parse_euler_sequence("ZYX"), {{{-1, 1}, {-0.5, 0.5}, {-1, 1}}},
-             "Matrix3::ToEulerAnglesZYX: yaw*pitch*roll (OgreMatrix3.h:234); ranges not stated, atan2/asin assumed and checked"}};
+    std::vector<rot::check::euler_convention> c;
+    for (const char* seq : {"ZYX", "XYZ", "XZY", "YXZ", "YZX", "ZXY"})
+      c.push_back({rot::parse_euler_sequence(seq), {{{-1, 1}, {-0.5, 0.5}, {-1, 1}}},
+                   std::string("Matrix3::ToEulerAngles") + seq + ": yaw*pitch*roll (OgreMatrix3.h:234-248); ranges not stated, atan2/asin assumed and checked"});
+    return c;
   }
-  static std::array<S, 3> to_euler(const Q& q, const rot::EulerSequence&) {
+  static std::array<S, 3> to_euler(const Q& q, const rot::EulerSequence& seq) {
     Ogre::Matrix3 m;
     q.ToRotationMatrix(m);
-    Ogre::Radian yaw, pitch, roll;
-    m.ToEulerAnglesZYX(yaw, pitch, roll);
-    return {yaw.valueRadians(), pitch.valueRadians(), roll.valueRadians()};
+    Ogre::Radian a, b, c;
+    const std::string s = rot::to_string(seq);
+    if (s == "XYZ") m.ToEulerAnglesXYZ(a, b, c);
+    else if (s == "XZY") m.ToEulerAnglesXZY(a, b, c);
+    else if (s == "YXZ") m.ToEulerAnglesYXZ(a, b, c);
+    else if (s == "YZX") m.ToEulerAnglesYZX(a, b, c);
+    else if (s == "ZXY") m.ToEulerAnglesZXY(a, b, c);
+    else m.ToEulerAnglesZYX(a, b, c);
+    return {a.valueRadians(), b.valueRadians(), c.valueRadians()};
+  }
+  // Optional capabilities (/usr/include/OGRE/OgreQuaternion.h; ToAngleAxis, FromAngleAxis and
+  // nlerp are compiled into libOgreMain, not installed):
+  // - ToAngleAxis(Radian&, Vector3&) (OgreQuaternion.h:145): no range stated: declared
+  //   [0, 2π]. Used for angle and to_axis_angle.
+  // - FromAngleAxis(Radian, Vector3) (OgreQuaternion.h:141-144), "roll around that vector by
+  //   the specified radians".
+  // - nlerp(t, p, q, shortestPath = false) (OgreQuaternion.h:320-335): "torque-minimal (unless
+  //   shortestPath=false)": called as a user does, with the default: not the shortest path
+  //   (declared false).
+  // - normalise() (OgreQuaternion.h:213-218): 1.0f/Norm() * q, in place, Norm() =
+  //   sqrt(w² + x² + y² + z²) (:211).
+  static S angle(const Q& q) {
+    Ogre::Radian a;
+    Ogre::Vector3 n;
+    q.ToAngleAxis(a, n);
+    return a.valueRadians();
+  }
+  static constexpr double angle_range_in_pi = 2;
+  static std::pair<S, std::array<S, 3>> to_axis_angle(const Q& q) {
+    Ogre::Radian a;
+    Ogre::Vector3 n;
+    q.ToAngleAxis(a, n);
+    return {a.valueRadians(), {n.x, n.y, n.z}};
+  }
+  static Q from_axis_angle(const std::array<S, 3>& n, S angle) {
+    Q q;
+    q.FromAngleAxis(Ogre::Radian(angle), Ogre::Vector3(n[0], n[1], n[2]));
+    return q;
+  }
+  static Q nlerp(const Q& a, const Q& b, S t) { return Q::nlerp(t, a, b); }  // shortestPath = false, the default
+  static constexpr bool nlerp_shortest_path = false;
+  static Q normalize(const Q& q) {
+    Q c = q;
+    c.normalise();
+    return c;
   }
 };

@@ -84,3 +84,52 @@ TEST(OgreKnownAnswers, toEulerAnglesZyxIsIntrinsicZyx) {
   EXPECT_TRUE(near(pitch.valueRadians(), 0.125, 16));
   EXPECT_TRUE(near(roll.valueRadians(), 0.0625, 16));
 }
+
+// Optional capabilities (ogre_adapter.hpp; ToAngleAxis, FromAngleAxis and nlerp are compiled
+// into libOgreMain). FromAngleAxis(π/2, z) is R_z(90°) and ToAngleAxis reads π/2 about +z back
+// (OgreQuaternion.h:141-145). cos/sin of π/4 and acos of h, a few roundings: 4 ε.
+TEST(OgreKnownAnswers, angleAxisRoundTrip) {
+  Ogre::Quaternion q;
+  q.FromAngleAxis(Ogre::Radian(S(M_PI / 2)), Ogre::Vector3(0, 0, 1));
+  EXPECT_TRUE(near(q.w, rot_kat::half_sqrt2, 4));
+  EXPECT_TRUE(near(q.z, rot_kat::half_sqrt2, 4));
+  Ogre::Radian a;
+  Ogre::Vector3 n;
+  Rz90.ToAngleAxis(a, n);
+  EXPECT_TRUE(near(a.valueRadians(), M_PI / 2, 4));
+  EXPECT_TRUE(near(n.z, 1, 4));
+}
+// nlerp(t, p, q) with the default shortestPath = false (OgreQuaternion.h:320-335) blends the
+// signs as given: nlerp(1/2, 1, −R_z(90°)) = unit(1 − h, 0, 0, −h) (about −z, the longer way),
+// not unit(1 + h, 0, 0, h). |1 − h| = 0.29, |blend| = 0.765: ≈ 4 ε after normalising.
+TEST(OgreKnownAnswers, nlerpFollowsTheGivenSignsByDefault) {
+  const Ogre::Quaternion r = Ogre::Quaternion::nlerp(S(0.5), Ogre::Quaternion(1, 0, 0, 0), -Rz90);
+  const double w = 1 - rot_kat::half_sqrt2, z = -rot_kat::half_sqrt2, m = std::sqrt(w * w + z * z);
+  EXPECT_TRUE(near(std::abs(r.w), w / m, 8));
+  EXPECT_TRUE(near(r.z * (r.w < 0 ? -1 : 1), z / m, 8));
+}
+// ToEulerAngles<ABC>(a, b, c) is intrinsic ABC for each of the six sequences: R_A(1/4) R_B(1/8)
+// R_C(1/16) gives (1/4, 1/8, 1/16) (the "yaw*pitch*roll" of OgreMatrix3.h:234-237 with the
+// sequence's letters in order). Product of three elementary matrices, atan2/asin: 8 ε.
+TEST(OgreKnownAnswers, toEulerAnglesAreIntrinsicInTheLettersOrder) {
+  const Ogre::Vector3 e[3] = {Ogre::Vector3(1, 0, 0), Ogre::Vector3(0, 1, 0), Ogre::Vector3(0, 0, 1)};
+  const char* names[6] = {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"};
+  for (const char* n : names) {
+    Ogre::Matrix3 a, b, c;
+    a.FromAngleAxis(e[n[0] - 'X'], Ogre::Radian(0.25f));
+    b.FromAngleAxis(e[n[1] - 'X'], Ogre::Radian(0.125f));
+    c.FromAngleAxis(e[n[2] - 'X'], Ogre::Radian(0.0625f));
+    const Ogre::Matrix3 m = a * b * c;
+    Ogre::Radian x, y, z;
+    const std::string s(n);
+    if (s == "XYZ") m.ToEulerAnglesXYZ(x, y, z);
+    else if (s == "XZY") m.ToEulerAnglesXZY(x, y, z);
+    else if (s == "YXZ") m.ToEulerAnglesYXZ(x, y, z);
+    else if (s == "YZX") m.ToEulerAnglesYZX(x, y, z);
+    else if (s == "ZXY") m.ToEulerAnglesZXY(x, y, z);
+    else m.ToEulerAnglesZYX(x, y, z);
+    EXPECT_TRUE(near(x.valueRadians(), 0.25, 8)) << n;
+    EXPECT_TRUE(near(y.valueRadians(), 0.125, 8)) << n;
+    EXPECT_TRUE(near(z.valueRadians(), 0.0625, 8)) << n;
+  }
+}

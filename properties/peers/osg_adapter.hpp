@@ -65,4 +65,28 @@ struct rot::check::adapter<osg::Quat> {
     out.slerp(t, a, b);
     return out;
   }
+  // Optional capabilities (/usr/include/osg/Quat; both compiled into libosg, Quat.cpp, not
+  // installed: the header states only "Return the angle and vector represented by the
+  // quaternion", Quat:364-365; the ranges are therefore not assumed: angle declared [0, 2π]):
+  // - getRotate(angle, Vec3d&) (Quat:364-365): to_axis_angle, and its angle for angle().
+  // - makeRotate(angle, Vec3d) (Quat:331-334): from_axis_angle.
+  // No normalize (only length(), Quat:297-301), no nlerp, angular distance or rotation vector.
+  static S angle(const Q& q) {
+    S a;
+    osg::Vec3d n;
+    q.getRotate(a, n);
+    return a;
+  }
+  static constexpr double angle_range_in_pi = 2;
+  static std::pair<S, std::array<S, 3>> to_axis_angle(const Q& q) {
+    S a;
+    osg::Vec3d n;
+    q.getRotate(a, n);
+    return {a, {n.x(), n.y(), n.z()}};
+  }
+  static Q from_axis_angle(const std::array<S, 3>& n, S angle) {
+    Q q;
+    q.makeRotate(angle, osg::Vec3d(n[0], n[1], n[2]));
+    return q;
+  }
 };

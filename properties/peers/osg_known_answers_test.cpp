@@ -69,3 +69,18 @@ TEST(OsgKnownAnswers, slerpTakesTheShortArc) {
   EXPECT_TRUE(near(std::abs(s.z()), rot_kat::sin_pi_8, 8));
   EXPECT_TRUE(s.w() * s.z() > 0);  // about +z
 }
+
+// Optional capabilities (osg_adapter.hpp; makeRotate and getRotate are compiled into libosg).
+// makeRotate(π/2, z) is R_z(90°) (Quat:331-334) and getRotate reads π/2 about +z back
+// (Quat:364-365). cos/sin of π/4, the angle from the components: 4 ε.
+TEST(OsgKnownAnswers, makeRotateAndGetRotate) {
+  osg::Quat q;
+  q.makeRotate(M_PI / 2, osg::Vec3d(0, 0, 1));
+  EXPECT_TRUE(near(q.w(), h, 4));
+  EXPECT_TRUE(near(q.z(), h, 4));
+  S a;
+  osg::Vec3d n;
+  Rz90.getRotate(a, n);
+  EXPECT_TRUE(near(a, M_PI / 2, 4));
+  EXPECT_TRUE(near(n.z(), 1, 4));
+}

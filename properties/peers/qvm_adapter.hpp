@@ -64,4 +64,13 @@ struct rot::check::adapter<boost::qvm::quat<T>> {
     return boost::qvm::convert_to<Q>(m);
   }
   static Q slerp(const Q& a, const Q& b, T t) { return boost::qvm::slerp(a, b, t); }
+  // Optional capabilities (/usr/include/boost/qvm/quat_operations.hpp):
+  // - rot_quat(axis, angle) (quat_operations.hpp:977-980, rot_quat_ :918-933): the axis
+  //   scaled by 1/sqrt(|axis|²), (cos(angle/2), sin(angle/2) axis).
+  // - normalized(q) (quat_operations.hpp:635-653): q times 1/sqrt(|q|²).
+  // No angle or axis getter, no nlerp, no rotation vector: not declared.
+  static Q from_axis_angle(const std::array<T, 3>& n, T angle) {
+    return boost::qvm::rot_quat(boost::qvm::vec<T, 3>{{n[0], n[1], n[2]}}, angle);
+  }
+  static Q normalize(const Q& q) { return boost::qvm::normalized(q); }
 };

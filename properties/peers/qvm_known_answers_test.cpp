@@ -72,3 +72,16 @@ TYPED_TEST(QvmKnownAnswers, slerpFollowsTheSignsNotTheShortArc) {
   EXPECT_TRUE(near(s.a[0], rot_kat::sin_pi_8, 8));
   EXPECT_TRUE(near(s.a[3], -rot_kat::cos_pi_8, 8));
 }
+
+// Optional capabilities (qvm_adapter.hpp). rot_quat(axis, angle) scales the axis to unit length
+// (quat_operations.hpp:918-933): axis (0, 0, 2) and π/2 give R_z(90°); normalized (:635-653)
+// of (2, 0, 0, 2) is R_z(90°) too. cos/sin of π/4, one normalization: 4 ε.
+TYPED_TEST(QvmKnownAnswers, rotQuatAndNormalized) {
+  using T = TypeParam;
+  const qvm::quat<T> q = qvm::rot_quat(qvm::vec<T, 3>{{0, 0, 2}}, static_cast<T>(M_PI / 2));
+  EXPECT_TRUE(near(q.a[0], rot_kat::half_sqrt2, 4));
+  EXPECT_TRUE(near(q.a[3], rot_kat::half_sqrt2, 4));
+  const qvm::quat<T> p = qvm::normalized(qvm::quat<T>{{2, 0, 0, 2}});
+  EXPECT_TRUE(near(p.a[0], rot_kat::half_sqrt2, 4));
+  EXPECT_TRUE(near(p.a[3], rot_kat::half_sqrt2, 4));
+}

@@ -65,4 +65,24 @@ struct rot::check::adapter<tf2::Quaternion> {
     tf2::Matrix3x3(q).getRPY(roll, pitch, yaw);
     return {yaw, pitch, roll};
   }
+  // Optional capabilities (/usr/include/tf2/LinearMath/Quaternion.h):
+  // - getAngle() = 2 tf2Acos(w) (Quaternion.h:230-234), "the angle [0, 2Pi]" of q itself
+  //   (declared 2); tf2Acos clamps to [-1, 1] (Scalar.h:182).
+  // - getAxis() (Quaternion.h:249-256) = V/sqrt(1 - w^2), (1, 0, 0) when 1 - w^2 < 10 eps.
+  //   to_axis_angle = (getAngle(), getAxis()), both of q itself.
+  // - Quaternion(axis, angle) = setRotation (Quaternion.h:44-46, :63-70): sin(angle/2)/|axis|
+  //   times the axis, cos(angle/2): the axis need not be unit.
+  // - angleShortestPath(q) (Quaternion.h:220-228; free function :414-417) = 2 acos(|a.b| /
+  //   sqrt(|a|^2 |b|^2)), in [0, pi].
+  // - normalized() (Quaternion.h:206-209) = q / length().
+  // No nlerp, no rotation vector: not declared.
+  static S angle(const Q& q) { return q.getAngle(); }
+  static constexpr double angle_range_in_pi = 2;
+  static std::pair<S, std::array<S, 3>> to_axis_angle(const Q& q) {
+    const tf2::Vector3 n = q.getAxis();
+    return {q.getAngle(), {n.x(), n.y(), n.z()}};
+  }
+  static Q from_axis_angle(const std::array<S, 3>& n, S angle) { return Q(tf2::Vector3(n[0], n[1], n[2]), angle); }
+  static S angular_distance(const Q& a, const Q& b) { return tf2::angleShortestPath(a, b); }
+  static Q normalize(const Q& q) { return q.normalized(); }
 };

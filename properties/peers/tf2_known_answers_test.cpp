@@ -108,3 +108,25 @@ TEST(Tf2KnownAnswers, getRpyIsIntrinsicZyx) {
   EXPECT_TRUE(near(pitch, 0.125, 8));
   EXPECT_TRUE(near(roll, 0.0625, 8));
 }
+
+// Optional capabilities (tf2_adapter.hpp). getAngle() = 2 acos(w) is the angle of q itself,
+// in [0, 2π] (Quaternion.h:229-234): R_z(90°) gives π/2, −R_z(90°) (the same rotation) 3π/2;
+// getAxis() = V/sqrt(1 − w²) (:249-256) keeps q's own axis: (0, 0, −1) for −R_z(90°). acos of
+// h = √½ ± ε/2 moves by ≤ 0.71ε, ×2, and the rounding of the result: 4 ε.
+TEST(Tf2KnownAnswers, getAngleIsTheAngleOfQItselfInZeroToTwoPi) {
+  EXPECT_TRUE(near(Rz90.getAngle(), M_PI / 2, 4));
+  EXPECT_TRUE(near((-Rz90).getAngle(), 3 * M_PI / 2, 4));
+  const tf2::Vector3 n = (-Rz90).getAxis();
+  EXPECT_TRUE(near(n.z(), -1, 4));
+  EXPECT_TRUE(near(n.x(), 0, 4));
+}
+// Quaternion(axis, angle) divides by |axis| (setRotation, Quaternion.h:63-70): axis (0, 0, 2)
+// and π/2 give R_z(90°); angleShortestPath(R_z(90°), R_x(90°)) = 2 acos(1/2) = 2π/3
+// (Quaternion.h:220-228): the angle of R_z(90°)⁻¹ R_x(90°), whose w is h·h = 1/2. 4 ε.
+TEST(Tf2KnownAnswers, axisAngleConstructorNormalisesAndAngleShortestPathIsTheRelativeAngle) {
+  const tf2::Quaternion q(tf2::Vector3(0, 0, 2), M_PI / 2);
+  EXPECT_TRUE(near(q.z(), h, 2));
+  EXPECT_TRUE(near(q.w(), h, 2));
+  EXPECT_TRUE(near(tf2::angleShortestPath(Rz90, Rx90), 2 * M_PI / 3, 4));
+  EXPECT_TRUE(near(tf2::angleShortestPath(Rz90, -Rx90), 2 * M_PI / 3, 4));  // the sign of q does not matter
+}

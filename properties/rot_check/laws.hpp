@@ -416,6 +416,34 @@ void eulerAnglesAreInTheDeclaredRanges() {
   }
 }
 
+// ---- generators of the optional laws -------------------------------------------------------
+// gen_rotation's tiny angles reach 2^-996 (double), where an absolute error is far below ε
+// whatever the formula; the laws with an absolute bound on an angle also need the angles
+// where a formula through acos(w) loses its digits (√ε near w = 1): |V| = k/256 · 2^-e with
+// e = 1 .. digits + 2, w = ±√(1 − |V|²) (formed in S, as gen_rotation_tiny does).
+template <class S>
+rc::Gen<rot_props::RotationCase<S>> gen_rotation_small() {
+  return rc::gen::exec([] {
+    const rot_props::Ints4 a = *rot_props::gen_axis_ints(4);
+    const int e = *rot_props::gen_pick(1, std::numeric_limits<S>::digits + 2);
+    const int k = *rot_props::gen_pick(1, 255);
+    const bool neg = *rc::gen::arbitrary<bool>();
+    using std::sqrt;
+    const rot::Vec3<S> n = rot_props::unit_of(rot::Vec3<S>{S(a.a), S(a.b), S(a.c)});
+    const S t = rot_props::ldexp_s(S(k) / S(256), -e);
+    rot::Quaternion<S> q{S(sqrt(S(S(1) - t * t))), t * n.x, t * n.y, t * n.z};
+    if (neg) q = -q;
+    return rot_props::RotationCase<S>{q, "small angle (|V| 2^-1..2^-digits)",
+                                      std::string(neg ? "-" : "") + "axis(" + std::to_string(a.a) + "," + std::to_string(a.b) + "," + std::to_string(a.c) +
+                                          ") |V|=" + std::to_string(k) + "/256*2^-" + std::to_string(e)};
+  });
+}
+// Every regime of gen_rotation, and the small angles above in a third of the cases.
+template <class S>
+rc::Gen<rot_props::RotationCase<S>> gen_rotation_with_small() {
+  return rc::gen::weightedOneOf<rot_props::RotationCase<S>>({{2, gen_rotation<S>()}, {1, gen_rotation_small<S>()}});
+}
+
 // ---- the half turn, through the mandatory from_matrix ---------------------------------------
 // A rotation by π − 2^-k (k = 1 .. digits + 2, the last ones rounding to π) or exactly π about
 // an integer axis, exact in the oracle: its matrix correctly rounded to S, through from_matrix,
@@ -448,11 +476,12 @@ void matrixNearTheHalfTurnGivesTheRotation() {
 // ---- rotation angle --------------------------------------------------------------------------
 // angle(q) against the oracle's 2 atan2(|V|, |w|) ∈ [0, π], absolute; a type declaring
 // [0, 2π] (the angle of q itself, not of the rotation) is folded to 2π − θ above π, in the
-// oracle. Every regime of gen_rotation (tiny angles, near π, ±0 at π) and the declared range.
+// oracle. Every regime of gen_rotation (tiny angles, near π, ±0 at π) and the small angles of
+// gen_rotation_small, where 2 acos(w) loses √ε; and the declared range.
 template <adapted_with_angle Q>
 void rotationAngleMatchesTheOracle() {
   using S = S_<Q>;
-  const auto q = *gen_rotation<S>();
+  const auto q = *gen_rotation_with_small<S>();
   RC_TAG(q.regime);
   const S got = adapter<Q>::angle(make<Q>(q.q));
   require(rot::is_finite(got), "angle returned NaN/inf");
@@ -472,7 +501,7 @@ void rotationAngleMatchesTheOracle() {
 template <adapted_with_to_axis_angle Q>
 void axisAngleReproducesTheRotation() {
   using S = S_<Q>;
-  const auto q = *gen_rotation<S>();
+  const auto q = *gen_rotation_with_small<S>();
   RC_TAG(q.regime);
   const std::pair<S, std::array<S, 3>> aa = adapter<Q>::to_axis_angle(make<Q>(q.q));
   const S th = aa.first;
@@ -508,12 +537,12 @@ void axisAngleConstructionMatchesTheOracle() {
 }
 
 // ---- angular distance --------------------------------------------------------------------------
-// angular_distance(a, b), b = a·d rounded to S with d from every regime of gen_rotation (so
-// close pairs and pairs near half a turn apart), against the oracle's angle of a⁻¹b, absolute.
+// angular_distance(a, b), b = a·d rounded to S with d from every regime of gen_rotation and
+// gen_rotation_small (so close pairs and pairs near half a turn apart), against the oracle's angle of a⁻¹b, absolute.
 template <adapted_with_angular_distance Q>
 void angularDistanceMatchesTheOracle() {
   using S = S_<Q>;
-  const auto a = *gen_rotation<S>(), d = *gen_rotation<S>();
+  const auto a = *gen_rotation<S>(), d = *gen_rotation_with_small<S>();
   RC_TAG(d.regime);
   const ref::Q A = ref::promote(a.q), P = ref::mul(A, ref::promote(d.q));
   const rot::Quaternion<S> b{static_cast<S>(P.w), static_cast<S>(P.x), static_cast<S>(P.y), static_cast<S>(P.z)};
@@ -581,7 +610,7 @@ void normalizeMatchesTheOracle() {
 template <adapted_with_to_rotation_vector Q>
 void rotationVectorMatchesTheOracle() {
   using S = S_<Q>;
-  const auto q = *gen_rotation<S>();
+  const auto q = *gen_rotation_with_small<S>();
   RC_TAG(q.regime);
   const std::array<S, 3> r = adapter<Q>::to_rotation_vector(make<Q>(q.q));
   const rot::Vec3<S> got{r[0], r[1], r[2]};
