@@ -115,8 +115,8 @@ TEST(BULLET_KAT, matrixOfANonUnitQuaternionIsNormalised) {
 // keeps q's own axis, (0, 0, −1) for −R_z(90°). acos of h = √½ ± ε/2, ×2, rounding: 4 ε.
 TEST(BULLET_KAT, getAngleIsTheAngleOfQItselfInZeroToTwoPi) {
   EXPECT_TRUE(near(Rz90.getAngle(), M_PI / 2, 4));
-  EXPECT_TRUE(near((-Rz90).getAngle(), 3 * M_PI / 2, 4));
-  EXPECT_TRUE(near((-Rz90).getAxis().z(), -1, 4));
+  EXPECT_TRUE(near(btQuaternion(0, 0, -h, -h).getAngle(), 3 * M_PI / 2, 4));
+  EXPECT_TRUE(near(btQuaternion(0, 0, -h, -h).getAxis().z(), -1, 4));
 }
 // btQuaternion(axis, angle) divides by |axis| (setRotation, btQuaternion.h:108-115);
 // angleShortestPath(R_z(90°), ±R_x(90°)) = 2 acos(1/2) = 2π/3 (:457-466). 4 ε.
@@ -125,5 +125,5 @@ TEST(BULLET_KAT, axisAngleConstructorNormalisesAndAngleShortestPathIsTheRelative
   EXPECT_TRUE(near(q.z(), h, 2));
   EXPECT_TRUE(near(q.w(), h, 2));
   EXPECT_TRUE(near(Rz90.angleShortestPath(Rx90), 2 * M_PI / 3, 4));
-  EXPECT_TRUE(near(Rz90.angleShortestPath(-Rx90), 2 * M_PI / 3, 4));
+  EXPECT_TRUE(near(Rz90.angleShortestPath(btQuaternion(-h, 0, 0, -h)), 2 * M_PI / 3, 4));
 }

@@ -15,7 +15,11 @@
 //   [−π, π], yaw by asin in [−π/2, π/2] (glm#569: the convention is undocumented).
 #pragma once
 
+#ifndef GLM_ENABLE_EXPERIMENTAL
+#define GLM_ENABLE_EXPERIMENTAL  // glm/gtx/euler_angles.hpp (the extractEulerAngle* functions)
+#endif
 #include <glm/gtc/quaternion.hpp>
+#include <glm/gtx/euler_angles.hpp>
 
 #include <string>
 
@@ -52,12 +56,44 @@ struct rot::check::adapter<glm::qua<S, glm::defaultp>> {
     return glm::quat_cast(m);
   }
   static Q slerp(const Q& a, const Q& b, S t) { return glm::slerp(a, b, t); }
+  // ZYX through eulerAngles(q) (the quaternion's own, above); the other eleven sequences through
+  // gtx/euler_angles.hpp's extractEulerAngle<ABC>(mat4, t1, t2, t3) (euler_angles.hpp:236-329,
+  // euler_angles.inl:697-900), "the (A * B * C) Euler angles from the rotation matrix": the
+  // inverse of eulerAngleA(t1) * eulerAngleB(t2) * eulerAngleC(t3), glm's active elementary
+  // rotations on column vectors, i.e. rot's intrinsic ABC with (a, b, c) = (t1, t2, t3)
+  // (checked by a standalone program against glm's own forward product: all 12 return
+  // (1/4, 1/8, 1/16) within 1 ulp). The matrix is mat4_cast(q). Ranges: Tait–Bryan, the outer
+  // angles by atan2 in [−π, π], the middle one atan2(·, C2 ≥ 0) in [−π/2, π/2]; proper
+  // (XZX, ...), the middle one atan2(S2 ≥ 0, ·) in [0, π] (e.g. euler_angles.inl:736-744).
   static std::vector<rot::check::euler_convention> euler_conventions() {
-    return {{rot::parse_euler_sequence("ZYX"), {{{-1, 1}, {-0.5, 0.5}, {-1, 1}}}, "glm eulerAngles: (roll, yaw, pitch); atan2, asin, atan2"}};
+    std::vector<rot::check::euler_convention> c = {
+        {rot::parse_euler_sequence("ZYX"), {{{-1, 1}, {-0.5, 0.5}, {-1, 1}}}, "glm eulerAngles: (roll, yaw, pitch); atan2, asin, atan2"}};
+    for (const char* seq : {"XYZ", "YXZ", "XZY", "YZX", "ZXY"})
+      c.push_back({rot::parse_euler_sequence(seq), {{{-1, 1}, {-0.5, 0.5}, {-1, 1}}}, std::string("glm extractEulerAngle") + seq + " (gtx/euler_angles.inl)"});
+    for (const char* seq : {"XZX", "XYX", "YXY", "YZY", "ZYZ", "ZXZ"})
+      c.push_back({rot::parse_euler_sequence(seq), {{{-1, 1}, {0, 1}, {-1, 1}}}, std::string("glm extractEulerAngle") + seq + " (gtx/euler_angles.inl)"});
+    return c;
   }
-  static std::array<S, 3> to_euler(const Q& q, const rot::EulerSequence&) {
-    const glm::vec<3, S, glm::defaultp> e = glm::eulerAngles(q);  // (pitch x, yaw y, roll z)
-    return {e.z, e.y, e.x};
+  static std::array<S, 3> to_euler(const Q& q, const rot::EulerSequence& seq) {
+    const std::string n = rot::to_string(seq);
+    if (n == "ZYX") {
+      const glm::vec<3, S, glm::defaultp> e = glm::eulerAngles(q);  // (pitch x, yaw y, roll z)
+      return {e.z, e.y, e.x};
+    }
+    const glm::mat<4, 4, S, glm::defaultp> m = glm::mat4_cast(q);
+    S a = 0, b = 0, c = 0;
+    if (n == "XYZ") glm::extractEulerAngleXYZ(m, a, b, c);
+    else if (n == "YXZ") glm::extractEulerAngleYXZ(m, a, b, c);
+    else if (n == "XZY") glm::extractEulerAngleXZY(m, a, b, c);
+    else if (n == "YZX") glm::extractEulerAngleYZX(m, a, b, c);
+    else if (n == "ZXY") glm::extractEulerAngleZXY(m, a, b, c);
+    else if (n == "XZX") glm::extractEulerAngleXZX(m, a, b, c);
+    else if (n == "XYX") glm::extractEulerAngleXYX(m, a, b, c);
+    else if (n == "YXY") glm::extractEulerAngleYXY(m, a, b, c);
+    else if (n == "YZY") glm::extractEulerAngleYZY(m, a, b, c);
+    else if (n == "ZYZ") glm::extractEulerAngleZYZ(m, a, b, c);
+    else if (n == "ZXZ") glm::extractEulerAngleZXZ(m, a, b, c);
+    return {a, b, c};
   }
   // Optional capabilities (glm 0.9.9.8 headers, /usr/include/glm/ext):
   // - angle(q) (quaternion_trigonometric.inl:6-14): 2 asin(|V|) when |w| > cos(1/2), else

@@ -115,8 +115,8 @@ TEST(Tf2KnownAnswers, getRpyIsIntrinsicZyx) {
 // h = √½ ± ε/2 moves by ≤ 0.71ε, ×2, and the rounding of the result: 4 ε.
 TEST(Tf2KnownAnswers, getAngleIsTheAngleOfQItselfInZeroToTwoPi) {
   EXPECT_TRUE(near(Rz90.getAngle(), M_PI / 2, 4));
-  EXPECT_TRUE(near((-Rz90).getAngle(), 3 * M_PI / 2, 4));
-  const tf2::Vector3 n = (-Rz90).getAxis();
+  EXPECT_TRUE(near(tf2::Quaternion(0, 0, -h, -h).getAngle(), 3 * M_PI / 2, 4));
+  const tf2::Vector3 n = tf2::Quaternion(0, 0, -h, -h).getAxis();
   EXPECT_TRUE(near(n.z(), -1, 4));
   EXPECT_TRUE(near(n.x(), 0, 4));
 }
@@ -128,5 +128,5 @@ TEST(Tf2KnownAnswers, axisAngleConstructorNormalisesAndAngleShortestPathIsTheRel
   EXPECT_TRUE(near(q.z(), h, 2));
   EXPECT_TRUE(near(q.w(), h, 2));
   EXPECT_TRUE(near(tf2::angleShortestPath(Rz90, Rx90), 2 * M_PI / 3, 4));
-  EXPECT_TRUE(near(tf2::angleShortestPath(Rz90, -Rx90), 2 * M_PI / 3, 4));  // the sign of q does not matter
+  EXPECT_TRUE(near(tf2::angleShortestPath(Rz90, tf2::Quaternion(-h, 0, 0, -h)), 2 * M_PI / 3, 4));  // the sign of q does not matter
 }
