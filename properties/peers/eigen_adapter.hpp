@@ -70,7 +70,11 @@ struct rot::check::adapter<Eigen::Quaternion<S>> {
   // - angularDistance (Quaternion.h:764-769): 2 atan2(|(a b*).vec|, |(a b*).w|), [0, π].
   // - normalized() (Quaternion.h:132): coeffs().normalized(), i.e. q/|q| with |q| = sqrt of
   //   the squared norm (no scaling).
-  // No nlerp and no rotation vector in Eigen's Geometry module: not declared.
+  // - No rotation vector type: composed from AngleAxis as a user writes it, to_rotation_vector
+  //   = angle() * axis() of AngleAxis(q) (so |v| ≤ π, AngleAxis.h:170-190), and
+  //   from_rotation_vector = Quaternion(AngleAxis(|v|, v/|v|)) with |v| by stableNorm() (norm()
+  //   underflows to 0 below ~1e-154 in double) and the identity for v = 0 (v/|v| is 0/0 there).
+  // No nlerp in Eigen's Geometry module: not declared.
   static S angle(const Q& q) { return Eigen::AngleAxis<S>(q).angle(); }
   static constexpr double angle_range_in_pi = 1;
   static std::pair<S, std::array<S, 3>> to_axis_angle(const Q& q) {
@@ -80,4 +84,15 @@ struct rot::check::adapter<Eigen::Quaternion<S>> {
   static Q from_axis_angle(const std::array<S, 3>& n, S angle) { return Q(Eigen::AngleAxis<S>(angle, Eigen::Matrix<S, 3, 1>(n[0], n[1], n[2]))); }
   static S angular_distance(const Q& a, const Q& b) { return a.angularDistance(b); }
   static Q normalize(const Q& q) { return q.normalized(); }
+  static std::array<S, 3> to_rotation_vector(const Q& q) {
+    const Eigen::AngleAxis<S> a(q);
+    const Eigen::Matrix<S, 3, 1> v = a.angle() * a.axis();
+    return {v(0), v(1), v(2)};
+  }
+  static Q from_rotation_vector(const std::array<S, 3>& r) {
+    const Eigen::Matrix<S, 3, 1> v(r[0], r[1], r[2]);
+    const S n = v.stableNorm();
+    if (n == S(0)) return Q::Identity();
+    return Q(Eigen::AngleAxis<S>(n, v / n));
+  }
 };

@@ -31,7 +31,7 @@ if(NOT rc EQUAL 0)
 endif()
 string(REGEX MATCHALL "OK, passed [0-9]+ tests" passed "${out}")
 list(LENGTH passed n_passed)
-message(STATUS "fixed toy type: ${n_passed} laws hold (the 2 Euler laws are not declared: skipped)")
+message(STATUS "fixed toy type: ${n_passed} laws hold (the 2 Euler laws and the 8 optional capabilities are not declared: skipped)")
 
 execute_process(COMMAND ${gate} --gtest_filter=ToyWithBug.* RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(rc EQUAL 0)
