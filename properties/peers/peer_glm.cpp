@@ -25,11 +25,13 @@ const rot::check::known_failure euler_range{"eulerAnglesAreInTheDeclaredRanges",
 // axis(q)) is the inverse rotation. (For w > -cos(1/2) the acos branch returns q's own angle,
 // so angle(q) jumps from ~1.0 to ~5.3 at w = -cos(1/2).) Seed 20260001: q = unit(-2, 1, 0, 0)
 // = (-0.894, 0.447, 0, 0) gives (0.927, (1, 0, 0)), the rotation back is (0.894, 0.447, 0, 0)
-// against +-q: 4.03e15 eps off (double; float 7.5e6 eps), bound 5.9.
+// against +-q: 4.03e15 eps off (double; float 7.5e6 eps), bound 5.9. Seen at 3000 cases too
+// (seed 7): near w = +-1 axis(q) = V/sqrt(1 - w^2) is off unit length, 1 - w^2 having lost its
+// digits (|axis| = 1.0039 at an angle of 1.6e-7: 7.3e8 eps, double).
 const rot::check::known_failure axis_angle{"axisAngleReproducesTheRotation",
                                            "bug: angle(q) takes 2 asin(|V|) for |w| > cos(1/2) whatever the sign of w "
                                            "(quaternion_trigonometric.inl:8-10) while axis(q) keeps q's own axis (:17-24): for "
-                                           "w < -cos(1/2) the pair is the inverse rotation"};
+                                           "w < -cos(1/2) the pair is the inverse rotation; near w = +-1 the axis V/sqrt(1 - w^2) is off unit length"};
 const std::vector<rot::check::known_failure> known_double = {euler_lock, euler_range, axis_angle};
 const std::vector<rot::check::known_failure> known_float = {euler_lock, euler_range, axis_angle};
 const bool registered_d = rot_peers::add_peer<glm::dquat>("glm", rot_peers::glm_version(), conventions, known_double);
