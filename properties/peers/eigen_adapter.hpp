@@ -12,7 +12,7 @@
 // - eulerAngles(a0, a1, a2) is a method of the rotation matrix: R = R_a0(e0) R_a1(e1) R_a2(e2),
 //   i.e. rot's intrinsic sequence; the documented ranges are [0, π] × [−π, π] × [−π, π]
 //   (Eigen GitLab #2617: the first angle is confined to [0, π], the others take up the
-//   rest). Declared here: ZXZ, ZYX and XYZ.
+//   rest). Declared here: all twelve intrinsic sequences.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -55,7 +55,12 @@ struct rot::check::adapter<Eigen::Quaternion<S>> {
   static std::vector<rot::check::euler_convention> euler_conventions() {
     const std::array<std::array<double, 2>, 3> r{{{0, 1}, {-1, 1}, {-1, 1}}};
     const char* doc = "Eigen MatrixBase::eulerAngles: [0,pi]x[-pi,pi]x[-pi,pi]";
-    return {{rot::parse_euler_sequence("ZXZ"), r, doc}, {rot::parse_euler_sequence("ZYX"), r, doc}, {rot::parse_euler_sequence("XYZ"), r, doc}};
+    // eulerAngles(a0, a1, a2) takes any of the twelve intrinsic sequences (EulerAngles.h:15-37,
+    // "mat == AngleAxis(ea[0], a0) * AngleAxis(ea[1], a1) * AngleAxis(ea[2], a2)"): all declared.
+    std::vector<rot::check::euler_convention> c;
+    for (const char* seq : {"ZXZ", "ZYX", "XYZ", "XZY", "YXZ", "YZX", "ZXY", "XYX", "XZX", "YXY", "YZY", "ZYZ"})
+      c.push_back({rot::parse_euler_sequence(seq), r, doc});
+    return c;
   }
   static std::array<S, 3> to_euler(const Q& q, const rot::EulerSequence& seq) {
     const Eigen::Matrix<S, 3, 1> e = q.toRotationMatrix().eulerAngles(seq.axes[0], seq.axes[1], seq.axes[2]);
