@@ -123,3 +123,16 @@ TYPED_TEST(CeresKnownAnswers, angleAxisIsTheRotationVectorOfAngleAtMostPi) {
   EXPECT_TRUE(near(p[0], rot_kat::half_sqrt2, 4));
   EXPECT_TRUE(near(p[3], rot_kat::half_sqrt2, 4));
 }
+
+// The finding of the laws (peer_ceres.cpp), pinned: where |V|² underflows to 0, QuaternionToAngleAxis
+// returns 2V (rotation.h:312-320) without the w < 0 flip of its main branch (:303-305):
+// q = (−1, −2^-90 (float) or −2^-600 (double), 0, 0), the rotation by +2^-89 (or 2^-599) about
+// +x, gives the rotation vector (−2^-89, 0, 0), i.e. about −x. Exact (powers of two).
+TYPED_TEST(CeresKnownAnswers, underflowedBranchIgnoresTheSignOfW) {
+  using T = TypeParam;
+  const int e = std::is_same_v<T, float> ? -90 : -600;
+  const T q[4] = {-1, -std::ldexp(T(1), e), 0, 0};
+  T aa[3];
+  ceres::QuaternionToAngleAxis(q, aa);
+  EXPECT_EQ(aa[0], -std::ldexp(T(1), e + 1));  // the main branch's sign would give +2^(e+1)
+}

@@ -97,3 +97,18 @@ TEST(KdlKnownAnswers, axisAngleAndRotationVector) {
   EXPECT_TRUE(near(s(0, 1), -1, 4));
   EXPECT_TRUE(near(s(1, 0), 1, 4));
 }
+
+// The findings of the laws (peer_kdl.cpp), pinned: with the default eps = KDL::epsilon = 1e-6
+// (utility.h:195) GetRotAngle reads a rotation by 1e-7 as angle 0 with axis +Z (the documented
+// "angle == 0" case, frames.hpp:380-382), and GetRot() returns the zero vector for it too,
+// while a rotation by 1e-3 comes back with full accuracy (relative 4 ε). Exact zeros.
+TEST(KdlKnownAnswers, smallRotationsReadAsAngleZeroBelowEpsilon) {
+  KDL::Vector axis;
+  const KDL::Rotation r = KDL::Rotation::RotX(1e-7);
+  EXPECT_EQ(r.GetRotAngle(axis), 0.0);
+  EXPECT_EQ(axis.z(), 1.0);
+  EXPECT_EQ(r.GetRot().x(), 0.0);
+  const KDL::Rotation s = KDL::Rotation::RotX(1e-3);
+  EXPECT_TRUE(near(s.GetRotAngle(axis) * 1e3, 1, 4));
+  EXPECT_TRUE(near(s.GetRot().x() * 1e3, 1, 4));
+}
