@@ -103,8 +103,11 @@ struct rot::check::adapter<glm::qua<S, glm::defaultp>> {
   // - angleAxis(angle, axis) (quaternion_trigonometric.inl:27-33): (cos(a/2), sin(a/2) axis),
   //   "a normalized axis" (quaternion_trigonometric.hpp:50).
   // - normalize(q) (quaternion_geometric.inl:17-24): q/length(q), the identity for length ≤ 0.
-  // Not declared: angular distance (none in glm), nlerp (glm::lerp, quaternion_common.inl:29-38,
-  // does not normalize), rotation vector (none; glm::log is the quaternion logarithm).
+  // - No nlerp: lerp(x, y, a) (quaternion_common.inl:28-38) is x(1 − a) + y a, neither
+  //   normalized nor on the shorter arc; nlerp here is normalize(lerp(...)), as a user writes it
+  //   (declared not shortest, as Irrlicht's).
+  // Not declared: angular distance (none in glm), rotation vector (none; glm::log is the
+  // quaternion logarithm).
   static S angle(const Q& q) { return glm::angle(q); }
   static constexpr double angle_range_in_pi = 2;
   static std::pair<S, std::array<S, 3>> to_axis_angle(const Q& q) {
@@ -113,4 +116,6 @@ struct rot::check::adapter<glm::qua<S, glm::defaultp>> {
   }
   static Q from_axis_angle(const std::array<S, 3>& n, S angle) { return glm::angleAxis(angle, glm::vec<3, S, glm::defaultp>(n[0], n[1], n[2])); }
   static Q normalize(const Q& q) { return glm::normalize(q); }
+  static Q nlerp(const Q& a, const Q& b, S t) { return glm::normalize(glm::lerp(a, b, t)); }
+  static constexpr bool nlerp_shortest_path = false;
 };
