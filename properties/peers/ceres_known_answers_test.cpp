@@ -105,3 +105,34 @@ TYPED_TEST(CeresKnownAnswers, toRotationNormalisesToScaledRotationDoesNot) {
   EXPECT_TRUE(near(Rs[1], -4, 8));
   EXPECT_TRUE(near(Rs[8], 4, 8));
 }
+
+// Optional capabilities (ceres_adapter.hpp). QuaternionToAngleAxis (rotation.h:278-321) returns
+// the rotation vector with |aa| ≤ π: −R_z(90°) = (−h, 0, 0, −h), the same rotation as R_z(90°),
+// gives (0, 0, π/2), not (0, 0, −3π/2); AngleAxisToQuaternion (:249-275) of (0, 0, π/2) is
+// (h, 0, 0, h). atan2 and the factor 2atan2/|V|, a few roundings: 4 ε.
+TYPED_TEST(CeresKnownAnswers, angleAxisIsTheRotationVectorOfAngleAtMostPi) {
+  using T = TypeParam;
+  const T q[4] = {-this->h, 0, 0, -this->h};
+  T aa[3];
+  ceres::QuaternionToAngleAxis(q, aa);
+  EXPECT_TRUE(near(aa[2], M_PI / 2, 4));
+  EXPECT_TRUE(near(aa[0], 0, 4));
+  const T v[3] = {0, 0, static_cast<T>(M_PI / 2)};
+  T p[4];
+  ceres::AngleAxisToQuaternion(v, p);
+  EXPECT_TRUE(near(p[0], rot_kat::half_sqrt2, 4));
+  EXPECT_TRUE(near(p[3], rot_kat::half_sqrt2, 4));
+}
+
+// The finding of the laws (peer_ceres.cpp), pinned: where |V|² underflows to 0, QuaternionToAngleAxis
+// returns 2V (rotation.h:312-320) without the w < 0 flip of its main branch (:303-305):
+// q = (−1, −2^-90 (float) or −2^-600 (double), 0, 0), the rotation by +2^-89 (or 2^-599) about
+// +x, gives the rotation vector (−2^-89, 0, 0), i.e. about −x. Exact (powers of two).
+TYPED_TEST(CeresKnownAnswers, underflowedBranchIgnoresTheSignOfW) {
+  using T = TypeParam;
+  const int e = std::is_same_v<T, float> ? -90 : -600;
+  const T q[4] = {-1, -std::ldexp(T(1), e), 0, 0};
+  T aa[3];
+  ceres::QuaternionToAngleAxis(q, aa);
+  EXPECT_EQ(aa[0], -std::ldexp(T(1), e + 1));  // the main branch's sign would give +2^(e+1)
+}
