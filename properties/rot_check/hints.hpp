@@ -75,7 +75,7 @@ inline std::vector<std::string> convention_hints(const std::vector<law_outcome>&
   if (fails("slerpStartsAtTheFirstAndEndsAtTheSecond") && !says("slerpStartsAtTheFirstAndEndsAtTheSecond", "slerp(q, -q, t)") &&
       !(exact_fail && rotation_right))
     h.push_back("slerp's ends? slerp(a, b, 0) is not a (or slerp(a, b, 1) is not +-b, or slerp(q, +-q, t) leaves q): is t "
-                "reversed, or is the first end negated to make the path short?");
+                "reversed, is the first end negated to make the path short, or is one end returned unchanged for close ends?");
   if (fails("compositionKeepsTheUnitNorm") && !fails("compositionMatchesTheHamiltonProduct"))
     h.push_back("normalisation? compose changes |q| beyond its rounding");
   if (fails("inverseMatchesTheOracle") && fails("composingWithTheInverseGivesTheIdentity"))
