@@ -121,6 +121,13 @@ if(ROT_BULLET32_FOUND)
   endif()
 endif()
 
+# `rotcheck peers --ecosystem`: --json is peers.json, and every failure in it is classified
+# (check_ecosystem_json.cmake).
+add_test(NAME peers.ecosystemTableIsCompleteAndClassified
+         COMMAND ${CMAKE_COMMAND} -DROTCHECK=$<TARGET_FILE:rotcheck> -DOUT=${CMAKE_BINARY_DIR}/peers-ecosystem-out
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_ecosystem_json.cmake)
+set_tests_properties(peers.ecosystemTableIsCompleteAndClassified PROPERTIES LABELS "ecosystem;cli" TIMEOUT 600)
+
 # One target for `make peers`: every ecosystem executable this configuration has.
 add_custom_target(rot_ecosystem_peers)
 add_dependencies(rot_ecosystem_peers rot_peers_ecosystem)
