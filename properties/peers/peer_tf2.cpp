@@ -26,7 +26,9 @@ const std::string slerp_close =
 const std::vector<rot::check::known_failure> known = {
     {"eulerAnglesReproduceTheRotation",
      "bug: getRPY/getEulerYPR (Matrix3x3.h:309, :333) take the pitch from m20 alone (|m20| >= 1 test, -asin(m20)): "
-     "near gimbal lock the pitch loses sqrt(eps), the rebuilt rotation is ~1024 eps off"},
+     "near gimbal lock the pitch loses sqrt(eps), the rebuilt rotation is ~1024 eps off; once m20 rounds to +-1 the lock "
+     "branch (Matrix3x3.h:309-326) sets yaw = 0 and roll = atan2(m21, m22) of two rounding-noise entries, and the "
+     "rotation rebuilt can be wrong by O(1) (the differential's worst ZYX input)"},
     {"slerpStartsAtTheFirstAndEndsAtTheSecond", slerp_close},
     {"slerpMatchesTheShortestGeodesic", slerp_close},
     {"slerpHasConstantAngularSpeed", slerp_close},
