@@ -73,12 +73,16 @@ Section peers_section(const Dataset& d) {
         if (std::find(laws.begin(), laws.end(), name) == laws.end()) laws.push_back(name);
       }
 
-  std::vector<std::string> head = {"library", "version", "type", "scalar"};
+  // Narrow on purpose (the page is read at 1400 px): the library with its version, the type
+  // as the cell's tooltip, one numbered column per law.
+  std::vector<std::string> head = {"library", "scalar"};
   for (std::size_t i = 0; i < laws.size(); ++i) head.push_back(std::to_string(i + 1));
-  head.insert(head.end(), {"held", "failed", "cases run", "as expected?"});
-  Table matrix{"peers-matrix", "Library × law: cases run before the verdict (✗: failed after that many; — : not declared)",
-               "A number alone: the law held over that many cases. ✗N: RapidCheck found a counterexample after N passing cases "
-               "(then shrank it: see the failures below). The laws' numbers are listed under the table.",
+  head.insert(head.end(), {"held", "failed", "cases", "expected?"});
+  Table matrix{"peers-matrix", "Library × law: ✓ held, ✗N failed after N passing cases, — not declared; the cases run per suite",
+               "✓: the law held over every case RapidCheck ran (the number is the cell's tooltip; “cases” sums them per suite). "
+               "✗N: RapidCheck found a counterexample after N passing cases "
+               "(then shrank it: see the failures below). The laws' numbers are listed under the table; “expected?”: "
+               "whether every verdict is the one the project's tests assert (“N not”: N differ).",
                head, {}};
   Table fails{"peers-failures", "Every law a library fails: its classification, the error against the MPFR oracle, the shrunk counterexample", "",
               {"library", "scalar", "law", "classification", "source", "error (ε)", "bound (ε)", "finding", "counterexample", "replay"}, {}};
@@ -92,7 +96,9 @@ Section peers_section(const Dataset& d) {
     std::map<std::string, const Json*> row;
     if (p.contains("properties") && p["properties"].is_array())
       for (const auto& q : p["properties"]) row[str(q, "property")] = &q;
-    std::vector<Cell> cells = {{str(p, "peer") + (x.recorded ? " †" : ""), "rowhead"}, {str(p, "version")}, {str(p, "type"), "code"}, {str(p, "scalar")}};
+    Cell library{str(p, "peer") + " " + str(p, "version") + (x.recorded ? " †" : ""), "rowhead"};
+    library.title = str(p, "type");
+    std::vector<Cell> cells = {library, {str(p, "scalar")}};
     int held = 0, failed = 0, unexpected = 0;
     long cases = 0;
     for (const std::string& law : laws) {
@@ -110,7 +116,7 @@ Section peers_section(const Dataset& d) {
       Cell c;
       if (v == "holds") {
         ++held;
-        c = {std::to_string(n), as_expected ? "num good" : "num bad"};
+        c = {"✓", as_expected ? "num good" : "num bad"};
         c.title = law + ": holds over " + std::to_string(n) + " cases";
       } else if (v == "fails") {
         ++failed;
@@ -136,7 +142,7 @@ Section peers_section(const Dataset& d) {
     cells.push_back({std::to_string(held), "num"});
     cells.push_back({std::to_string(failed), failed ? "num over" : "num"});
     cells.push_back({std::to_string(cases), "num"});
-    cells.push_back(unexpected ? Cell{fmt::format("{} unexpected", unexpected), "bad"} : Cell{"yes", "good"});
+    cells.push_back(unexpected ? Cell{fmt::format("{} not", unexpected), "bad"} : Cell{"yes", "good"});
     matrix.rows.push_back(std::move(cells));
     if (p.contains("hints") && p["hints"].is_array() && !p["hints"].empty()) {
       std::string h;
