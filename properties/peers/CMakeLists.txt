@@ -36,6 +36,11 @@ add_test(NAME peers.rotcheckPeersWritesPeersJson
          COMMAND ${CMAKE_COMMAND} -DROTCHECK=$<TARGET_FILE:rotcheck> -DOUT=${CMAKE_BINARY_DIR}/peers-out
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_peers_json.cmake)
 set_tests_properties(peers.rotcheckPeersWritesPeersJson PROPERTIES LABELS "peers;cli" TIMEOUT 300)
+# A library not installed is listed with its apt line, not dropped (check_not_installed.cmake).
+add_test(NAME peers.notInstalledLibrariesAreListed
+         COMMAND ${CMAKE_COMMAND} -DROTCHECK=$<TARGET_FILE:rotcheck> -DOUT=${CMAKE_BINARY_DIR}/peers-not-installed
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_not_installed.cmake)
+set_tests_properties(peers.notInstalledLibrariesAreListed PROPERTIES LABELS "peers;cli" TIMEOUT 300)
 
 # The ecosystem's rotation libraries (issue 18; make peers): optional, OFF by default so that
 # `make test` is not made longer. Each library found adds its adapter's laws (peer_<lib>.cpp)
