@@ -83,6 +83,20 @@ inline std::vector<std::string> convention_hints(const std::vector<law_outcome>&
   if (fails("matrixRoundTripReturnsTheRotation") && holds("matrixMatchesTheOracle"))
     h.push_back("matrix -> quaternion? from_matrix(to_matrix(q)) is not +-q while to_matrix is right: a branch of the "
                 "conversion (Shepperd's pivot, the trace test near a half turn) is wrong");
+  // The optional angle operations (rotation angle, axis-angle, angular distance, rotation
+  // vector): the laws say when the result is half the rotation angle or the inverse rotation.
+  std::string halves, inverses;
+  for (const char* law : {"rotationAngleMatchesTheOracle", "axisAngleReproducesTheRotation", "angularDistanceMatchesTheOracle",
+                          "rotationVectorMatchesTheOracle"}) {
+    if (says(law, "it is half the rotation angle")) halves += (halves.empty() ? "" : ", ") + std::string(law);
+    if (says(law, "it is the inverse rotation")) inverses += (inverses.empty() ? "" : ", ") + std::string(law);
+  }
+  if (!halves.empty())
+    h.push_back("half angle? " + halves + ": the result is half the rotation angle, the quaternion's own angle on S3 "
+                "(acos(w) for 2 acos(w), log(q) for 2 log(q)); the laws take the rotation's angle theta, q = (cos(theta/2), sin(theta/2) n)");
+  if (!inverses.empty())
+    h.push_back("axis or angle sign? " + inverses + ": the pair returned is the inverse rotation: the axis or the angle is "
+                "negated (a passive convention, or the sign of w not taken into account)");
   if (fails("eulerAnglesReproduceTheRotation")) {
     const std::string& t = text["eulerAnglesReproduceTheRotation"];
     if (t.find("away from gimbal lock") == std::string::npos && t.find("gimbal lock") != std::string::npos)

@@ -92,6 +92,47 @@ struct rot::check::adapter<WrongQ<C>> {
   }
 };
 
+// Two adapters that declare the optional angle operations wrongly: the quaternion's angle on
+// S³ (half the rotation's) for the angle, the rotation vector and the angular distance; and an
+// axis-angle pair with the axis negated (the inverse rotation).
+template <int C>
+struct AngleQ {
+  rot::Quaternion<double> q;
+};
+namespace wrong {
+enum Angle { half_angle, negated_axis };
+}
+template <int C>
+struct rot::check::adapter<AngleQ<C>> {
+  using scalar = double;
+  using Q = AngleQ<C>;
+  using R = rot::check::adapter<rot::Quaternion<double>>;
+  static std::string name() { return "AngleQ"; }
+  static Q from_wxyz(double w, double x, double y, double z) { return {{w, x, y, z}}; }
+  static std::array<double, 4> to_wxyz(const Q& q) { return R::to_wxyz(q.q); }
+  static Q compose(const Q& a, const Q& b) { return {R::compose(a.q, b.q)}; }
+  static std::array<double, 3> rotate(const Q& q, const std::array<double, 3>& v) { return R::rotate(q.q, v); }
+  static Q inverse(const Q& q) { return {R::inverse(q.q)}; }
+  static std::array<std::array<double, 3>, 3> to_matrix(const Q& q) { return R::to_matrix(q.q); }
+  static Q from_matrix(const std::array<std::array<double, 3>, 3>& m) { return {R::from_matrix(m)}; }
+  static Q slerp(const Q& a, const Q& b, double t) { return {R::slerp(a.q, b.q, t)}; }
+  static double angle(const Q& q) { return C == wrong::half_angle ? R::angle(q.q) / 2 : R::angle(q.q); }
+  static constexpr double angle_range_in_pi = 1;
+  static std::pair<double, std::array<double, 3>> to_axis_angle(const Q& q) {
+    auto a = R::to_axis_angle(q.q);
+    if (C == wrong::negated_axis) a.second = {-a.second[0], -a.second[1], -a.second[2]};
+    return a;
+  }
+  static double angular_distance(const Q& a, const Q& b) {
+    return C == wrong::half_angle ? R::angular_distance(a.q, b.q) / 2 : R::angular_distance(a.q, b.q);
+  }
+  static std::array<double, 3> to_rotation_vector(const Q& q) {
+    auto r = R::to_rotation_vector(q.q);
+    if (C == wrong::half_angle) r = {r[0] / 2, r[1] / 2, r[2] / 2};
+    return r;
+  }
+};
+
 namespace {
 
 template <class Q>
@@ -122,5 +163,14 @@ TEST(ConventionHints, quaternionSignNotKept) {
 }
 TEST(ConventionHints, slerpArc) { expect_hint(hints_for<WrongQ<wrong::no_sign_flip>>(), "which arc?"); }
 TEST(ConventionHints, eulerSequence) { expect_hint(hints_for<WrongQ<wrong::euler_order>>(), "Euler sequence?"); }
+
+TEST(ConventionHints, halfAngle) {
+  const auto h = hints_for<AngleQ<wrong::half_angle>>();
+  expect_hint(h, "half angle?");
+  for (const char* law : {"rotationAngleMatchesTheOracle", "angularDistanceMatchesTheOracle", "rotationVectorMatchesTheOracle"})
+    EXPECT_TRUE(std::any_of(h.begin(), h.end(), [&](const std::string& s) { return s.rfind("half angle?", 0) == 0 && s.find(law) != std::string::npos; }))
+        << "the half-angle hint does not name " << law;
+}
+TEST(ConventionHints, negatedAxis) { expect_hint(hints_for<AngleQ<wrong::negated_axis>>(), "axis or angle sign?"); }
 
 }  // namespace

@@ -498,8 +498,12 @@ void rotationAngleMatchesTheOracle() {
   ref::O g = rot_props::promote(got);
   if (g > ref::pi()) g = 2 * ref::pi() - g;
   const ref::O exact = ref::angle(ref::promote(q.q));
-  within<S>(ref::in_u<S>(abs(g - exact)), tol::angle, "angle(q) against 2 atan2(|V|, |w|)",
-            [&] { return "got " + rot_props::show_scalar(got) + ", exact " + rot_props::show_scalar(static_cast<S>(exact)); });
+  within<S>(ref::in_u<S>(abs(g - exact)), tol::angle, "angle(q) against 2 atan2(|V|, |w|)", [&] {
+    // The angle on S³ (half the rotation's) is the usual slip: say so when it fits.
+    const bool half = ref::in_u<S>(abs(rot_props::promote(got) - exact / 2)) <= tol::angle;
+    return "got " + rot_props::show_scalar(got) + ", exact " + rot_props::show_scalar(static_cast<S>(exact)) +
+           (half ? "; it is half the rotation angle: the quaternion's angle on S3" : "");
+  });
 }
 
 // ---- axis-angle --------------------------------------------------------------------------------
@@ -520,7 +524,16 @@ void axisAngleReproducesTheRotation() {
   const ref::Q U = ref::unit(ref::promote(q.q));
   const ref::O err = std::min(qdiff(back, U), qdiff(back, ref::scale(ref::O(-1), U)));
   within<S>(ref::in_u<S>(err), tol::axis_angle_backward, "to_axis_angle(q) back to a rotation against +-q", [&] {
-    return "angle " + rot_props::show_scalar(th) + ", axis " + rot_props::show_v(rot::Vec3<S>{n[0], n[1], n[2]}) + ", back " + rot_props::show_q(back_s);
+    // The usual slips: the half angle, or the inverse rotation (the axis or the angle negated).
+    const ref::O h2 = rot_props::promote(th), s2 = sin(h2);
+    const ref::Q doubled{cos(h2), s2 * rot_props::promote(n[0]), s2 * rot_props::promote(n[1]), s2 * rot_props::promote(n[2])};
+    const ref::Q Ui = ref::conj(U);
+    const double b = tol::axis_angle_backward;
+    const bool half = ref::in_u<S>(std::min(qdiff(doubled, U), qdiff(doubled, ref::scale(ref::O(-1), U)))) <= b;
+    const bool inverse = ref::in_u<S>(std::min(qdiff(back, Ui), qdiff(back, ref::scale(ref::O(-1), Ui)))) <= b;
+    return "angle " + rot_props::show_scalar(th) + ", axis " + rot_props::show_v(rot::Vec3<S>{n[0], n[1], n[2]}) + ", back " + rot_props::show_q(back_s) +
+           (half ? "; it is half the rotation angle: the quaternion's angle on S3" : "") +
+           (inverse ? "; it is the inverse rotation: the axis or the angle has the wrong sign" : "");
   });
 }
 
@@ -557,7 +570,11 @@ void angularDistanceMatchesTheOracle() {
   require(rot::is_finite(got), "angular_distance returned NaN/inf");
   const ref::O exact = ref::distance(A, ref::promote(b));
   within<S>(ref::in_u<S>(abs(rot_props::promote(got) - exact)), tol::angular_distance_absolute, "angular_distance(a, b) against the angle of a^-1 b",
-            [&] { return "b = " + rot_props::show_q(b) + ", got " + rot_props::show_scalar(got) + ", exact " + rot_props::show_scalar(static_cast<S>(exact)); });
+            [&] {
+              const bool half = ref::in_u<S>(abs(rot_props::promote(got) - exact / 2)) <= tol::angular_distance_absolute;
+              return "b = " + rot_props::show_q(b) + ", got " + rot_props::show_scalar(got) + ", exact " + rot_props::show_scalar(static_cast<S>(exact)) +
+                     (half ? "; it is half the rotation angle: the angle on S3, acos|a.b| without the 2" : "");
+            });
 }
 
 // ---- nlerp -------------------------------------------------------------------------------------
@@ -634,8 +651,10 @@ void rotationVectorMatchesTheOracle() {
   const ref::V exact = ref::vscale(theta / nv, vp);
   ref::O err = ref::diff(got, exact);
   if (P.w == 0) err = std::min(err, ref::diff(got, ref::vscale(ref::O(-1), exact)));
-  within<S>(ref::in_u<S>(err / theta), tol::rotation_vector, "to_rotation_vector(q) against theta V/|V|, relative to theta",
-            [&] { return "got " + rot_props::show_v(got) + ", exact " + show_ref<S>(exact); });
+  within<S>(ref::in_u<S>(err / theta), tol::rotation_vector, "to_rotation_vector(q) against theta V/|V|, relative to theta", [&] {
+    const bool half = ref::in_u<S>(ref::diff(got, ref::vscale(ref::O(1) / 2, exact)) / theta) <= tol::rotation_vector;
+    return "got " + rot_props::show_v(got) + ", exact " + show_ref<S>(exact) + (half ? "; it is half the rotation angle: log(q), not 2 log(q)" : "");
+  });
 }
 
 // from_rotation_vector(v) against exp(v/2) = (cos(θ/2), sin(θ/2) v/θ), up to sign, v = θ n with
