@@ -25,7 +25,7 @@ inline LawResult run_law_through_rapidcheck(const std::string& id, void (*body)(
     }
   }
   r.failure = last;
-  for (const auto& [type, value] : o.counterexample) r.counterexample += value + "\n";
+  r.counterexample = rot_props::counterexample_text(o.counterexample);
   return r;
 }
 }  // namespace rot_peers

@@ -73,9 +73,7 @@ class LawTest : public ::testing::Test {
     if (!body_) GTEST_SKIP() << "the adapter does not declare this operation";
     const rot_props::Outcome out = rot_props::run_property(id_, body_);
     std::cout << out.message << std::endl;
-    std::string shown;
-    for (const auto& [type, value] : out.counterexample) shown += value + "\n";
-    suite_outcomes()[suite_].push_back({law_, true, out.passed, out.failure, shown});
+    suite_outcomes()[suite_].push_back({law_, true, out.passed, out.failure, rot_props::counterexample_text(out.counterexample)});
     if (known_) {
       std::cout << "known finding: " << known_->why << std::endl;
       EXPECT_TRUE(out.falsified) << "the known finding '" << known_->why << "' no longer reproduces: the law now holds ("

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <iostream>
 
+#include "rot_check/broken_ops.hpp"
 #include "rot_check/hints.hpp"
 #include "rot_check/rot_adapter.hpp"
 #include "rot_check/run_laws.hpp"
@@ -63,24 +64,16 @@ struct rot::check::adapter<WrongQ<C>> {
   }
   static Q inverse(const Q& q) { return make(R::inverse(q.q)); }
   static std::array<std::array<double, 3>, 3> to_matrix(const Q& q) {
-    auto m = R::to_matrix(q.q);
-    if constexpr (C == wrong::column_major)
-      for (std::size_t i = 0; i < 3; ++i)
-        for (std::size_t j = i + 1; j < 3; ++j) std::swap(m[i][j], m[j][i]);
-    return m;
+    if constexpr (C == wrong::column_major) return rot::check::broken::transposed(R::to_matrix(q.q));
+    return R::to_matrix(q.q);
   }
-  static Q from_matrix(std::array<std::array<double, 3>, 3> m) {
-    if constexpr (C == wrong::column_major)
-      for (std::size_t i = 0; i < 3; ++i)
-        for (std::size_t j = i + 1; j < 3; ++j) std::swap(m[i][j], m[j][i]);
+  static Q from_matrix(const std::array<std::array<double, 3>, 3>& m) {
+    if constexpr (C == wrong::column_major) return make(R::from_matrix(rot::check::broken::transposed(m)));
     return make(R::from_matrix(m));
   }
   static Q slerp(const Q& a, const Q& b, double t) {
     if constexpr (C == wrong::no_sign_flip) {
-      const double d = std::clamp(rot::dot(a.q, b.q), -1.0, 1.0), th = std::acos(d), s = std::sin(th);
-      if (s < 1e-12) return a;
-      const double wa = std::sin((1 - t) * th) / s, wb = std::sin(t * th) / s;
-      return {rot::normalize(rot::Quaternion<double>{wa * a.q.w + wb * b.q.w, wa * a.q.x + wb * b.q.x, wa * a.q.y + wb * b.q.y, wa * a.q.z + wb * b.q.z})};
+      return {rot::check::broken::slerp_without_sign_flip(a.q, b.q, t)};
     }
     return make(R::slerp(a.q, b.q, t));
   }

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <numbers>
 
+#include "rot_check/broken_ops.hpp"
 #include "rot_check/laws.hpp"
 #include "rot_check/rot_adapter.hpp"
 #include "support/check.hpp"
@@ -82,11 +83,8 @@ struct rot::check::adapter<BrokenQ<B>> {
     return {R::inverse(q.q)};
   }
   static std::array<std::array<double, 3>, 3> to_matrix(const Q& q) {
-    auto m = R::to_matrix(q.q);
-    if constexpr (B == bugs::transposed_matrix)
-      for (int i = 0; i < 3; ++i)
-        for (int j = i + 1; j < 3; ++j) std::swap(m[i][j], m[j][i]);
-    return m;
+    if constexpr (B == bugs::transposed_matrix) return rot::check::broken::transposed(R::to_matrix(q.q));
+    return R::to_matrix(q.q);
   }
   static Q from_matrix(std::array<std::array<double, 3>, 3> m) {
     if constexpr (B == bugs::trace_from_matrix) {
@@ -96,19 +94,13 @@ struct rot::check::adapter<BrokenQ<B>> {
         return {{w, (m[2][1] - m[1][2]) * k, (m[0][2] - m[2][0]) * k, (m[1][0] - m[0][1]) * k}};
       }
     }
-    if constexpr (B == bugs::transposed_from)
-      for (int i = 0; i < 3; ++i)
-        for (int j = i + 1; j < 3; ++j) std::swap(m[i][j], m[j][i]);
+    if constexpr (B == bugs::transposed_from) return {R::from_matrix(rot::check::broken::transposed(m))};
     return {R::from_matrix(m)};
   }
   static Q slerp(const Q& a, const Q& b, double t) {
     if constexpr (B == bugs::slerp_short_end) return {R::slerp(a.q, b.q, t * 0.999)};
     if constexpr (B == bugs::slerp_long_way) {
-      // The sine form on the raw dot product: no sign flip, so q1 and -q1 give different paths.
-      const double d = std::clamp(rot::dot(a.q, b.q), -1.0, 1.0), th = std::acos(d), s = std::sin(th);
-      if (s < 1e-12) return a;
-      const double wa = std::sin((1 - t) * th) / s, wb = std::sin(t * th) / s;
-      return {rot::normalize(rot::Quaternion<double>{wa * a.q.w + wb * b.q.w, wa * a.q.x + wb * b.q.x, wa * a.q.y + wb * b.q.y, wa * a.q.z + wb * b.q.z})};
+      return {rot::check::broken::slerp_without_sign_flip(a.q, b.q, t)};
     }
     if constexpr (B == bugs::slerp_is_nlerp) return {rot::nlerp(a.q, b.q, t)};
     return {R::slerp(a.q, b.q, t)};

@@ -29,9 +29,7 @@ std::vector<law_outcome> run_laws(const std::string& suite, int cases = 200, std
       continue;
     }
     const rot_props::Outcome o = rot_props::run_property(suite + "." + law.name, law.body, p);
-    std::string shown;
-    for (const auto& [type, value] : o.counterexample) shown += value + "\n";
-    results.push_back({law.name, true, o.passed, o.failure, shown});
+    results.push_back({law.name, true, o.passed, o.failure, rot_props::counterexample_text(o.counterexample)});
     if (!o.passed) std::cout << "  fails: " << law.name << ": " << o.failure << "\n";
   }
   return results;

@@ -36,6 +36,13 @@ struct Outcome {
   double seconds = 0;
 };
 
+// The shrunk counterexample as RapidCheck shows it, one value per line.
+inline std::string counterexample_text(const rc::detail::Example& example) {
+  std::string shown;
+  for (const auto& [type, value] : example) shown += value + "\n";
+  return shown;
+}
+
 // The outcome of a RapidCheck run: verdict, cases, the counterexample, the cases per regime.
 inline Outcome outcome_of(const rc::detail::TestResult& result) {
   Outcome out;
