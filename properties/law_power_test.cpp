@@ -195,6 +195,9 @@ TEST(LawPower, quaternionOfHalfAngleRotatesByTheAngle_fullAngle) {
 TEST(LawPower, matrixIsOrthonormalWithDeterminantOne_assumesUnit) {
   expect_caught(&rotation::matrixIsOrthonormalWithDeterminantOne<double, broken::ToMatrixAssumesUnit>, "to_matrix(q)");
 }
+TEST(LawPower, unitMatrixFormIsAccurate_transposed) {
+  expect_caught(&rotation::unitMatrixFormIsAccurate<double, broken::ToMatrixUnitTransposed>, "to_matrix_unit(q)");
+}
 TEST(LawPower, angularDistanceIsAccurateRelativeToTheAngle_acos) {
   expect_caught(&rotation::angularDistanceIsAccurateRelativeToTheAngle<double, broken::AngularDistanceByAcos>, "angular_distance relative");
 }

@@ -37,6 +37,11 @@ TYPED_TEST(Rotation, matrixIsOrthonormalWithDeterminantOne) {
   ROT_PROPERTY_PROFILE_GUARD(TypeParam);
   ROT_CHECK_PROPERTY(&matrixIsOrthonormalWithDeterminantOne<TypeParam>);
 }
+// C16
+TYPED_TEST(Rotation, unitMatrixFormIsAccurate) {
+  ROT_PROPERTY_PROFILE_GUARD(TypeParam);
+  ROT_CHECK_PROPERTY(&unitMatrixFormIsAccurate<TypeParam>);
+}
 // C20, C29
 TYPED_TEST(Rotation, angularDistanceIsAccurateRelativeToTheAngle) {
   ROT_PROPERTY_PROFILE_GUARD(TypeParam);

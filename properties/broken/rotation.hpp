@@ -67,6 +67,15 @@ struct ToMatrixAssumesUnit : RotImpl {
   using RotImpl::to_matrix;
 };
 
+// The unit form of the matrix written transposed: the matrix of q*, the inverse rotation
+// (the active/passive confusion).
+struct ToMatrixUnitTransposed : RotImpl {
+  template <class S>
+  static Mat3<S> to_matrix_unit(const Quaternion<S>& q) {
+    return rot::to_matrix_unit(rot::conjugate(q));
+  }
+};
+
 // The angular distance 2·acos(|a·b|): no relative accuracy for close rotations.
 struct AngularDistanceByAcos : RotImpl {
   template <class S>

@@ -131,6 +131,17 @@ void quaternionOfHalfAngleRotatesByTheAngle() {
   require_within<S>(ref::in_u<S>(abs(s - sin(t))), bound, "sin of the rotation angle");
 }
 
+// C16: the unit form (to_matrix_unit, no division by |q|²) of a unit quaternion is its
+// rotation matrix to within rounding plus the input's own norm defect |q|² − 1 (a uniform
+// scale of the matrix), in every regime of the rotation generator.
+template <class S, class Impl = RotImpl>
+void unitMatrixFormIsAccurate() {
+  const auto q = *gen_rotation<S>();
+  RC_TAG(q.regime);
+  const double bound = tol::to_matrix_unit + unit_defect_eps(q.q);
+  require_within<S>(ref::in_u<S>(ref::diff(Impl::to_matrix_unit(q.q), ref::matrix(ref::promote(q.q)))), bound, "to_matrix_unit(q)");
+}
+
 // C16: the rotation matrix of any non-zero q is orthonormal with determinant +1, and equals
 // the oracle's matrix of q/|q| (to_matrix divides by |q|²).
 template <class S, class Impl = RotImpl>

@@ -40,6 +40,7 @@ struct RotImpl {
   template <class... A> static auto angle2d(const A&... a) { return rot::angle2d(a...); }
   // convert.hpp, axis_angle.hpp, euler.hpp
   template <class... A> static auto to_matrix(const A&... a) { return rot::to_matrix(a...); }
+  template <class... A> static auto to_matrix_unit(const A&... a) { return rot::to_matrix_unit(a...); }
   template <class... A> static auto to_quaternion(const A&... a) { return rot::to_quaternion(a...); }
   template <class... A> static auto to_axis_angle(const A&... a) { return rot::to_axis_angle(a...); }
   template <class... A> static auto to_rotation_vector(const A&... a) { return rot::to_rotation_vector(a...); }

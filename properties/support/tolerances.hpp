@@ -58,6 +58,12 @@ inline constexpr double times_inverse = 9.1;
 // signed 4-term sum (γ_4 n absolute) and ÷n (u): 9u = 4.5ε; off-diagonal: s = 2/n (5u),
 // xy ± wz (γ_2(|xy| + |wz|), and 2(|xy| + |wz|) ≤ n), ·s (u): 8u.
 inline constexpr double to_matrix = 4.55;
+// to_matrix_unit(q), each entry, for |q|² = 1 + δ: against the oracle's matrix of q/|q|, the
+// rounding — the diagonal (w² − z²) ± (x² − y²): u per square, u per difference relative to
+// the sum of its squares, u for the last sum: ≤ 3u·|q|²; the off-diagonal 2xy ± 2wz: u per
+// product, u for the sum, and 2(|xy| + |wz|) ≤ |q|²: ≤ 2u·|q|² — is ≤ 1.5ε(1 + δ), plus |δ|
+// from not dividing by |q|² (each entry ≤ 1 in size). The law adds |δ| in ε to this bound.
+inline constexpr double to_matrix_unit = 1.55;
 // ‖RᵀR − I‖_F ≤ 2‖E‖_F + ‖E‖²_F with ‖E‖_F ≤ 3·4.5ε (E the to_matrix error above).
 inline constexpr double orthogonality = 27.3;
 // |det R − 1| ≤ |tr(adj(R) E)| + O(ε²) ≤ ‖R‖_F‖E‖_F = √3·13.5ε.

@@ -114,7 +114,7 @@ std::string accuracy_summary(const Dataset& d) {
     if (r.metric == "nan_count" && r.regime != "all" && r.algorithm == "rot") nan_lib += static_cast<long long>(r.value);
   return fmt::format(
       "Run of {} (git {}, {}, {}{}): preset {}, {} operations × {} scalars × {} inputs per operation and scalar; {:.0f} s wall. "
-      "The 4u goal (double, max over regimes, no NaN) is met by **{} of {}** library algorithms; the library's algorithms returned "
+      "The goal (double: the worst max over regimes within 2u of the correctly rounded floor's, no NaN) is met by **{} of {}** library algorithms; the library's algorithms returned "
       "{} NaN over all regimes and scalars.",
       when, git, compiler, flags,
       cpu && cpu->is_string() ? fmt::format(", {} × {}", cpus && cpus->is_number() ? cpus->dump() : "?", cpu->get<std::string>()) : "",
@@ -127,7 +127,7 @@ std::string accuracy_summary(const Dataset& d) {
 std::string accuracy_table(const Dataset& d) {
   const auto w = worst_by_key(d);
   std::string out =
-      "| operation | algorithm | float max u | double max u (worst regime) | long double max u | double floor | 4u met |\n"
+      "| operation | algorithm | float max u | double max u (worst regime) | long double max u | double floor | within floor + 2u |\n"
       "|---|---|---|---|---|---|---|\n";
   for (const auto& [op, algs] : ops_in_order(d)) {
     if (op.rfind("peers_", 0) == 0) continue;
@@ -149,7 +149,7 @@ std::string accuracy_table(const Dataset& d) {
 std::string accuracy_euler_table(const Dataset& d) {
   const auto w = worst_by_key(d);
   std::string out =
-      "| operation (intrinsic sequences) | float max u | double max u | long double max u | double floor | 4u met in double |\n"
+      "| operation (intrinsic sequences) | float max u | double max u | long double max u | double floor | within floor + 2u in double |\n"
       "|---|---|---|---|---|---|\n";
   for (const char* fam : kEulerFamilies) {
     std::map<std::string, double> worst;

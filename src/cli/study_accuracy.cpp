@@ -144,7 +144,7 @@ void add_study_accuracy_command(CLI::App& study, Context& ctx) {
       return;
     }
     staged.commit();
-    std::printf("study accuracy: %zu operations x %zu scalars, %llu inputs each, in %s; 4u goal (double) met by %zu of %zu; written to %s\n",
+    std::printf("study accuracy: %zu operations x %zu scalars, %llu inputs each, in %s; goal (double, within 2u of the floor) met by %zu of %zu; written to %s\n",
                 r.operations, config.scalars.size(), static_cast<unsigned long long>(r.inputs_per_operation),
                 rot::studies::format_duration(r.seconds).c_str(), met, r.goals.size(), opts->out.c_str());
     ctx.exit_code = 0;

@@ -37,6 +37,28 @@ inline Mat3<S> to_matrix(const Quaternion<S>& q) {
            {S(s * (xz - wy)), S(s * (yz + wx)), S((ww - xx - yy + zz) / n)}}};
 }
 
+// Unit quaternion → rotation matrix: to_matrix(q) above without the division by |q|², for
+// a q that is unit to within rounding (a normalized quaternion, a product of a few unit ones,
+// a renormalized chain) — what Eigen's toRotationMatrix and glm's mat3_cast accept, at
+// their cost (the four divisions made to_matrix 1.7× their time, studies/bench,
+// quat_to_mat). The norm is not checked: for |q|² = 1 + δ the result is (1 + δ) times the
+// rotation matrix of q/|q| (a uniform scale, not a rotation error), so use to_matrix for a q
+// that may be far from unit. The diagonal keeps Reynolds' full form, summed in pairs
+// ((w² − z²) ± (x² − y²), (w² + z²) − (x² + y²)): each entry is within 2ε + |δ| of the
+// matrix of q/|q| (squares u each, two sums u each, relative to |q|² ≤ 1 + δ; the law
+// unitMatrixFormIsAccurate, tolerances.hpp to_matrix_unit).
+template <Scalar S>
+inline Mat3<S> to_matrix_unit(const Quaternion<S>& q) {
+  const S ww = q.w * q.w, xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
+  const S x2 = q.x + q.x, y2 = q.y + q.y, z2 = q.z + q.z;  // exact
+  const S xy = x2 * q.y, xz = x2 * q.z, yz = y2 * q.z;     // 2xy, 2xz, 2yz: one rounding each
+  const S wx = x2 * q.w, wy = y2 * q.w, wz = z2 * q.w;
+  const S a = S(ww - zz), b = S(xx - yy), c = S(ww + zz), d = S(xx + yy);
+  return {{{S(a + b), S(xy - wz), S(xz + wy)},
+           {S(xy + wz), S(a - b), S(yz - wx)},
+           {S(xz - wy), S(yz + wx), S(c - d)}}};
+}
+
 // Rotation matrix → unit quaternion with w ≥ 0, by Shepperd's largest-pivot method
 // (S. W. Shepperd, "Quaternion from rotation matrix", J. Guidance and Control 1(3), 1978):
 // of 4w², 4x², 4y², 4z² (each 1 ± the diagonal entries) take the largest, whose square root

@@ -378,8 +378,19 @@ inline EulerAngles<S> to_euler(const Quaternion<S>& q_in, const EulerSequence& s
     d = S(eps_sign * v[k] - v[i]);
   }
 
-  const S n_ab = hypot(a, b);  // ∝ cos(β/2)
-  const S n_cd = hypot(c, d);  // ∝ sin(β/2)
+  // IEEE types: √(a² + b²) rather than hypot (a libm call, a third of the time of this
+  // function at -O2): with the largest component of q in [1/2, 1), |a|, |b| ≤ 2 cannot
+  // overflow, and a² + b² underflows only for a pair below ~√(min normal), which is deep
+  // inside the lock tests below either way. ≤ 1.5u against hypot's ≤ 1u.
+  const auto pair_norm = [](const S& y, const S& x) {
+    if constexpr (is_ieee_binary_v<S>) {
+      return sqrt_no_errno(S(y * y + x * x));
+    } else {
+      return S(hypot(y, x));
+    }
+  };
+  const S n_ab = pair_norm(a, b);  // ∝ cos(β/2)
+  const S n_cd = pair_norm(c, d);  // ∝ sin(β/2)
   const S u = epsilon<S>() / S(2);
   const S half_pi = pi<S>() / S(2);
 

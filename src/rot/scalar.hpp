@@ -106,11 +106,45 @@ inline S sqrt_no_errno(const S& x) {
   return S(sqrt(x));
 }
 
+namespace detail {
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__FMA__)
+// Whether this CPU has the FMA3 instructions, asked once at start-up (GCC's cpu model; the
+// init call is needed because this runs among the constructors).
+inline const bool cpu_has_fma = [] {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("fma") != 0;
+}();
+#endif
+
+// a·b + c with one rounding for float and double. Without -mfma (the default x86-64
+// target, -O2), std::fma is a call into libm, and a call per fma cost to_euler(Quaternion)
+// 1.6× glm's time (studies/bench, euler_from_quat: ten fma per call). The instruction is
+// used when the CPU has it (a predicted branch on a flag read once), libm's fma otherwise:
+// both are correctly rounded, so the result has the same bits on every machine.
+template <class S>
+inline S fma_ieee(S a, S b, S c) {
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__FMA__)
+  if (__builtin_expect(cpu_has_fma, 1)) {
+    if constexpr (std::is_same_v<S, double>) {
+      __asm__("vfmadd231sd %[b], %[a], %[c]" : [c] "+x"(c) : [a] "x"(a), [b] "x"(b));
+      return c;
+    } else if constexpr (std::is_same_v<S, float>) {
+      __asm__("vfmadd231ss %[b], %[a], %[c]" : [c] "+x"(c) : [a] "x"(a), [b] "x"(b));
+      return c;
+    }
+  }
+#endif
+  return std::fma(a, b, c);
+}
+}  // namespace detail
+
 // Fused multiply-add a·b + c with one rounding where the type has it (IEEE built-ins,
 // MPFR, cpp_bin_float); otherwise two roundings (only types that are not under test).
 template <class S>
 inline S fused_mul_add(const S& a, const S& b, const S& c) {
-  if constexpr (std::is_floating_point_v<S>) {
+  if constexpr (std::is_same_v<S, double> || std::is_same_v<S, float>) {
+    return detail::fma_ieee<S>(a, b, c);
+  } else if constexpr (std::is_floating_point_v<S>) {
     return std::fma(a, b, c);
   } else if constexpr (detail::HasAdlFma<S>) {
     return S(fma(a, b, c));

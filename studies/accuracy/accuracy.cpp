@@ -1,5 +1,5 @@
 // The accuracy study's engine: tasks (one per operation and scalar), threads, statistics,
-// the 4u goal, and the output files. See accuracy.hpp and README.md.
+// the goal (within 2u of the correctly rounded floor), and the output files. See accuracy.hpp and README.md.
 #include "accuracy/accuracy.hpp"
 
 #include <algorithm>
@@ -403,7 +403,10 @@ Result run(const Config& config,
       result.inputs_per_operation = static_cast<std::uint64_t>(r.value);
       break;
     }
-  // The 4u goal: per library algorithm (not naive), in double, over every regime; the peers_
+  // The goal (issue 19): per library algorithm (not naive), in double, the worst over every
+  // regime within 2u of the floor — the correctly rounded reference's worst over the same
+  // regimes, which no algorithm returning doubles can beat (issue 5's 4u goal sat below the
+  // floor of the Euler and rotation-vector outputs, 4.1–6 u, and above others); the peers_
   // comparisons are not library operations (their rot rows repeat a library op's inputs).
   for (const auto& op : ops)
     for (const auto& alg : op.algorithms) {
@@ -430,7 +433,7 @@ Result run(const Config& config,
         if (r.scalar == "double" && r.operation == op.operation && r.algorithm == "correctly-rounded" &&
             r.regime != "all" && r.metric == "max_u" && r.value > g.floor_u)
           g.floor_u = r.value;
-      g.met = g.worst_u <= 4.0 && g.nan_count == 0 && g.throw_count == 0;
+      g.met = g.worst_u <= g.floor_u + kGoalAboveFloorU && g.nan_count == 0 && g.throw_count == 0;
       result.goals.push_back(g);
     }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -501,7 +504,7 @@ nlohmann::ordered_json sidecar(const Result& result, const Config& config, const
                      {"throw_count", g.throw_count}, {"correctly_rounded_max_u", g.floor_u}, {"met", g.met}});
     met += g.met ? 1 : 0;
   }
-  j["goal"] = {{"statement", "every library operation within 4 u (max_u, double, every regime), no NaN, nothing thrown"},
+  j["goal"] = {{"statement", "every library operation within 2 u of the correctly rounded floor (max_u, double, the worst over the regimes against the floor's worst), no NaN, nothing thrown"},
                {"met", met},
                {"of", result.goals.size()},
                {"all_met", met == result.goals.size()},

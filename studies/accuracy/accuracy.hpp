@@ -44,13 +44,15 @@ struct SweepRow {
   double value;
 };
 
-// The 4u goal of issue 5, per library operation (algorithm not naive), in double.
+// The goal (issue 19), per library operation (algorithm not naive), in double: the worst
+// max_u over the regimes within this many u of the floor (floor_u below).
+inline constexpr double kGoalAboveFloorU = 2.0;
 struct Goal {
   std::string operation, algorithm;
   double worst_u;          // max over regimes of max_u (the backward error for Euler outputs)
   std::string worst_regime;
   std::uint64_t nan_count, throw_count;
-  bool met;                // worst_u ≤ 4 and no NaN and nothing thrown
+  bool met;                // worst_u ≤ floor_u + kGoalAboveFloorU, no NaN, nothing thrown
   double floor_u;          // the same worst case for the correctly rounded reference
 };
 

@@ -27,7 +27,8 @@ Errors quaternion_to_matrix(std::mt19937_64& rng, Kind kind, long double d) {
   const rot::Mat3<Mp> ref = rot::to_matrix(promote(q));
   Errors out;
   out.e[0] = guarded([&] { return rotation_error(rot::to_matrix(q), ref); });
-  out.e[1] = guarded([&] { return rotation_error(down<S>(ref), ref); });
+  out.e[1] = guarded([&] { return rotation_error(rot::to_matrix_unit(q), ref); });
+  out.e[2] = guarded([&] { return rotation_error(down<S>(ref), ref); });
   return out;
 }
 
@@ -331,7 +332,7 @@ void add_conversion_ops(std::vector<OpDesc>& ops) {
     d.eval = std::move(eval);
     ops.push_back(std::move(d));
   };
-  add("quaternion_to_matrix", {"rot", "correctly-rounded"}, rotation_regimes, none, ROT_ACC_EVALS(quaternion_to_matrix));
+  add("quaternion_to_matrix", {"rot", "unit", "correctly-rounded"}, rotation_regimes, none, ROT_ACC_EVALS(quaternion_to_matrix));
   add("matrix_to_quaternion", {"rot", "naive-trace", "correctly-rounded"}, rotation_regimes, zero_pi,
       ROT_ACC_EVALS(matrix_to_quaternion));
   add("quaternion_to_axis_angle", {"rot", "naive-acos", "correctly-rounded"}, rotation_regimes, zero_pi,

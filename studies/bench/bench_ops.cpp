@@ -92,7 +92,7 @@ struct RotImpl {
   static V sandwich(const Q& a, const V& x) { return rotate_sandwich(a, x); }
   static V fast(const Q& a, const V& x) { return rotate_fast(a, x); }
   static V aarot(const AA& a, const V& x) { return rotate(a, x); }
-  static M q2m(const Q& a) { return to_matrix(a); }
+  static M q2m(const Q& a) { return to_matrix_unit(a); }  // unit input, as the peers' (to_matrix divides by |q|²)
   static Q m2q(const M& a) { return to_quaternion(a); }
   static Q slerp(const Q& a, const Q& b, S t) { return rot::slerp(a, b, t); }
   static Q normalize(const Q& a) { return rot::normalize(a); }
