@@ -116,6 +116,21 @@ inline const bool cpu_has_fma = [] {
 }();
 #endif
 
+// a·b + c with one rounding by the instruction; only where the CPU has it (else std::fma).
+template <class S>
+inline S fma_hw(S a, S b, S c) {
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__FMA__)
+  if constexpr (std::is_same_v<S, double>) {
+    __asm__("vfmadd231sd %[b], %[a], %[c]" : [c] "+x"(c) : [a] "x"(a), [b] "x"(b));
+    return c;
+  } else if constexpr (std::is_same_v<S, float>) {
+    __asm__("vfmadd231ss %[b], %[a], %[c]" : [c] "+x"(c) : [a] "x"(a), [b] "x"(b));
+    return c;
+  }
+#endif
+  return std::fma(a, b, c);
+}
+
 // a·b + c with one rounding for float and double. Without -mfma (the default x86-64
 // target, -O2), std::fma is a call into libm, and a call per fma cost to_euler(Quaternion)
 // 1.6× glm's time (studies/bench, euler_from_quat: ten fma per call). The instruction is
@@ -124,15 +139,7 @@ inline const bool cpu_has_fma = [] {
 template <class S>
 inline S fma_ieee(S a, S b, S c) {
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__FMA__)
-  if (__builtin_expect(cpu_has_fma, 1)) {
-    if constexpr (std::is_same_v<S, double>) {
-      __asm__("vfmadd231sd %[b], %[a], %[c]" : [c] "+x"(c) : [a] "x"(a), [b] "x"(b));
-      return c;
-    } else if constexpr (std::is_same_v<S, float>) {
-      __asm__("vfmadd231ss %[b], %[a], %[c]" : [c] "+x"(c) : [a] "x"(a), [b] "x"(b));
-      return c;
-    }
-  }
+  if (__builtin_expect(cpu_has_fma, 1)) return fma_hw(a, b, c);
 #endif
   return std::fma(a, b, c);
 }
