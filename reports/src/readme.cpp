@@ -3,6 +3,7 @@
 // arithmetic is taking a maximum over rows and converting units the study states.
 #include "rot_reports/readme.hpp"
 
+#include "bench_ratios.hpp"
 #include "reynolds_summary.hpp"
 #include "sweep.hpp"
 
@@ -545,6 +546,59 @@ std::string peers_differential(const Dataset& d) {
 }
 }  // namespace
 
+// ---- bench (studies/bench/last-run: bench.json at -O2, bench_native.json at -O3 -march=native)
+std::string bench_cell(const std::vector<bench::OpRatios>& r, const std::string& op, const std::string& scalar) {
+  const auto it = std::find_if(r.begin(), r.end(), [&](const auto& x) { return x.op == op && x.scalar == scalar; });
+  if (it == r.end() || !it->worst.present()) return "–";
+  return fmt::format("{:.2f} ({}, {})", it->worst.value, it->worst_mode, bench::peer_label(it->worst.peer));
+}
+
+std::string bench_table(const Dataset& d) {
+  if (!d.bench) throw std::runtime_error("bench.json is missing");
+  const auto o2 = bench::ratios(bench::read(*d.bench));
+  const std::vector<bench::OpRatios> o3 = d.bench_native ? bench::ratios(bench::read(*d.bench_native)) : std::vector<bench::OpRatios>{};
+  std::vector<std::string> ops;
+  for (const auto* list : {&o2, &o3})
+    for (const auto& r : *list)
+      if (std::find(ops.begin(), ops.end(), r.op) == ops.end()) ops.push_back(r.op);
+  std::stable_sort(ops.begin(), ops.end(), [](const std::string& a, const std::string& b) {
+    return std::pair(bench::rank_in(bench::op_order(), a), a) < std::pair(bench::rank_in(bench::op_order(), b), b);
+  });
+  std::string out = "| operation | double -O2 | double -O3n | float -O2 | float -O3n |\n|---|---|---|---|---|\n";
+  int met = 0, of = 0;
+  for (const auto& op : ops) {
+    out += fmt::format("| {} | {} | {} | {} | {} |\n", op, bench_cell(o2, op, "double"), bench_cell(o3, op, "double"),
+                       bench_cell(o2, op, "float"), bench_cell(o3, op, "float"));
+    for (const auto& r : o2)
+      if (r.op == op && r.worst.present()) {
+        ++of;
+        met += r.worst.value <= 1.00;
+      }
+  }
+  out += fmt::format("\nAt -O2, {} of {} (operation, scalar) pairs have a worst-pattern ratio ≤ 1.00{}.\n", met, of,
+                     d.bench_native ? "" : " (bench_native.json is missing: no -O3n columns)");
+  return out;
+}
+
+std::string bench_summary(const Dataset& d) {
+  if (!d.bench) throw std::runtime_error("bench.json is missing");
+  const Json c = d.bench->contains("context") && (*d.bench)["context"].is_object() ? (*d.bench)["context"] : Json::object();
+  auto get = [&](const char* k) -> std::string {
+    if (!c.contains(k)) return "?";
+    return c[k].is_string() ? c[k].get<std::string>() : c[k].dump();
+  };
+  int reps = 0;
+  for (const auto& e : (*d.bench)["benchmarks"])
+    if (e.is_object() && e.contains("repetitions") && e["repetitions"].is_number()) reps = std::max(reps, e["repetitions"].get<int>());
+  const auto bd = bench::read(*d.bench);
+  std::string patterns;
+  for (const auto& m : bench::modes(bd)) patterns += (patterns.empty() ? "" : ", ") + m;
+  return fmt::format("Run of {} (git {}, {}, {} and {}-O3 -march=native; {} × {}): pool of {} inputs, {} repetitions per "
+                     "benchmark (median), patterns {}.\n",
+                     get("date"), get("git_revision"), get("compiler"), get("cxx_flags"), d.bench_native ? "" : "no ",
+                     get("num_cpus"), get("cpu_model"), get("pool_size"), reps, patterns);
+}
+
 std::string render_readme_block(const std::string& name, const Dataset& data) {
   if (name == "accuracy-summary") return accuracy_summary(data);
   if (name == "accuracy-table") return accuracy_table(data);
@@ -561,6 +615,8 @@ std::string render_readme_block(const std::string& name, const Dataset& data) {
   if (name == "peers-table") return peers_table(data);
   if (name == "peers-findings") return peers_findings(data);
   if (name == "peers-differential") return peers_differential(data);
+  if (name == "bench-table") return bench_table(data);
+  if (name == "bench-summary") return bench_summary(data);
   throw std::invalid_argument("unknown generated block '" + name + "'");
 }
 

@@ -159,26 +159,47 @@ Decision decide_c26(Evidence& e) {
   return {v, head + lines};
 }
 
-// ---- C27: speed, from Google Benchmark's bench.json (rot, double, throughput) ----------
+// ---- C27: speed, from Google Benchmark's bench.json (rot, double, every input pattern) -------
+// "Faster" must hold however the operations are used: in every input pattern bench.json has
+// (throughput, latency, window: studies/bench/README.md), as the bench's headline ratio is its
+// worst pattern (issue 19). Throughput is required; the other patterns count when present.
 Decision decide_c27(Evidence& e) {
-  const auto qm = e.bench_ns("quat_mul", "rot", "double", "throughput"), mm = e.bench_ns("mat_mul", "rot", "double", "throughput");
-  const auto mv = e.bench_ns("mat_vec", "rot", "double", "throughput"), qf = e.bench_ns("quat_rotate_fast", "rot", "double", "throughput");
-  const auto qs = e.bench_ns("quat_rotate_sandwich", "rot", "double", "throughput");
-  if (!qm || !mm || !mv || !qf) return {Verdict::not_measured, "bench.json lacks quat_mul, mat_mul, mat_vec or quat_rotate_fast (rot, double): run make bench"};
+  struct Pattern {
+    const char* mode;
+    std::optional<double> qm, mm, qf, mv, qs;
+  };
+  std::vector<Pattern> patterns;
+  for (const char* mode : {"throughput", "latency", "window"}) {
+    Pattern p{mode, e.bench_ns("quat_mul", "rot", "double", mode), e.bench_ns("mat_mul", "rot", "double", mode),
+              e.bench_ns("quat_rotate_fast", "rot", "double", mode), e.bench_ns("mat_vec", "rot", "double", mode),
+              e.bench_ns("quat_rotate_sandwich", "rot", "double", mode)};
+    if (p.qm && p.mm && p.qf && p.mv) patterns.push_back(p);
+    else if (mode == std::string("throughput"))
+      return {Verdict::not_measured, "bench.json lacks quat_mul, mat_mul, mat_vec or quat_rotate_fast (rot, double, throughput): run make bench"};
+  }
   const Costs k = measure_costs();
   e.measured("compose, matrix: mul + add on Counted<double>", static_cast<double>(k.compose_m.mul + k.compose_m.add));
   e.measured("compose, quaternion: mul + add on Counted<double>", static_cast<double>(k.compose_q.mul + k.compose_q.add));
   e.measured("rotate, matrix: mul + add", static_cast<double>(k.rotate_m.mul + k.rotate_m.add));
   e.measured("rotate, quaternion fast form: mul + add", static_cast<double>(k.rotate_fast.mul + k.rotate_fast.add));
-  const bool compose_faster = *qm < *mm, rotate_faster = *qf < *mv;
+  bool compose_faster = true, rotate_faster = true;
+  std::string t = fmt::format("make bench (rot, double, median ns per operation; counted: composing {} as quaternions vs {} as matrices, "
+                              "rotating a vector {} by a quaternion (fast form) vs {} by a matrix)",
+                              counts_text(k.compose_q), counts_text(k.compose_m), counts_text(k.rotate_fast), counts_text(k.rotate_m));
+  for (const Pattern& p : patterns) {
+    const bool c = *p.qm < *p.mm, r = *p.qf < *p.mv;
+    compose_faster = compose_faster && c;
+    rotate_faster = rotate_faster && r;
+    t += fmt::format("; {}: composing {} ns as quaternions vs {} ns as matrices (quaternions {}x {}), rotating {} ns by a quaternion vs {} ns "
+                     "by a matrix ({}x {})",
+                     p.mode, g(*p.qm), g(*p.mm), g(std::max(*p.mm / *p.qm, *p.qm / *p.mm)), c ? "faster" : "slower", g(*p.qf), g(*p.mv),
+                     g(std::max(*p.mv / *p.qf, *p.qf / *p.mv)), r ? "faster" : "slower");
+    if (p.qs) t += fmt::format(", the sandwich q v q* {} ns", g(*p.qs));
+  }
   const Verdict v = compose_faster && rotate_faster ? Verdict::holds : compose_faster || rotate_faster ? Verdict::qualified : Verdict::fails;
-  std::string t = fmt::format(
-      "make bench (rot, double, throughput, median ns per operation): composing two rotations {} ns as quaternions vs {} ns as matrices "
-      "(quaternions {}x {}; counted {} vs {}); rotating a vector {} ns by a quaternion (fast form) vs {} ns by a matrix ({}x {}; counted {} vs {})",
-      g(*qm), g(*mm), g(std::max(*mm / *qm, *qm / *mm)), compose_faster ? "faster" : "slower", counts_text(k.compose_q), counts_text(k.compose_m), g(*qf), g(*mv),
-      g(std::max(*mv / *qf, *qf / *mv)), rotate_faster ? "faster" : "slower", counts_text(k.rotate_fast), counts_text(k.rotate_m));
-  if (qs) t += fmt::format("; the sandwich q v q* {} ns", g(*qs));
-  t += ". Times are this machine's; the ratios are the claim.";
+  t += fmt::format(". Over the {} input pattern(s) measured, composing is faster with quaternions in {}, rotating a vector in {}. "
+                   "Times are this machine's; the ratios are the claim.",
+                   patterns.size(), compose_faster ? "every one" : "not every one", rotate_faster ? "every one" : "not every one");
   return {v, t};
 }
 
@@ -456,7 +477,7 @@ const std::vector<Claim>& claims() {
        "per scalar and normalization policy, per measure (the angle of the composed rotation: the fitted c in c·√N·u; the error of a rotated vector and the distance from the group at the last checkpoint): is the quaternion chain's figure below the matrix chain's beyond the seed spread (min-max over seeds)? holds iff the angle is better in every configuration and so is every other measure; qualified iff the angle is better everywhere but another measure is not; does not hold iff no measure is better anywhere; mixed otherwise",
        "rotcheck study drift --out DIR", decide_c26},
       {"C27", "Quaternions are faster than matrices.", {}, {}, {}, {"bench.json"},
-       "from make bench (rot, double, throughput): holds iff composing and rotating a vector are both faster with quaternions; qualified iff only one is; does not hold iff neither",
+       "from make bench (rot, double, in every input pattern bench.json has: throughput, latency, window): holds iff composing and rotating a vector are both faster with quaternions in every pattern; qualified iff only one of the two is; does not hold iff neither",
        "make bench", decide_c27},
       {"C28", "Quaternions avoid gimbal lock.",
        {"GimbalLock.eulerJacobianLosesRankOnlyAtLock", "GimbalLock.matrixToEulerAtLockIsFlaggedAndReproducesTheRotation",

@@ -3,6 +3,8 @@
 // CPU model), and the registration of the benchmarks (studies/bench/README.md).
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -46,6 +48,33 @@ std::string cpu_model() {
 
 double opaque_zero() { return g_zero; }
 
+std::size_t pool_size() {
+  static const std::size_t n = [] {
+    unsigned log2 = kPoolLog2;
+    if (const char* e = std::getenv("ROT_BENCH_POOL_LOG2")) {
+      const int v = std::atoi(e);
+      if (v < 13 || v > 20) {
+        std::fprintf(stderr, "rot_bench: ROT_BENCH_POOL_LOG2=%s is outside 13..20\n", e);
+        std::exit(2);
+      }
+      log2 = static_cast<unsigned>(v);
+    }
+    return std::size_t{1} << log2;
+  }();
+  return n;
+}
+
+PassOrder pass_order(std::uint64_t seed) {
+  static const bool sequential = [] {
+    const char* e = std::getenv("ROT_BENCH_ORDER");
+    if (!e || std::string(e) == "random") return false;
+    if (std::string(e) == "sequential") return true;
+    std::fprintf(stderr, "rot_bench: ROT_BENCH_ORDER=%s is neither random nor sequential\n", e);
+    std::exit(2);
+  }();
+  return sequential ? PassOrder::sequential(pool_size()) : PassOrder(pool_size(), seed);
+}
+
 }  // namespace rot::bench
 
 int main(int argc, char** argv) {
@@ -68,9 +97,20 @@ int main(int argc, char** argv) {
   benchmark::AddCustomContext("git_revision", ROT_BENCH_GIT_REVISION);
   benchmark::AddCustomContext("variant", ROT_BENCH_VARIANT);
   benchmark::AddCustomContext("cpu_model", rot::bench::cpu_model());
-  benchmark::AddCustomContext("pool_size", std::to_string(rot::bench::kPool));
+  benchmark::AddCustomContext("pool_size", std::to_string(rot::bench::pool_size()));
+  if (const char* e = std::getenv("ROT_BENCH_ORDER")) benchmark::AddCustomContext("order", e);
+  benchmark::AddCustomContext("patterns",
+                              "throughput: independent inputs, random order per pass, results observed per block of 64; "
+                              "latency: dependent chain; window: one call at a time, each result observed before the next "
+                              "call, the whole pool in a random order per pass (studies/bench/README.md)");
   benchmark::AddCustomContext("ns_per_op", "CPU ns per single operation (median aggregate)");
 
+  // Every adapter's results against rot in long double before anything is timed.
+  if (const int bad = rot::bench::validate_op_adapters(); bad != 0) {
+    std::fprintf(stderr, "rot_bench: %d adapter result(s) differ from the reference: nothing timed\n", bad);
+    return 1;
+  }
+  benchmark::AddCustomContext("validated", "every result of every operation and adapter on every pool input, against rot in long double");
   rot::bench::register_op_benchmarks();
 #ifdef ROT_BENCH_REFERENCE
   rot::bench::register_reference_benchmarks();

@@ -57,3 +57,10 @@ rot_add_test(rot_study_reynolds_test
   LABELS study
   LIBS rot_studies
   TIMEOUT 120)
+# The benchmark's input visiting orders (studies/bench/bench_pattern.hpp; the benchmark itself
+# is built only by the release preset, its orders are checked in every build).
+rot_add_test(rot_bench_pattern_test
+  SOURCES bench_pattern_test.cpp
+  LABELS study
+  TIMEOUT 60)
+target_include_directories(rot_bench_pattern_test PRIVATE ${CMAKE_SOURCE_DIR}/studies/bench)

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "../bench_ratios.hpp"
 #include "../figure.hpp"
 #include "common.hpp"
 
@@ -101,55 +102,9 @@ void memory_tables(Section& s, const Dataset& d, const Json* ops) {
   s.table(std::move(t));
 }
 
-struct BenchEntry {
-  std::string op, impl, scalar, mode;
-  double ns = std::nan(""), cv = std::nan(""), items_per_second = std::nan("");
-};
-struct BenchData {
-  std::vector<BenchEntry> entries;  // one per run_name, from its median aggregate
-  int unnamed = 0, without_counter = 0;
-};
-// The median aggregate of each benchmark, its ns_per_op counter, and the cv aggregate's
-// ns_per_op (the relative noise), as API.md "bench.json (by bench)" defines them.
-BenchData read_bench(const Json& b) {
-  BenchData out;
-  std::map<std::string, std::size_t> index;
-  auto fields = [](const std::string& name) {
-    std::vector<std::string> f;
-    std::size_t a = 0;
-    for (std::size_t i = 0; i <= name.size(); ++i)
-      if (i == name.size() || name[i] == '/') {
-        f.push_back(name.substr(a, i - a));
-        a = i + 1;
-      }
-    return f;
-  };
-  for (const char* which : {"median", "cv"})
-    for (const auto& e : b["benchmarks"]) {
-      if (!e.is_object() || e.value("aggregate_name", std::string()) != which) continue;
-      const std::string name = e.value("run_name", e.value("name", std::string()));
-      const auto f = fields(name);
-      if (f.size() != 4) {
-        out.unnamed += which == std::string("median");
-        continue;
-      }
-      const bool has = e.contains("ns_per_op") && e["ns_per_op"].is_number();
-      if (which == std::string("median")) {
-        if (!has) {
-          ++out.without_counter;
-          continue;
-        }
-        BenchEntry be{f[0], f[1], f[2], f[3], e["ns_per_op"].get<double>(), std::nan(""), std::nan("")};
-        if (e.contains("items_per_second") && e["items_per_second"].is_number())
-          be.items_per_second = e["items_per_second"].get<double>();
-        index[name] = out.entries.size();
-        out.entries.push_back(be);
-      } else if (has && index.count(name)) {
-        out.entries[index[name]].cv = e["ns_per_op"].get<double>();
-      }
-    }
-  return out;
-}
+using BenchEntry = bench::Entry;
+using BenchData = bench::Data;
+BenchData read_bench(const Json& b) { return bench::read(b); }
 
 // The operation counts (opcount.json) of rot's code behind a benchmarked operation.
 std::pair<std::string, std::string> opcount_key_of(const std::string& op) {
@@ -199,22 +154,20 @@ void bench_table(Section& s, const Json& b, const std::string& file, const Json*
   std::string note = context_text(b) +
                      " ns/op: the median over the repetitions of the ns_per_op counter (CPU time per single "
                      "operation); noise: the cv aggregate of rot's entry. ratio: rot / the faster of Eigen and glm, same "
-                     "operation, scalar and mode, same file; marked above the 1.10 target (issue 7).";
+                     "operation, scalar and input pattern (mode), same file; marked above 1.00 (issue 19's target: as fast "
+                     "as the fastest peer). Patterns (studies/bench/README.md): throughput, independent inputs in a random "
+                     "order; latency, a dependent chain; window, one call at a time through the whole pool.";
   if (bd.unnamed) note += fmt::format(" {} entries whose names are not op/impl/scalar/mode are not shown.", bd.unnamed);
   if (bd.without_counter) note += fmt::format(" {} median entries without an ns_per_op counter are not shown.", bd.without_counter);
   Table t{"bench-" + file.substr(0, file.find('.')), "Measured speed, ns per operation (" + file + ")", note,
-          {"operation", "scalar", "mode", "rot's op count (opcount.json)", "rot", "Eigen", "glm", "rot / fastest peer", "noise (rot)"}, {}};
+          {"operation", "scalar", "pattern", "rot's op count (opcount.json)", "rot", "Eigen", "glm", "rot / fastest peer", "noise (rot)"}, {}};
   std::vector<std::tuple<std::string, std::string, std::string>> keys;
   for (const auto& [k, v] : by) keys.push_back(k);
-  static const std::vector<std::string> op_order = {"quat_mul", "mat_mul", "mat_vec", "quat_rotate_sandwich", "quat_rotate_fast",
-                                                    "axis_angle_rotate", "quat_to_mat", "mat_to_quat", "slerp", "normalize",
-                                                    "euler_from_quat", "euler_from_mat"};
-  auto op_rank = [&](const std::string& op) {
-    return static_cast<int>(std::find(op_order.begin(), op_order.end(), op) - op_order.begin());
-  };
+  auto op_rank = [&](const std::string& op) { return bench::rank_in(bench::op_order(), op); };
+  auto mode_rank = [&](const std::string& m) { return bench::rank_in(bench::mode_order(), m); };
   std::stable_sort(keys.begin(), keys.end(), [&](const auto& a, const auto& c) {
-    return std::tuple(op_rank(std::get<0>(a)), std::get<0>(a), rank(std::get<1>(a), kScalarOrder), std::get<2>(a)) <
-           std::tuple(op_rank(std::get<0>(c)), std::get<0>(c), rank(std::get<1>(c), kScalarOrder), std::get<2>(c));
+    return std::tuple(op_rank(std::get<0>(a)), std::get<0>(a), rank(std::get<1>(a), kScalarOrder), mode_rank(std::get<2>(a)), std::get<2>(a)) <
+           std::tuple(op_rank(std::get<0>(c)), std::get<0>(c), rank(std::get<1>(c), kScalarOrder), mode_rank(std::get<2>(c)), std::get<2>(c));
   });
   for (const auto& key : keys) {
     const auto& impls = by.at(key);
@@ -233,13 +186,15 @@ void bench_table(Section& s, const Json& b, const std::string& file, const Json*
     const double fastest = std::min(e ? e->ns : std::numeric_limits<double>::infinity(), g ? g->ns : std::numeric_limits<double>::infinity());
     if (r && std::isfinite(fastest)) {
       const double ratio = r->ns / fastest;
-      row.push_back({f2(ratio), ratio > 1.10 ? "num over" : "num"});
+      row.push_back({f2(ratio), ratio > 1.00 ? "num over" : "num"});
     } else {
       row.push_back({"—", "num"});
     }
     row.push_back({r && std::isfinite(r->cv) ? fmt::format("{:.1f} %", 100 * r->cv) : "—", "num"});
     t.rows.push_back(std::move(row));
   }
+  // Folded: the worst-pattern table above is the headline; this one has every number behind it.
+  t.place = Table::Place::folded;
   if (t.rows.empty()) {
     s.paragraph(file + " has no rot/Eigen/glm entries with an ns_per_op median: nothing to show.");
   } else {
@@ -259,12 +214,73 @@ void bench_table(Section& s, const Json& b, const std::string& file, const Json*
   }
 }
 
+// Issue 19's headline: per operation and scalar, rot / the faster of Eigen and glm in each
+// input pattern and the worst of them, at -O2 (bench.json) and -O3 -march=native
+// (bench_native.json) side by side.
+void bench_worst_table(Section& s, const Dataset& d) {
+  struct Build {
+    const char* label;
+    std::vector<bench::OpRatios> ratios;
+    std::vector<std::string> modes;
+  };
+  std::vector<Build> builds;
+  if (d.bench) {
+    const auto bd = bench::read(*d.bench);
+    builds.push_back({"-O2", bench::ratios(bd), bench::modes(bd)});
+  }
+  if (d.bench_native) {
+    const auto bd = bench::read(*d.bench_native);
+    builds.push_back({"-O3n", bench::ratios(bd), bench::modes(bd)});
+  }
+  std::vector<std::pair<std::string, std::string>> keys;
+  for (const auto& b : builds)
+    for (const auto& r : b.ratios)
+      if (std::find(keys.begin(), keys.end(), std::pair(r.op, r.scalar)) == keys.end()) keys.push_back({r.op, r.scalar});
+  std::stable_sort(keys.begin(), keys.end(), [](const auto& a, const auto& c) {
+    return std::tuple(bench::rank_in(bench::op_order(), a.first), a.first, bench::scalar_rank(a.second)) <
+           std::tuple(bench::rank_in(bench::op_order(), c.first), c.first, bench::scalar_rank(c.second));
+  });
+  if (keys.empty()) return;
+  std::vector<std::string> head{"operation", "scalar"};
+  for (const auto& b : builds) {
+    for (const auto& m : b.modes) head.push_back(std::string(b.label) + " " + m);
+    head.push_back(std::string(b.label) + " worst pattern");
+  }
+  Table t{"bench-worst", "Speed: rot / the faster of Eigen and glm, per input pattern, and the worst pattern",
+          "Each cell: rot's median ns per operation over the faster peer's, same operation, scalar, pattern and file "
+          "(bench.json: -O2, the default a user gets; bench_native.json: -O3 -march=native, \"-O3n\"); the faster peer "
+          "is named. worst pattern: the largest ratio over the patterns of that file, the headline ratio of issue 19 "
+          "(target ≤ 1.00). Marked above 1.00. Patterns: throughput, independent inputs visited in a random order; "
+          "latency, a dependent chain; window, one call at a time, each result observed before the next call, through "
+          "the whole pool in a random order (studies/bench/README.md).",
+          head, {}};
+  t.in_summary = true;
+  for (const auto& [op, scalar] : keys) {
+    std::vector<Cell> row{{op, "rowhead"}, {scalar}};
+    for (const auto& b : builds) {
+      const auto it = std::find_if(b.ratios.begin(), b.ratios.end(), [&](const auto& r) { return r.op == op && r.scalar == scalar; });
+      auto cell = [](const bench::Ratio& r, const std::string& extra) -> Cell {
+        if (!r.present()) return {"—", "num"};
+        return {fmt::format("{} ({}{})", f2(r.value), extra, bench::peer_label(r.peer)), r.value > 1.00 ? "num over" : "num"};
+      };
+      for (const auto& m : b.modes) {
+        if (it == b.ratios.end() || !it->by_mode.count(m)) row.push_back({"—", "num"});
+        else row.push_back(cell(it->by_mode.at(m), ""));
+      }
+      row.push_back(it == b.ratios.end() ? Cell{"—", "num"} : cell(it->worst, it->worst_mode + ", "));
+    }
+    t.rows.push_back(std::move(row));
+  }
+  s.table(std::move(t));
+}
+
 void bench_tables(Section& s, const Dataset& d, const Json* ops) {
   if (!d.bench && !d.bench_native) {
     s.paragraph("Speed (C27): not measured: run make bench (it writes bench.json and bench_native.json into the "
                      "study folder).");
     return;
   }
+  bench_worst_table(s, d);
   if (d.bench) bench_table(s, *d.bench, "bench.json", ops);
   else s.paragraph("bench.json (-O2, the default a user gets) is missing: run make bench.");
   if (d.bench_native) bench_table(s, *d.bench_native, "bench_native.json", ops);
@@ -312,23 +328,17 @@ void bench_accuracy_table(Section& s, const Dataset& d) {
                      "benchmarked operations): run rotcheck study accuracy without --only, or with --only peers_.");
     return;
   }
-  std::map<std::tuple<std::string, std::string, std::string>, std::map<std::string, double>> ns;
-  if (d.bench)
-    for (const auto& e : read_bench(*d.bench).entries) ns[{e.op, e.scalar, e.mode}][e.impl] = e.ns;
+  std::vector<bench::OpRatios> speed;
+  if (d.bench) speed = bench::ratios(bench::read(*d.bench));
   auto ratio = [&](const char* op, const std::string& sc, const char* mode) -> Cell {
-    const auto it = ns.find({op, sc, mode});
-    if (it == ns.end() || !it->second.count("rot")) return {"—", "num"};
-    const auto& m = it->second;
-    const char* faster = nullptr;
-    double best = std::numeric_limits<double>::infinity();
-    for (const char* p : {"eigen", "glm"})
-      if (m.count(p) && m.at(p) < best) {
-        best = m.at(p);
-        faster = p;
-      }
-    if (!faster) return {"—", "num"};
-    const double r = m.at("rot") / best;
-    return {fmt::format("{} ({})", f2(r), faster == std::string("eigen") ? "Eigen" : "glm"), r > 1.10 ? "num over" : "num"};
+    const auto it = std::find_if(speed.begin(), speed.end(), [&](const auto& r) { return r.op == op && r.scalar == sc; });
+    if (it == speed.end()) return {"—", "num"};
+    const bool over_patterns = mode == std::string("worst");
+    if (!over_patterns && !it->by_mode.count(mode)) return {"—", "num"};
+    const bench::Ratio& r = over_patterns ? it->worst : it->by_mode.at(mode);
+    if (!r.present()) return {"—", "num"};
+    return {fmt::format("{} ({}{})", f2(r.value), over_patterns ? it->worst_mode + ", " : "", bench::peer_label(r.peer)),
+            r.value > 1.00 ? "num over" : "num"};
   };
   auto acc = [&](const std::string& sc, const std::string& op, const std::string& floor_op, const char* alg) -> Cell {
     const auto it = worst.find({sc, op, alg});
@@ -343,8 +353,8 @@ void bench_accuracy_table(Section& s, const Dataset& d) {
     return c;
   };
   Table t{"bench-accuracy", "Speed beside accuracy: rot, Eigen and glm on the benchmarked operations",
-          std::string("Speed: rot / the faster of Eigen and glm (named), median ns/op of bench.json (-O2), marked above "
-                      "1.10; ") +
+          std::string("Speed: rot / the faster of Eigen and glm (named), median ns/op of bench.json (-O2), in throughput "
+                      "and over the worst input pattern (named), marked above 1.00; ") +
               (d.bench ? "" : "bench.json is missing (run make bench), so no ratios; ") +
               "accuracy: the largest error in u over the accuracy study's inputs (accuracy.csv, peers_ operations: the "
               "bench adapters' exact calls), worst regime named — rotations by the geodesic angle, vectors by the "
@@ -352,13 +362,13 @@ void bench_accuracy_table(Section& s, const Dataset& d) {
               "other angle ranges do not count), normalize by the largest relative error of a component. floor: the "
               "correctly rounded result on the same inputs; in red: more than 100× the floor (digits lost). Euler: ZYX from a quaternion (glm::eulerAngles; Eigen "
               "through toRotationMatrix), XYZ from a matrix.",
-          {"operation", "scalar", "rot / faster peer, throughput", "rot / faster peer, latency", "rot max u", "Eigen max u",
+          {"operation", "scalar", "rot / faster peer, throughput", "rot / faster peer, worst pattern", "rot max u", "Eigen max u",
            "glm max u", "floor"},
           {}};
   for (const Pair& p : pairs) {
     for (const std::string sc : {"double", "float"}) {
       if (!worst.count({sc, p.peers, "rot"})) continue;
-      std::vector<Cell> row{{p.bench, "rowhead"}, {sc}, ratio(p.bench, sc, "throughput"), ratio(p.bench, sc, "latency"),
+      std::vector<Cell> row{{p.bench, "rowhead"}, {sc}, ratio(p.bench, sc, "throughput"), ratio(p.bench, sc, "worst"),
                             acc(sc, p.peers, p.library, "rot"), acc(sc, p.peers, p.library, "eigen"),
                             acc(sc, p.peers, p.library, "glm")};
       const auto fl = worst.find({sc, p.library, "correctly-rounded"});
