@@ -5,6 +5,8 @@
 #   make report    deps, build, run the default studies, render reports/latest/
 #   make asan      the whole test suite under AddressSanitizer + UBSan
 #   make bench     the benchmarks, release preset, results into the report's input folder
+#   make bench-record  record that run in studies/bench/last-run and regenerate the bench
+#                  README's tables from it (studies/bench/README.md, "Last run")
 #   make properties-thorough   every property with at least 10,000 cases
 #   make accuracy-full         the accuracy study at 10^6 inputs per operation and scalar
 #                              (~75 min on 2 cores), then the report again
@@ -27,7 +29,7 @@ ROTCHECK = $(BUILD_DIR)/src/cli/rotcheck
 STUDY_DIR ?= build/studies
 REPORT_DIR ?= reports/latest
 
-.PHONY: all deps configure build test report asan bench properties-thorough accuracy-full reynolds drift-sweep peers clean help
+.PHONY: all deps configure build test report asan bench bench-record properties-thorough accuracy-full reynolds drift-sweep peers clean help
 
 all: build
 
@@ -159,6 +161,18 @@ bench: deps
 	build/release/studies/bench/rot_bench_native --benchmark_out=$(STUDY_DIR)/bench_native.json.tmp --benchmark_out_format=json
 	@mv $(STUDY_DIR)/bench_native.json.tmp $(STUDY_DIR)/bench_native.json
 	@echo "bench: wrote $(STUDY_DIR)/bench.json (-O2) and $(STUDY_DIR)/bench_native.json (-O3 -march=native)"
+
+# The last make bench recorded, as make reynolds and make peers record theirs: the bench
+# README's generated tables read studies/bench/last-run (test readme.numbers_come_from_the_data).
+bench-record: configure
+	@test -f $(STUDY_DIR)/bench.json -a -f $(STUDY_DIR)/bench_native.json || { echo "bench-record: run make bench first"; exit 1; }
+	cmake --build --preset $(PRESET) -j $(JOBS) --target rotcheck
+	@mkdir -p studies/bench/last-run
+	cp $(STUDY_DIR)/bench.json studies/bench/last-run/bench.json.tmp && mv studies/bench/last-run/bench.json.tmp studies/bench/last-run/bench.json
+	cp $(STUDY_DIR)/bench_native.json studies/bench/last-run/bench_native.json.tmp && \
+	  mv studies/bench/last-run/bench_native.json.tmp studies/bench/last-run/bench_native.json
+	$(ROTCHECK) readme --update studies/bench/README.md || true
+	$(ROTCHECK) readme studies/bench/README.md
 
 clean:
 	rm -rf build $(REPORT_DIR)

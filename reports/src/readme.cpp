@@ -599,6 +599,56 @@ std::string bench_summary(const Dataset& d) {
                      get("num_cpus"), get("cpu_model"), get("pool_size"), reps, patterns);
 }
 
+// Issue 19, item 4 (the bench side): per benchmarked operation, rot / the faster peer (worst
+// pattern, double) beside the accuracy study's max u of rot, its correctly rounded floor and
+// the better peer's max u (double, worst regime), from the accuracy.csv / accuracy.json
+// recorded in the same folder; the two git revisions are stated.
+std::string bench_accuracy_table(const Dataset& d) {
+  if (!d.bench) throw std::runtime_error("bench.json is missing");
+  if (d.accuracy.empty() || !d.sidecars.count("accuracy")) throw std::runtime_error("accuracy.csv or accuracy.json is missing");
+  const auto o2 = bench::ratios(bench::read(*d.bench));
+  const std::vector<bench::OpRatios> o3 = d.bench_native ? bench::ratios(bench::read(*d.bench_native)) : std::vector<bench::OpRatios>{};
+  const auto w = worst_by_key(d);
+  auto u = [&](const std::string& op, const std::string& alg) -> std::string {
+    if (op.empty()) return "–";
+    const auto it = w.find({"double", op, alg});
+    if (it == w.end() || !it->second.present) return "–";
+    return it->second.nan ? fmt::format("{} (NaN {})", g3(it->second.max_u), it->second.nan) : g3(it->second.max_u);
+  };
+  auto best_peer = [&](const std::string& op) -> std::string {
+    if (op.empty()) return "–";
+    const Worst* best = nullptr;
+    std::string who;
+    for (const char* p : {"eigen", "glm"}) {
+      const auto it = w.find({"double", op, p});
+      if (it != w.end() && it->second.present && (!best || it->second.max_u < best->max_u)) best = &it->second, who = p;
+    }
+    return best ? fmt::format("{} ({})", g3(best->max_u), bench::peer_label(who)) : "–";
+  };
+  const Json& a = d.sidecars.at("accuracy");
+  const Json* build = json_path(a, "build");
+  const std::string acc_git = build && build->is_object() ? build->value("git_revision", std::string("?")) : "?";
+  const Json c = d.bench->contains("context") && (*d.bench)["context"].is_object() ? (*d.bench)["context"] : Json::object();
+  const std::string bench_git = c.contains("git_revision") && c["git_revision"].is_string() ? c["git_revision"].get<std::string>() : "?";
+  const Json* cfg = json_path(a, "configuration");
+  std::string out = fmt::format(
+      "Speed from bench.json / bench_native.json (git {}); accuracy from accuracy.json (git {}; preset {}, {} inputs per operation and "
+      "scalar, scalars {}){}.\n\n",
+      bench_git, acc_git, cfg && cfg->is_object() ? cfg->value("preset", std::string("?")) : "?", a.value("inputs_per_operation_per_scalar", 0),
+      cfg && cfg->is_object() && cfg->contains("scalars") ? (*cfg)["scalars"].dump() : "?",
+      bench_git == acc_git ? ": the same commit" : ": **not the same commit**");
+  out += "| operation | accuracy operation | rot / fastest peer, double -O2 | double -O3n | rot max u, double | floor | better peer max u |\n"
+         "|---|---|---|---|---|---|---|\n";
+  for (const auto& p : bench::accuracy_pairs()) {
+    const bool benched = std::any_of(o2.begin(), o2.end(), [&](const auto& r) { return r.op == p.bench; });
+    if (!benched) continue;
+    const std::string lib = p.library;
+    out += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", p.bench, lib.empty() ? "–" : "`" + lib + "`", bench_cell(o2, p.bench, "double"),
+                       bench_cell(o3, p.bench, "double"), u(lib, "rot"), u(lib, "correctly-rounded"), best_peer(p.peers));
+  }
+  return out;
+}
+
 std::string render_readme_block(const std::string& name, const Dataset& data) {
   if (name == "accuracy-summary") return accuracy_summary(data);
   if (name == "accuracy-table") return accuracy_table(data);
@@ -617,6 +667,7 @@ std::string render_readme_block(const std::string& name, const Dataset& data) {
   if (name == "peers-differential") return peers_differential(data);
   if (name == "bench-table") return bench_table(data);
   if (name == "bench-summary") return bench_summary(data);
+  if (name == "bench-accuracy-table") return bench_accuracy_table(data);
   throw std::invalid_argument("unknown generated block '" + name + "'");
 }
 

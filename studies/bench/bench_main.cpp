@@ -1,4 +1,4 @@
-// The benchmark program's entry point: defaults for a `make bench` run (10 repetitions,
+// The benchmark program's entry point: defaults for a `make bench` run (8 repetitions,
 // aggregates only, random interleaving), the custom context (compiler, flags, git revision,
 // CPU model), and the registration of the benchmarks (studies/bench/README.md).
 #include <benchmark/benchmark.h>
@@ -79,7 +79,10 @@ PassOrder pass_order(std::uint64_t seed) {
 
 int main(int argc, char** argv) {
   // Defaults first, the user's arguments after them (a later flag overrides an earlier one).
-  std::vector<std::string> defaults = {"--benchmark_repetitions=10",
+  // 8 repetitions (medians of 8, random interleaving) keep `make bench` under 5 minutes on the
+  // shared 2-core VM (issue 19): with 10, the two executables ran 217 s at load 4.7
+  // (2026-12-22), to which the incremental build adds about a minute.
+  std::vector<std::string> defaults = {"--benchmark_repetitions=8",
                                        "--benchmark_report_aggregates_only=true",
                                        "--benchmark_enable_random_interleaving=true",
                                        "--benchmark_min_time=0.02"};

@@ -293,17 +293,6 @@ void bench_tables(Section& s, const Dataset& d, const Json* ops) {
 // accuracy.csv. The floor is the correctly rounded result on the same inputs: the peers_ op's
 // own, or that of the library op whose inputs it shares.
 void bench_accuracy_table(Section& s, const Dataset& d) {
-  struct Pair {
-    const char *bench, *peers, *library;
-  };
-  static const Pair pairs[] = {{"quat_rotate_fast", "peers_rotate_fast", "rotate_fast"},
-                               {"axis_angle_rotate", "peers_rotate_axis_angle", "rotate_rodrigues"},
-                               {"quat_to_mat", "peers_quaternion_to_matrix", "quaternion_to_matrix"},
-                               {"mat_to_quat", "peers_matrix_to_quaternion", "matrix_to_quaternion"},
-                               {"slerp", "peers_slerp", "slerp"},
-                               {"normalize", "peers_normalize", "peers_normalize"},
-                               {"euler_from_quat", "peers_quaternion_to_euler_ZYX", "quaternion_to_euler_ZYX"},
-                               {"euler_from_mat", "peers_matrix_to_euler_XYZ", "matrix_to_euler_XYZ"}};
   // (scalar, operation, algorithm) -> worst regime's max_u, that regime, NaN + thrown count
   struct Worst {
     double max_u = -1;
@@ -365,7 +354,8 @@ void bench_accuracy_table(Section& s, const Dataset& d) {
           {"operation", "scalar", "rot / faster peer, throughput", "rot / faster peer, worst pattern", "rot max u", "Eigen max u",
            "glm max u", "floor"},
           {}};
-  for (const Pair& p : pairs) {
+  for (const bench::AccuracyPair& p : bench::accuracy_pairs()) {
+    if (*p.peers == '\0') continue;  // no peers_ operation in the accuracy study
     for (const std::string sc : {"double", "float"}) {
       if (!worst.count({sc, p.peers, "rot"})) continue;
       std::vector<Cell> row{{p.bench, "rowhead"}, {sc}, ratio(p.bench, sc, "throughput"), ratio(p.bench, sc, "worst"),

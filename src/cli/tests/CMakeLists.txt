@@ -23,5 +23,6 @@ add_test(NAME readme.numbers_come_from_the_data
           ${PROJECT_SOURCE_DIR}/studies/drift/README.md
           ${PROJECT_SOURCE_DIR}/studies/blend/README.md
           ${PROJECT_SOURCE_DIR}/studies/reynolds/README.md ${PROJECT_SOURCE_DIR}/studies/drift/SWEEP.md
-          ${PROJECT_SOURCE_DIR}/properties/peers/README.md ${PROJECT_SOURCE_DIR}/README.md)
+          ${PROJECT_SOURCE_DIR}/properties/peers/README.md ${PROJECT_SOURCE_DIR}/studies/bench/README.md
+          ${PROJECT_SOURCE_DIR}/README.md)
 set_tests_properties(readme.numbers_come_from_the_data PROPERTIES LABELS report)
