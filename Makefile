@@ -171,6 +171,12 @@ bench-record: configure
 	cp $(STUDY_DIR)/bench.json studies/bench/last-run/bench.json.tmp && mv studies/bench/last-run/bench.json.tmp studies/bench/last-run/bench.json
 	cp $(STUDY_DIR)/bench_native.json studies/bench/last-run/bench_native.json.tmp && \
 	  mv studies/bench/last-run/bench_native.json.tmp studies/bench/last-run/bench_native.json
+	@# The accuracy study's outputs of the same study folder, when there are any (make report or
+	@# rotcheck study accuracy --out $(STUDY_DIR)): the README sets them beside the speed and
+	@# says whether both are from the same commit.
+	@rm -f studies/bench/last-run/accuracy.csv studies/bench/last-run/accuracy.json
+	@if [ -f $(STUDY_DIR)/accuracy.csv ] && [ -f $(STUDY_DIR)/accuracy.json ]; then \
+	  cp $(STUDY_DIR)/accuracy.csv $(STUDY_DIR)/accuracy.json studies/bench/last-run/ && echo "bench-record: with $(STUDY_DIR)/accuracy.{csv,json}"; fi
 	$(ROTCHECK) readme --update studies/bench/README.md || true
 	$(ROTCHECK) readme studies/bench/README.md
 

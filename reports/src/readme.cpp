@@ -605,7 +605,9 @@ std::string bench_summary(const Dataset& d) {
 // recorded in the same folder; the two git revisions are stated.
 std::string bench_accuracy_table(const Dataset& d) {
   if (!d.bench) throw std::runtime_error("bench.json is missing");
-  if (d.accuracy.empty() || !d.sidecars.count("accuracy")) throw std::runtime_error("accuracy.csv or accuracy.json is missing");
+  if (d.accuracy.empty() || !d.sidecars.count("accuracy"))
+    return "No accuracy run is recorded beside this bench run (accuracy.csv and accuracy.json in the same folder; make bench-record "
+           "copies them from the study folder when `rotcheck study accuracy` has written them there).\n";
   const auto o2 = bench::ratios(bench::read(*d.bench));
   const std::vector<bench::OpRatios> o3 = d.bench_native ? bench::ratios(bench::read(*d.bench_native)) : std::vector<bench::OpRatios>{};
   const auto w = worst_by_key(d);

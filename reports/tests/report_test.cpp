@@ -288,6 +288,32 @@ TEST(ReaderView, QuickStudiesReport) {
   check_in_chromium(dir);
 }
 
+// Issue 19: the Cost section's headline ratio of an operation is rot / the faster peer in its
+// worst input pattern. The fixture's quat_mul (double) is 1.05 in throughput and latency;
+// a window pattern where rot takes 3.0 ns against Eigen's 2.0 and glm's 2.5 makes it 1.50.
+TEST(CostSection, WorstPatternIsTheLargestRatioOverThePatterns) {
+  const fs::path in = fixture_copy("bench-window");
+  nlohmann::json b = nlohmann::json::parse(slurp(in / "bench.json"));
+  for (const auto& [impl, ns] : std::vector<std::pair<std::string, double>>{{"rot", 3.0}, {"eigen", 2.0}, {"glm", 2.5}}) {
+    const std::string run = "quat_mul/" + impl + "/double/window";
+    b["benchmarks"].push_back({{"name", run + "_median"}, {"run_name", run}, {"run_type", "aggregate"}, {"aggregate_name", "median"},
+                               {"real_time", ns}, {"cpu_time", ns}, {"time_unit", "ns"}, {"ns_per_op", ns}});
+  }
+  std::ofstream(in / "bench.json") << b.dump();
+  const Dataset data = load_dataset(in);
+  const fs::path out = fs::path(ROT_REPORT_TEST_OUT) / "bench-window-report";
+  fs::remove_all(out);
+  const ReportResult r = render_report(data, {in, out, "gnuplot", std::nullopt});
+  const std::string md = slurp(r.summary_md);
+  EXPECT_NE(md.find("| operation | scalar | -O2 throughput | -O2 latency | -O2 window | -O2 worst pattern | -O3n throughput"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| quat_mul | double | 1.05 (Eigen) ⚠ | 1.05 (Eigen) ⚠ | 1.50 (Eigen) ⚠ | 1.50 (window, Eigen) ⚠ |"), std::string::npos)
+      << md;
+  // An operation without the window pattern shows "—" there and the worst of the patterns it has.
+  EXPECT_TRUE(std::regex_search(md, std::regex(R"(\| mat_mul \| double \| [^|]+ \| [^|]+ \| — \| [^|(]+\((throughput|latency), )"))) << md;
+}
+
 TEST(BadInput, TruncatedLastLineIsNamedAndTheRestRenders) {
   const fs::path in = fixture_copy("truncated");
   std::string csv = slurp(in / "drift.csv");

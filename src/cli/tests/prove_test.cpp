@@ -351,3 +351,35 @@ TEST(Readme, aChangedResultFailsTheCheckWithBothValuesAndUpdateRewritesIt) {
 }
 
 }  // namespace
+
+// C27 holds only for what is faster in every input pattern bench.json has (the bench's
+// headline is the worst pattern, issue 19). The fixture has throughput and latency, where
+// composing is faster with quaternions and rotating a vector is not: qualified. A window
+// pattern where composing too is slower with quaternions makes it fail.
+TEST_F(ProveEvidence, c27NeedsQuaternionsFasterInEveryPattern) {
+  const Result plain = run({"prove", "C27", "--json", "--evidence", dir_.string()});
+  ASSERT_EQ(plain.exit_code, 0) << plain.out << plain.err;
+  const nlohmann::json before = nlohmann::json::parse(plain.out).at(0);
+  EXPECT_EQ(before.at("verdict"), "holds-with-qualification") << before.dump();
+
+  const std::filesystem::path d = copy("c27_window");
+  {
+    std::ifstream in(d / "bench.json");
+    nlohmann::json b = nlohmann::json::parse(in);
+    for (const auto& [op, ns] : std::vector<std::pair<std::string, double>>{
+             {"quat_mul", 6.0}, {"mat_mul", 5.0}, {"quat_rotate_fast", 3.0}, {"mat_vec", 2.0}}) {
+      const std::string run_name = op + "/rot/double/window";
+      b["benchmarks"].push_back({{"name", run_name + "_median"}, {"run_name", run_name}, {"run_type", "aggregate"},
+                                 {"aggregate_name", "median"}, {"real_time", ns}, {"cpu_time", ns}, {"time_unit", "ns"}, {"ns_per_op", ns}});
+    }
+    std::ofstream(d / "bench.json", std::ios::trunc) << b.dump();
+  }
+  const Result r = run({"prove", "C27", "--json", "--evidence", d.string()});
+  std::filesystem::remove_all(d);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const nlohmann::json after = nlohmann::json::parse(r.out).at(0);
+  EXPECT_EQ(after.at("verdict"), "does-not-hold") << after.dump();
+  const std::string text = after.at("qualification");
+  EXPECT_NE(text.find("window: composing 6 ns as quaternions vs 5 ns as matrices"), std::string::npos) << text;
+  EXPECT_NE(text.find("Over the 3 input pattern(s) measured"), std::string::npos) << text;
+}
