@@ -1,8 +1,10 @@
-// The benchmark program's entry point: defaults for a `make bench` run (10 repetitions,
+// The benchmark program's entry point: defaults for a `make bench` run (8 repetitions,
 // aggregates only, random interleaving), the custom context (compiler, flags, git revision,
 // CPU model), and the registration of the benchmarks (studies/bench/README.md).
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -46,11 +48,41 @@ std::string cpu_model() {
 
 double opaque_zero() { return g_zero; }
 
+std::size_t pool_size() {
+  static const std::size_t n = [] {
+    unsigned log2 = kPoolLog2;
+    if (const char* e = std::getenv("ROT_BENCH_POOL_LOG2")) {
+      const int v = std::atoi(e);
+      if (v < 13 || v > 20) {
+        std::fprintf(stderr, "rot_bench: ROT_BENCH_POOL_LOG2=%s is outside 13..20\n", e);
+        std::exit(2);
+      }
+      log2 = static_cast<unsigned>(v);
+    }
+    return std::size_t{1} << log2;
+  }();
+  return n;
+}
+
+PassOrder pass_order(std::uint64_t seed) {
+  static const bool sequential = [] {
+    const char* e = std::getenv("ROT_BENCH_ORDER");
+    if (!e || std::string(e) == "random") return false;
+    if (std::string(e) == "sequential") return true;
+    std::fprintf(stderr, "rot_bench: ROT_BENCH_ORDER=%s is neither random nor sequential\n", e);
+    std::exit(2);
+  }();
+  return sequential ? PassOrder::sequential(pool_size()) : PassOrder(pool_size(), seed);
+}
+
 }  // namespace rot::bench
 
 int main(int argc, char** argv) {
   // Defaults first, the user's arguments after them (a later flag overrides an earlier one).
-  std::vector<std::string> defaults = {"--benchmark_repetitions=10",
+  // 8 repetitions (medians of 8, random interleaving) keep `make bench` under 5 minutes on the
+  // shared 2-core VM (issue 19): with 10, the two executables ran 217 s at load 4.7
+  // (2026-12-22), to which the incremental build adds about a minute.
+  std::vector<std::string> defaults = {"--benchmark_repetitions=8",
                                        "--benchmark_report_aggregates_only=true",
                                        "--benchmark_enable_random_interleaving=true",
                                        "--benchmark_min_time=0.02"};
@@ -68,9 +100,20 @@ int main(int argc, char** argv) {
   benchmark::AddCustomContext("git_revision", ROT_BENCH_GIT_REVISION);
   benchmark::AddCustomContext("variant", ROT_BENCH_VARIANT);
   benchmark::AddCustomContext("cpu_model", rot::bench::cpu_model());
-  benchmark::AddCustomContext("pool_size", std::to_string(rot::bench::kPool));
+  benchmark::AddCustomContext("pool_size", std::to_string(rot::bench::pool_size()));
+  if (const char* e = std::getenv("ROT_BENCH_ORDER")) benchmark::AddCustomContext("order", e);
+  benchmark::AddCustomContext("patterns",
+                              "throughput: independent inputs, random order per pass, results observed per block of 64; "
+                              "latency: dependent chain; window: one call at a time, each result observed before the next "
+                              "call, the whole pool in a random order per pass (studies/bench/README.md)");
   benchmark::AddCustomContext("ns_per_op", "CPU ns per single operation (median aggregate)");
 
+  // Every adapter's results against rot in long double before anything is timed.
+  if (const int bad = rot::bench::validate_op_adapters(); bad != 0) {
+    std::fprintf(stderr, "rot_bench: %d adapter result(s) differ from the reference: nothing timed\n", bad);
+    return 1;
+  }
+  benchmark::AddCustomContext("validated", "every result of every operation and adapter on every pool input, against rot in long double");
   rot::bench::register_op_benchmarks();
 #ifdef ROT_BENCH_REFERENCE
   rot::bench::register_reference_benchmarks();
