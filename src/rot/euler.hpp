@@ -334,78 +334,79 @@ inline Mat3<S> to_matrix(const EulerAngles<S>& e) {
 // whole determined combination. The rotation then reproduced differs from the input by the
 // neglected middle-angle distance, ≤ 2 atan(u) ≈ 2u: for β ≈ 0 that combination is α + γ,
 // for β ≈ π it is α − γ (extrinsic) — see the branches below.
-template <Scalar S>
-inline EulerAngles<S> to_euler(const Quaternion<S>& q_in, const EulerSequence& seq) {
+namespace detail {
+// The body of to_euler(Quaternion) below, computed in W (W = S, or double for float) with the
+// lock test at S's rounding level, the angles rounded to S once at the end.
+template <Scalar S, Scalar W>
+inline EulerAngles<S> to_euler_in(const Quaternion<W>& q_in, const EulerSequence& seq) {
   using std::atan2;
   using std::frexp;
   using std::hypot;
   using std::ldexp;
-  detail::require_valid_sequence(seq, "to_euler");
-  detail::require_finite_nonzero(q_in, "to_euler");
 
   // Scale by a power of two (exact) so that the largest component is in [1/2, 1): the
   // products below can then neither overflow nor lose digits to underflow.
   // For a unit quaternion the largest component is already in [1/2, 1) (exponent 0, the
   // scaling is the identity): skip the five libm calls (frexp, ldexp) — same bits.
-  const S m = detail::max_abs(q_in);
+  const W m = detail::max_abs(q_in);
   int exponent = 0;
-  if (!(m >= S(1) / S(2) && m < S(1))) frexp(m, &exponent);
-  const Quaternion<S> q = exponent == 0
+  if (!(m >= W(1) / W(2) && m < W(1))) frexp(m, &exponent);
+  const Quaternion<W> q = exponent == 0
                               ? q_in
-                              : Quaternion<S>{S(ldexp(q_in.w, -exponent)), S(ldexp(q_in.x, -exponent)),
-                                              S(ldexp(q_in.y, -exponent)), S(ldexp(q_in.z, -exponent))};
-  const S v[3] = {q.x, q.y, q.z};
+                              : Quaternion<W>{W(ldexp(q_in.w, -exponent)), W(ldexp(q_in.x, -exponent)),
+                                              W(ldexp(q_in.y, -exponent)), W(ldexp(q_in.z, -exponent))};
+  const W v[3] = {q.x, q.y, q.z};
 
   const std::array<int, 3> ax = detail::applied_axes(seq);
   const int i = ax[0], j = ax[1];
   const bool proper = ax[0] == ax[2];
   const int k = proper ? 3 - i - j : ax[2];
   const int sign = (j == (i + 1) % 3) ? 1 : -1;  // parity of (i, j, k)
-  const S eps_sign = S(sign);
+  const W eps_sign = W(sign);
 
-  S a, b, c, d;
+  W a, b, c, d;
   if (proper) {
     a = q.w;
     b = v[i];
     c = v[j];
-    d = S(eps_sign * v[k]);
+    d = W(eps_sign * v[k]);
   } else {
     // Near lock the small pair (c, d) is a difference of nearly opposite numbers, exact by
     // Sterbenz' lemma; the large pair (a, b) has one rounding of relative size ≤ u.
-    a = S(q.w - v[j]);
-    b = S(v[i] + eps_sign * v[k]);
-    c = S(v[j] + q.w);
-    d = S(eps_sign * v[k] - v[i]);
+    a = W(q.w - v[j]);
+    b = W(v[i] + eps_sign * v[k]);
+    c = W(v[j] + q.w);
+    d = W(eps_sign * v[k] - v[i]);
   }
 
   // IEEE types: √(a² + b²) rather than hypot (a libm call, a third of the time of this
   // function at -O2): with the largest component of q in [1/2, 1), |a|, |b| ≤ 2 cannot
   // overflow, and a² + b² underflows only for a pair below ~√(min normal), which is deep
   // inside the lock tests below either way. ≤ 1.5u against hypot's ≤ 1u.
-  const auto pair_norm = [](const S& y, const S& x) {
-    if constexpr (is_ieee_binary_v<S>) {
-      return sqrt_no_errno(S(y * y + x * x));
+  const auto pair_norm = [](const W& y, const W& x) {
+    if constexpr (is_ieee_binary_v<W>) {
+      return sqrt_no_errno(W(y * y + x * x));
     } else {
-      return S(hypot(y, x));
+      return W(hypot(y, x));
     }
   };
-  const S n_ab = pair_norm(a, b);  // ∝ cos(β/2)
-  const S n_cd = pair_norm(c, d);  // ∝ sin(β/2)
-  const S u = epsilon<S>() / S(2);
-  const S half_pi = pi<S>() / S(2);
+  const W n_ab = pair_norm(a, b);  // ∝ cos(β/2)
+  const W n_cd = pair_norm(c, d);  // ∝ sin(β/2)
+  const W u = W(epsilon<S>()) / W(2);  // the lock test at S's rounding level
+  const W half_pi = W(pi<S>()) / W(2);
 
   EulerAngles<S> out;
   out.seq = seq;
-  const S zero(0);
+  const W zero(0);
   // Angles in the applied (extrinsic) order α, β, γ; α and γ as atan2(y, x) pairs so that the
   // Tait–Bryan sign ε can go into y before the atan2 (keeping the range (−π, π]).
-  S middle, first_y = zero, first_x = S(1), third_y = zero, third_x = S(1);
+  W middle, first_y = zero, first_x = W(1), third_y = zero, third_x = W(1);
   if (n_cd <= u * n_ab) {
     // Lock at β = 0 (TB: −π/2): q = q_i(α + γ), and α + γ = 2θ₊ = arg((a + ib)²).
     // The written third angle is 0, the written first carries 2θ₊.
     out.gimbal_lock = true;
-    middle = proper ? zero : S(-half_pi);
-    const S y = S(S(2) * a * b), x = diff_of_products(a, a, b, b);
+    middle = proper ? zero : W(-half_pi);
+    const W y = W(W(2) * a * b), x = diff_of_products(a, a, b, b);
     if (seq.intrinsic) {
       third_y = y;  // written first = γ (applied last); written third = α = 0
       third_x = x;
@@ -417,19 +418,19 @@ inline EulerAngles<S> to_euler(const Quaternion<S>& q_in, const EulerSequence& s
     // Lock at β = π (TB: +π/2): q = q_i(γ) q_j(π) q_i(α) = q_j(π) q_i(α − γ), and
     // α − γ = −2θ₋ = arg((c − id)²).
     out.gimbal_lock = true;
-    middle = proper ? pi<S>() : half_pi;
-    const S y = S(S(2) * c * d), x = diff_of_products(c, c, d, d);
+    middle = proper ? W(pi<S>()) : half_pi;
+    const W y = W(W(2) * c * d), x = diff_of_products(c, c, d, d);
     if (seq.intrinsic) {
       third_y = y;  // α = 0, γ = 2θ₋
       third_x = x;
     } else {
-      first_y = S(-y);  // γ = 0, α = −2θ₋
+      first_y = W(-y);  // γ = 0, α = −2θ₋
       first_x = x;
     }
   } else {
     // Regular case: both pairs carry information above the rounding level.
     if (proper) {
-      middle = S(S(2) * S(atan2(n_cd, n_ab)));
+      middle = W(W(2) * W(atan2(n_cd, n_ab)));
     } else {
       // Tait–Bryan: rather than 2 atan2(n_cd, n_ab) − π/2 (which rounds an angle near π/2
       // and then subtracts fl(π/2): ≈ 1.5u absolute, and no relative accuracy at β ≈ 0),
@@ -437,28 +438,44 @@ inline EulerAngles<S> to_euler(const Quaternion<S>& q_in, const EulerSequence& s
       // cos β = sin β' = n_cd n_ab/|q|² (expand (a, b, c, d) above): one atan2, the sine's
       // difference of products by Kahan's algorithm. Measured in double against MPFR: max
       // middle-angle error 4.3u with the subtraction, 2.1u with this form.
-      middle = S(atan2(diff_of_products(S(S(2) * q.w), v[j], S(S(2) * eps_sign * v[i]), v[k]),
-                       S(n_cd * n_ab)));
+      middle = W(atan2(diff_of_products(W(W(2) * q.w), v[j], W(W(2) * eps_sign * v[i]), v[k]),
+                       W(n_cd * n_ab)));
     }
     first_y = diff_of_products(b, c, a, d);  // (a + ib)(c − id)
-    first_x = diff_of_products(a, c, S(-b), d);
-    third_y = diff_of_products(a, d, S(-b), c);  // (a + ib)(c + id)
+    first_x = diff_of_products(a, c, W(-b), d);
+    third_y = diff_of_products(a, d, W(-b), c);  // (a + ib)(c + id)
     third_x = diff_of_products(a, c, b, d);
   }
   // Tait–Bryan: γ = ε γ_proper (see above).
-  if (!proper) third_y = S(eps_sign * third_y);
-  const S first = detail::angle_of(first_y, first_x);
-  const S third = detail::angle_of(third_y, third_x);
+  if (!proper) third_y = W(eps_sign * third_y);
+  const S first = S(detail::angle_of(first_y, first_x));
+  const S third = S(detail::angle_of(third_y, third_x));
+  const S middle_s = S(middle);
   if (seq.intrinsic) {
     out.a = third;
-    out.b = middle;
+    out.b = middle_s;
     out.c = first;
   } else {
     out.a = first;
-    out.b = middle;
+    out.b = middle_s;
     out.c = third;
   }
   return out;
+}
+}  // namespace detail
+
+// float is computed in double (its products and differences exact there, the angles
+// rounded once): glibc's atan2f made the float path 1.4× glm's time, slower than double's
+// (studies/bench, euler_from_quat), and the roundings in float cost up to 7.8u.
+template <Scalar S>
+inline EulerAngles<S> to_euler(const Quaternion<S>& q_in, const EulerSequence& seq) {
+  detail::require_valid_sequence(seq, "to_euler");
+  detail::require_finite_nonzero(q_in, "to_euler");
+  if constexpr (std::is_same_v<S, float>) {
+    return detail::to_euler_in<float, double>(Quaternion<double>{q_in.w, q_in.x, q_in.y, q_in.z}, seq);
+  } else {
+    return detail::to_euler_in<S, S>(q_in, seq);
+  }
 }
 
 namespace detail {
