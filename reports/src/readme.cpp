@@ -86,6 +86,24 @@ const Json* goal_of(const Dataset& d, const std::string& op, const std::string& 
   return nullptr;
 }
 
+// The goal of studies/accuracy (issue 19), recomputed from a per_operation entry's numbers
+// rather than read from its "met", so that a run recorded under an earlier rule (issue 5's
+// 4u) is shown under the current one: the worst max over the regimes within 2u of the
+// correctly rounded floor's worst, no NaN, nothing thrown.
+bool goal_met(const Json& g) {
+  if (!g.contains("worst_max_u") || !g.contains("correctly_rounded_max_u") || !g["worst_max_u"].is_number()) return false;
+  return g["worst_max_u"].get<double>() <= g["correctly_rounded_max_u"].get<double>() + 2.0 && g.value("nan_count", 0) == 0 &&
+         g.value("throw_count", 0) == 0;
+}
+
+std::size_t goals_met(const Json& a) {
+  const Json* per = json_path(a, "goal.per_operation");
+  std::size_t n = 0;
+  if (per && per->is_array())
+    for (const auto& g : *per) n += goal_met(g) ? 1 : 0;
+  return n;
+}
+
 const char* const kScalars[] = {"float", "double", "long-double"};
 const char* const kEulerFamilies[] = {"quaternion_to_euler", "matrix_to_euler", "euler_to_quaternion", "euler_to_matrix"};
 
@@ -121,7 +139,7 @@ std::string accuracy_summary(const Dataset& d) {
       cpu && cpu->is_string() ? fmt::format(", {} × {}", cpus && cpus->is_number() ? cpus->dump() : "?", cpu->get<std::string>()) : "",
       cfg && cfg->is_object() ? cfg->value("preset", std::string("?")) : "?", a.value("operations", 0),
       cfg && cfg->is_object() && cfg->contains("scalars") ? (*cfg)["scalars"].size() : 0, a.value("inputs_per_operation_per_scalar", 0),
-      a.value("run_time_seconds", 0.0), a.contains("goal") ? a["goal"].value("met", 0) : 0, a.contains("goal") ? a["goal"].value("of", 0) : 0,
+      a.value("run_time_seconds", 0.0), goals_met(a), a.contains("goal") ? a["goal"].value("of", 0) : 0,
       nan_lib);
 }
 
@@ -139,7 +157,7 @@ std::string accuracy_table(const Dataset& d) {
       std::string floor = "–";
       if (g && g->contains("correctly_rounded_max_u")) floor = g3((*g)["correctly_rounded_max_u"].get<double>());
       else if (const auto it = w.find({"double", op, "correctly-rounded"}); it != w.end() && it->second.present) floor = g3(it->second.max_u);
-      const std::string met = g ? ((*g).value("met", false) ? "yes" : "no") : "";
+      const std::string met = g ? (goal_met(*g) ? "yes" : "no") : "";
       out += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", op, alg, cell(w, "float", op, alg), cell(w, "double", op, alg),
                          cell(w, "long-double", op, alg), floor, met);
     }
@@ -164,7 +182,7 @@ std::string accuracy_euler_table(const Dataset& d) {
         if (const auto it = w.find({s, op, "rot"}); it != w.end() && it->second.present) worst[s] = std::max(worst[s], it->second.max_u);
       if (const Json* g = goal_of(d, op, "rot")) {
         floor = std::max(floor, g->value("correctly_rounded_max_u", 0.0));
-        if (g->value("met", false)) met.push_back(seq);
+        if (goal_met(*g)) met.push_back(seq);
       }
     }
     if (all.empty()) continue;

@@ -158,10 +158,18 @@ Section accuracy_section(const Dataset& d) {
     ops.insert({r.operation, r.algorithm});
   }
   overview(s, d, v, regime_list);
+  // The goal's floor per (operation, metric): the correctly rounded reference's worst over the
+  // regimes, in double (studies/accuracy: a library algorithm within 2u of it meets the goal).
+  std::map<std::pair<std::string, std::string>, double> floor_of;
+  for (const auto& r : d.accuracy)
+    if (r.scalar == "double" && r.algorithm == "correctly-rounded" && r.regime != "all" && (r.metric == "max_u" || r.metric == "backward_max_u")) {
+      double& f = floor_of[{r.operation, r.metric}];
+      f = std::max(f, r.value);
+    }
   s.paragraph("Each cell: maximum / 99.9th percentile of the error in units of u of the scalar, over the inputs "
                    "of that regime; for Euler outputs both the angle error (ill-conditioned at gimbal lock) and the "
-                   "backward error (the rotation rebuilt from the angles) are shown. Cells in double above the "
-                   "library's 4 u goal are marked; NaN counts are shown when non-zero. The peers_ operations measure "
+                   "backward error (the rotation rebuilt from the angles) are shown. Cells in double more than "
+                   "2 u above the correctly rounded floor (the goal: the floor's worst over the regimes) are marked; NaN counts are shown when non-zero. The peers_ operations measure "
                    "Eigen and glm beside rot on the same inputs (their cells are not marked: the goal is rot's); see "
                    "“Speed beside accuracy” under Cost.");
   for (const auto& sc : sorted_unique(scalars, kScalarOrder)) {
@@ -192,9 +200,12 @@ Section accuracy_section(const Dataset& d) {
           const auto nan = v.find({sc, op, alg, rg, "nan_count"});
           const auto thrown = v.find({sc, op, alg, rg, "throw_count"});
           Cell c{g3(mx->second) + (p != v.end() ? " / " + g3(p->second) : ""), "num"};
-          // The 4u goal is the library's: a peer's cells (peers_ operations) are not marked.
+          // The goal is the library's: a peer's cells (peers_ operations) are not marked.
           const bool peer = alg == "eigen" || alg == "glm";
-          if (sc == "double" && !peer && (m.label != std::string("angle")) && !(mx->second <= 4.0)) c.cls += " over";
+          const auto fl = floor_of.find({op, m.max});
+          if (sc == "double" && !peer && alg != "correctly-rounded" && (m.label != std::string("angle")) && fl != floor_of.end() &&
+              !(mx->second <= fl->second + 2.0))
+            c.cls += " over";
           if (nan != v.end() && nan->second != 0) {
             c.text += " · " + count(nan->second) + " NaN";
             c.cls += " bad";
@@ -233,7 +244,7 @@ Section accuracy_section(const Dataset& d) {
     const auto& [sing, sc] = key;
     const auto& by_op = S.at(key);
     Figure f{"sweep-" + sing + "-" + sc, "", "", {}, by_op.size() > 2 ? 3 : static_cast<int>(by_op.size()), 1200, 300};
-    f.shared_key = true;  // every panel: rot, its naive variant, the correctly rounded floor, the 4 u goal
+    f.shared_key = true;  // every panel: rot, its naive variant, the correctly rounded floor
     f.title = fmt::format("Error ({}) vs distance to the singularity “{}” — {}", metric, sing, sc);
     for (const auto& [op, algs] : by_op) {
       std::string naive;
@@ -252,13 +263,12 @@ Section accuracy_section(const Dataset& d) {
         }
         p.series.push_back(std::move(ser));
       }
-      p.guides = {{"4", "4 u (the library's goal in double)"}};
       f.panels.push_back(std::move(p));
     }
     if (sc != "double") f.page = "accuracy-tables.html";  // double inline; the other scalars beside the full tables
     f.caption = "What to look at: toward the singularity (to the left) a naive algorithm (dashed) loses accuracy — "
                 "typically like 1/distance or 1/√distance — while the library's algorithm (rot, solid) should stay flat "
-                "near the 4 u line; the gap is why each accurate algorithm was chosen. One panel per operation.";
+                "within 2 u of the correctly rounded floor; the gap is why each accurate algorithm was chosen. One panel per operation.";
     s.figure(std::move(f));
   }
   return s;
