@@ -92,7 +92,14 @@ inline Quaternion<S> to_quaternion(const Mat3<S>& r) {
   const S half = S(1) / S(2);
   // 1 / (4|q_k|), with the sign that makes w ≥ 0 (q and −q are the same rotation; row[0] is
   // 4 q_k w, and for k = 0 it is t0 > 0). A w of −0 keeps the sign of the pivot.
-  S inv = S(half / root), pivot = S(half * root);  // 4q_k²/(4|q_k|), as √t_k / 2
+  // The pivot as t_k · inv (= 4q_k²/(4|q_k|)) rather than √t_k / 2: then all four components
+  // are row k of 4qqᵀ times the same inv, whose rounding and the square root's scale q by a
+  // few u without turning it: 4.55u → 3.68u worst over 2·10^5 uniform rotations in double
+  // (against 256-bit MPFR), at no cost. What is left is mostly t_k's own rounding (three
+  // sums, up to 5u absolute for t_k ≥ 1, on the pivot component alone): recomputed by
+  // Knuth's TwoSum (about twenty more operations) it gave 2.71u but 1.2–1.3× the time of
+  // the peers (studies/bench, mat_to_quat, 2026-12-22), so it is not taken.
+  S inv = S(half / root), pivot = S(tk * inv);
   if constexpr (std::is_floating_point_v<S>) {
     const S sign = row[0] + S(0);  // −0 + 0 = +0: no flip for w = −0
     inv = std::copysign(inv, sign);
