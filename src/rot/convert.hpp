@@ -248,8 +248,9 @@ inline RotationVector<S> to_rotation_vector(const Quaternion<S>& q) {
     // (the rounding of three components of size ~π). Below θ = 2·atan(1/4) ≈ 0.49 (|V| <
     // w/4) it stays under 1.8u, so the double-double factor is paid for only above.
     detail::dd::DD kk;
-    if (n > p.w * 0.25 && detail::atan2_over_norm_dd(p.w, v.x, v.y, v.z, kk)) {
-      kk = {2.0 * kk.hi, 2.0 * kk.lo};
+    double ks;  // 1 here: |V| > w/4 ≥ 0 is never the tiny |V| with w < 0 that needs a scale
+    if (n > p.w * 0.25 && detail::atan2_over_norm_dd(p.w, v.x, v.y, v.z, kk, ks)) {
+      kk = {2.0 * ks * kk.hi, 2.0 * ks * kk.lo};
       return {{detail::mul_round(kk, v.x), detail::mul_round(kk, v.y), detail::mul_round(kk, v.z)}};
     }
   } else if constexpr (std::is_same_v<S, float>) {

@@ -37,7 +37,8 @@ inline S sinc(const S& x) {
   return S(S(sin(x)) / x);
 }
 
-// atan2(|V|, w)/|V| as a double-double (relative error ~2^-100) for a double quaternion
+// atan2(|V|, w)/|V| = k · k_scale, k a double-double (relative error ~2^-100), k_scale a
+// power of two (1 but for a tiny |V| with w < 0, below), for a double quaternion
 // (w, V), V ≠ 0; false where the double-double path does not apply (|w| or |V| beyond
 // [2^-400, 2^400], or the quotient would overflow), and the caller takes the plain formula.
 // The plain quotient S(atan2(n, w))/n has four roundings — |V| (~1.5u, vec3.hpp), atan2
@@ -50,7 +51,8 @@ inline S sinc(const S& x) {
 //    this covers tiny angles without squaring components that would underflow.
 //  * otherwise |V| and |w| are within 2^30 of each other, and one power-of-two scaling of V
 //    (exact) keeps every square and error term normal.
-inline bool atan2_over_norm_dd(double w, double x, double y, double z, dd::DD& k) {
+inline bool atan2_over_norm_dd(double w, double x, double y, double z, dd::DD& k,
+                               double& k_scale) {
   using std::abs;
   const double aw = abs(w);
   double m = abs(x);
@@ -65,6 +67,7 @@ inline bool atan2_over_norm_dd(double w, double x, double y, double z, dd::DD& k
   const dd::DD n2 = dd::sum_of_squares(x * scale, y * scale, z * scale);
   const dd::DD ns = dd::sqrt(n2);
   const dd::DD n{ns.hi / scale, ns.lo / scale};  // |V|, exact rescaling (lo may go subnormal)
+  k_scale = 1.0;
   if (w > 0.0 && n.hi < 0x1p-30 * aw) {
     if (!dd::in_range(aw)) return false;
     const double r = 1.0 / aw;
@@ -74,6 +77,15 @@ inline bool atan2_over_norm_dd(double w, double x, double y, double z, dd::DD& k
   }
   const double big = n.hi > aw ? n.hi : aw;
   if (!dd::in_range(big) || !(n.hi >= 0x1p-1000)) return false;
+  if (n.hi < 0x1p-400) {
+    // w < 0 and a tiny |V| (log of a rotation near 2π): the quotient ~π/|V| would overflow
+    // the split of the products below (2^27 |k| > max for |k| > 2^996) and give NaN. The
+    // quotient is formed for 2^600 |V| instead (exact), and the caller scales its products
+    // back by 2^600 (exact: k v ~ π is far from overflow).
+    k_scale = 0x1p600;
+    k = dd::div(dd::atan2(n, w), dd::DD{n.hi * 0x1p600, n.lo * 0x1p600});
+    return true;
+  }
   k = dd::div(dd::atan2(n, w), n);
   return true;
 }
@@ -178,8 +190,10 @@ inline Quaternion<S> log(const Quaternion<S>& q) {
     // The metric of log is relative (the vector part is half the rotation vector), so the
     // quotient's ≈ 3.5u of the plain formula counts in every regime: double-double always.
     detail::dd::DD kk;
-    if (detail::atan2_over_norm_dd(q.w, v.x, v.y, v.z, kk))
-      return {ln_norm, detail::mul_round(kk, v.x), detail::mul_round(kk, v.y), detail::mul_round(kk, v.z)};
+    double ks;
+    if (detail::atan2_over_norm_dd(q.w, v.x, v.y, v.z, kk, ks))
+      return {ln_norm, detail::mul_round(kk, v.x) * ks, detail::mul_round(kk, v.y) * ks,
+              detail::mul_round(kk, v.z) * ks};
   } else if constexpr (std::is_same_v<S, float>) {
     // float: the plain formula in double (≈ 3.5 · 2^-53 relative), rounded once to float.
     const double nd = norm(Vec3<double>{v.x, v.y, v.z});
