@@ -403,43 +403,6 @@ template <Scalar S>
 inline Vec3<S> rotate(const AxisAngle<S>& a, const Vec3<S>& v) {
   using std::cos;
   using std::sin;
-  if constexpr (std::is_same_v<S, double>) {
-    // Measured 9.74u (uniform) against a floor of 0.83u (Eigen 6.37u): the rounded axis
-    // n = a/|a| (~1u, amplified 4× through n×(n×v) near π), 2 sin²(θ/2) from a rounded
-    // sine (~1.5u of a term of size 2) and the nested cross products' roundings. Here
-    //   v' = c v + b (n·v) n + s (n × v),  c = cos θ, s = sin θ, b = 1 − c,
-    // with the axis never rounded — (n·v) n = (a·v) a (1 − e) and n × v = (a × v)(1 − e/2)
-    // for |a|² = 1 + e, e ~ u (first order; e² ~ u² dropped) — and b = 1 − c exact in
-    // double-double, so libm's error Δc in c enters as Δc (v − (n·v) n), ≤ 0.5u, not as an
-    // error of b of size 2. Dot, cross and every term are double-double; one rounding per
-    // component. Other axes (|a|² outside [½, 2]) and huge or tiny v take the plain path.
-    using namespace detail::dd;
-    const Vec3<double>& u = a.axis;
-    const DD u2 = sum_of_squares(u.x, u.y, u.z);
-    double mv = std::abs(v.x);
-    if (std::abs(v.y) > mv) mv = std::abs(v.y);
-    if (std::abs(v.z) > mv) mv = std::abs(v.z);
-    if (u2.hi >= 0.5 && u2.hi <= 2.0 && in_range(mv) && is_finite(a.angle)) {
-      const double e = (u2.hi - 1.0) + u2.lo;  // |a|² − 1; u2.hi − 1 exact (Sterbenz)
-      const double c = cos(a.angle), s = sin(a.angle);
-      const DD b = two_sum(1.0, -c);
-      const DD px = two_prod(u.x, v.x), py = two_prod(u.y, v.y), pz = two_prod(u.z, v.z);
-      const DD d = add(add(px, py), pz);                             // a·v
-      const DD bd = mul(b, fast_two_sum(d.hi, d.lo - d.hi * e));     // b (a·v)(1 − e)
-      const DD sg = fast_two_sum(s, -0.5 * s * e);                   // s (1 − e/2)
-      const auto cross_dd = [](double a1, double b2, double a2, double b1) {
-        const DD p = two_prod(a1, b2), q = two_prod(a2, b1);
-        const DD r = two_sum(p.hi, -q.hi);
-        return fast_two_sum(r.hi, r.lo + (p.lo - q.lo));
-      };
-      const auto component = [&](double vi, double ui, const DD& wi) {
-        return add(add(two_prod(c, vi), mul(bd, ui)), mul(sg, wi)).hi;
-      };
-      return {component(v.x, u.x, cross_dd(u.y, v.z, u.z, v.y)),
-              component(v.y, u.y, cross_dd(u.z, v.x, u.x, v.z)),
-              component(v.z, u.z, cross_dd(u.x, v.y, u.y, v.x))};
-    }
-  }
   const Vec3<S> n = detail::unit_axis(a, "rotate(AxisAngle)");
   // sin θ = 2 sin(θ/2) cos(θ/2): one sincos of θ/2 instead of two sines (1.5u relative on
   // sin θ instead of 0.5u; the error of this function is the nested cross product's, ~12u
