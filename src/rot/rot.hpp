@@ -17,3 +17,7 @@
 #include "complex2d.hpp"
 #include "euler.hpp"
 #include "counted.hpp"
+#include "symmetric_eigen.hpp"
+#include "align.hpp"
+#include "mean.hpp"
+#include "spline.hpp"
