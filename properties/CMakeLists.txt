@@ -17,6 +17,9 @@ rot_add_property(rot_properties_slerp
   SOURCES slerp_test.cpp counterexamples_test.cpp uniform_test.cpp)
 rot_add_property(rot_properties_regressions
   SOURCES regressions_test.cpp)
+# Rotations from vectors, means and smooth curves (laws/curves.hpp) with their known answers.
+rot_add_property(rot_properties_curves
+  SOURCES curves_test.cpp curves_known_answers_test.cpp)
 
 # law-power: every law run against a broken implementation (broken/), expected to be falsified
 # for its own reason; double only, a few seconds. Not a rot_properties_* executable: `rotcheck

@@ -10,6 +10,7 @@
 // regime), no shrinking: the first failing case is printed as found.
 #include "broken/algebra.hpp"
 #include "broken/counterexamples.hpp"
+#include "broken/curves.hpp"
 #include "broken/euler.hpp"
 #include "broken/rotation.hpp"
 #include "broken/slerp.hpp"
@@ -18,6 +19,7 @@
 #include "laws/complex.hpp"
 #include "laws/conversions.hpp"
 #include "laws/counterexamples.hpp"
+#include "laws/curves.hpp"
 #include "laws/euler.hpp"
 #include "laws/rotation.hpp"
 #include "laws/slerp.hpp"
@@ -304,6 +306,74 @@ TEST(LawPower, counterExamplesAreAcceptedWithTheLibrary) {
   EXPECT_TRUE(falsified_for(run_property(test_id(), &counterexamples::multiplicationCommutes<double>, law_power_params()), "[C11 counterexample]"));
   EXPECT_TRUE(falsified_for(run_property(test_id(), &counterexamples::elementwiseMatrixBlendStaysOrthonormal<double>, law_power_params()), "[C5 counterexample]"));
   EXPECT_TRUE(falsified_for(run_property(test_id(), &counterexamples::linearEulerInterpolationIsTheGeodesic<double>, law_power_params()), "[C2 counterexample]"));
+}
+
+// ---- VectorAlignment, RotationMean, RotationCurves (laws/curves.hpp) ----------------------------
+TEST(LawPower, rotationBetweenIsAccurateAndFlagsAntiparallel_textbook) {
+  expect_caught(&curves::rotationBetweenIsAccurateAndFlagsAntiparallel<double, broken::RotationBetweenTextbook>,
+                {"rotation_between against the oracle", "rotation_between returned NaN/inf"});
+}
+TEST(LawPower, rotationBetweenIsAccurateAndFlagsAntiparallel_antiparallelIdentity) {
+  expect_caught(&curves::rotationBetweenIsAccurateAndFlagsAntiparallel<double, broken::RotationBetweenAntiparallelIdentity>,
+                "exactly antiparallel vectors not flagged");
+}
+TEST(LawPower, alignVectorsRecoversAKnownRotation_wrongCrossSign) {
+  expect_caught(&curves::alignVectorsRecoversAKnownRotation<double, broken::AlignWrongCrossSign>,
+                {"align_vectors against the known rotation", "degenerate set, b0 not taken to a0"});
+}
+TEST(LawPower, alignVectorsRecoversAKnownRotation_firstPairOnly) {
+  expect_caught(&curves::alignVectorsRecoversAKnownRotation<double, broken::AlignFirstPairOnly>,
+                {"align_vectors against the known rotation", "align_vectors: collinear set flagged as none"});
+}
+TEST(LawPower, chordalMeanIsTheTopEigenvector_naiveSum) {
+  expect_caught(&curves::chordalMeanIsTheTopEigenvector<double, broken::MeanNaiveSum>, "chordal_mean against the oracle");
+}
+TEST(LawPower, chordalMeanIsTheTopEigenvector_alignedSum) {
+  expect_caught(&curves::chordalMeanIsTheTopEigenvector<double, broken::MeanAlignedSum>, "chordal_mean against the oracle");
+}
+TEST(LawPower, chordalMeanIsTheTopEigenvector_ignoresWeights) {
+  expect_caught(&curves::chordalMeanIsTheTopEigenvector<double, broken::MeanIgnoresWeights>, "chordal_mean against the oracle");
+}
+TEST(LawPower, chordalMeanIsInvariantAndOptimal_naiveSum) {
+  // The plain sum is invariant under both (g Σ q = Σ g q), but with mixed signs not optimal.
+  expect_caught(&curves::chordalMeanIsInvariantAndOptimal<double, broken::MeanNaiveSum>, "chordal cost of the mean above that of an input");
+}
+TEST(LawPower, chordalMeanIsInvariantAndOptimal_firstInput) {
+  expect_caught(&curves::chordalMeanIsInvariantAndOptimal<double, broken::MeanIsFirstInput>,
+                {"chordal_mean of permuted inputs", "chordal cost of the mean above that of an input"});
+}
+TEST(LawPower, geodesicMeanSatisfiesTheFirstOrderCondition_oneStep) {
+  expect_caught(&curves::geodesicMeanSatisfiesTheFirstOrderCondition<double, broken::GeodesicMeanOneStep>, "geodesic_mean: first-order condition");
+}
+TEST(LawPower, geodesicMeanSatisfiesTheFirstOrderCondition_chordal) {
+  expect_caught(&curves::geodesicMeanSatisfiesTheFirstOrderCondition<double, broken::GeodesicMeanIsChordal>, "geodesic_mean: first-order condition");
+}
+TEST(LawPower, squadPassesThroughItsKeysAndIsC1_withoutTangents) {
+  expect_caught(&curves::squadPassesThroughItsKeysAndIsC1<double, broken::SquadWithoutTangents>, "squad: velocity jump at a key");
+}
+TEST(LawPower, squadPassesThroughItsKeysAndIsC1_controlSign) {
+  expect_caught(&curves::squadPassesThroughItsKeysAndIsC1<double, broken::SquadControlSign>, "squad: velocity jump at a key");
+}
+TEST(LawPower, squadPassesThroughItsKeysAndIsC1_withoutSignContinuity) {
+  expect_caught(&curves::squadPassesThroughItsKeysAndIsC1<double, broken::SquadWithoutSignContinuity>, "squad: velocity jump at a key");
+}
+TEST(LawPower, squadReducesToSlerpOnAGeodesic_previousLogReversed) {
+  expect_caught(&curves::squadReducesToSlerpOnAGeodesic<double, broken::SquadPreviousLogReversed>, "squad against slerp on the geodesic");
+}
+TEST(LawPower, splinePassesThroughItsKeysAndIsC2_catmullRomRates) {
+  expect_caught(&curves::splinePassesThroughItsKeysAndIsC2<double, broken::SplineCatmullRomRates>, "spline: acceleration jump at a key");
+}
+TEST(LawPower, splinePassesThroughItsKeysAndIsC2_withoutInverseJacobian) {
+  expect_caught(&curves::splinePassesThroughItsKeysAndIsC2<double, broken::SplineWithoutInverseJacobian>, "spline: velocity jump at a key");
+}
+TEST(LawPower, splinePassesThroughItsKeysAndIsC2_oneIteration) {
+  expect_caught(&curves::splinePassesThroughItsKeysAndIsC2<double, broken::SplineOneIteration>, "spline: acceleration jump at a key");
+}
+TEST(LawPower, splinePassesThroughItsKeysAndIsC2_worldFrame) {
+  expect_caught(&curves::splinePassesThroughItsKeysAndIsC2<double, broken::SplineWorldFrameEvaluation>, "spline: evaluation against the oracle's");
+}
+TEST(LawPower, splineReducesToSlerpOnAGeodesic_worldFrame) {
+  expect_caught(&curves::splineReducesToSlerpOnAGeodesic<double, broken::SplineWorldFrameEvaluation>, "spline against slerp on the geodesic");
 }
 
 }  // namespace

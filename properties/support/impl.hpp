@@ -13,6 +13,7 @@
 #include <rot/rot.hpp>
 
 #include <random>
+#include <vector>
 
 namespace rot_props {
 
@@ -54,6 +55,29 @@ struct RotImpl {
   // orthonormalize.hpp
   template <class... A> static auto nearest_rotation(const A&... a) { return rot::nearest_rotation(a...); }
   template <class... A> static auto gram_schmidt(const A&... a) { return rot::gram_schmidt(a...); }
+  // align.hpp, mean.hpp, spline.hpp (vectors in, as the laws hold them)
+  template <class... A> static auto rotation_between(const A&... a) { return rot::rotation_between(a...); }
+  template <class S>
+  static rot::Alignment<S> align_vectors(const std::vector<rot::Vec3<S>>& a, const std::vector<rot::Vec3<S>>& b, const std::vector<S>& w) {
+    return rot::align_vectors<S>(a, b, w);
+  }
+  template <class S>
+  static rot::RotationMean<S> chordal_mean(const std::vector<rot::Quaternion<S>>& q, const std::vector<S>& w) {
+    return rot::chordal_mean<S>(q, w);
+  }
+  template <class S>
+  static rot::RotationMean<S> geodesic_mean(const std::vector<rot::Quaternion<S>>& q, const std::vector<S>& w) {
+    return rot::geodesic_mean<S>(q, w);
+  }
+  template <class S>
+  static rot::Squad<S> make_squad(const std::vector<rot::Quaternion<S>>& keys) {
+    return rot::make_squad<S>(keys);
+  }
+  template <class S>
+  static rot::RotationSpline<S> make_rotation_spline(const std::vector<S>& times, const std::vector<rot::Quaternion<S>>& keys) {
+    return rot::make_rotation_spline<S>(times, keys);
+  }
+  template <class... A> static auto evaluate(const A&... a) { return rot::evaluate(a...); }
   // random.hpp
   template <class S> static rot::Quaternion<S> random_rotation(std::mt19937_64& rng) { return rot::random_rotation<S>(rng); }
 };

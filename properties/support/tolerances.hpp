@@ -315,3 +315,144 @@ inline constexpr double gram_schmidt_rejection = 7.7;
 // products (0.5ε relative each) and the sum (0.5ε of the result): ≤ 1ε of |(1 − t)a0| + |t a1|.
 inline constexpr double lerp_euler = 1.01;
 }  // namespace rot_props::tol
+
+namespace rot_props::tol {
+// ---- rotations from vectors, means, curves (align.hpp, mean.hpp, spline.hpp) -------------------
+// rotation_between(a, b) against unit(|a||b| + a·b, a × b) of the exact inputs, per component.
+// The scaling by powers of two is exact. |a|, |b| relative 2.55ε each (tol::norm), their
+// product 5.6ε; a·b absolute γ_3|a||b| = 1.5ε|a||b|; a × b each component 1.5ε (Kahan's
+// algorithm: 2u where it cancels, 3u elsewhere, align.hpp cross_component).
+// a·b ≥ 0: w = |a||b| + a·b ≥ |a||b|, relative ≤ 5.6 + 1.5 + 0.5 = 7.6ε. a·b < 0:
+// w = |v|²/(|a||b| − a·b): |v|² relative 2·1.5ε + 0.5ε (squares) + γ_2 = 4.5ε, the
+// denominator ≥ |a||b| relative 5.6 + 1.5 + 0.5 = 7.6ε, the quotient 0.5ε: 12.6ε. A vector
+// whose components carry relative errors ≤ δ has its direction off by ≤ δ (the chord between
+// the unit vectors is ≤ the angle ≤ δ), then normalize's 2.55ε: ≤ 12.6 + 2.55 = 15.2ε.
+inline constexpr double rotation_between = 15.2;
+// Exactly antiparallel: the returned half turn's axis n = a × e_k/|a × e_k| (a scaled
+// exactly): the cross product has one exact zero and two negations, the norm 2.55ε and the
+// division 0.5ε; n·â is then ≤ 3.05ε·|â|·√3 and its rotation of â differs from −â by
+// ≤ 2|n·â| + 2|Δn| ≤ 2·5.3 + 2·3.05 = 16.7ε (per component of the unit vectors).
+inline constexpr double antiparallel_axis = 5.3;
+inline constexpr double antiparallel_image = 16.7;
+
+// The Jacobi solver (symmetric_eigen.hpp): one plane rotation applied to A in floating point
+// is an exact orthogonal similarity of A + F with ‖F‖_F ≤ 4ε‖A‖_F (t, c, s, τ to 3u between
+// them, the updates a − s(b + τa) with 3 roundings each relative to the entries, and the
+// non-orthogonality c² + s² − 1 ≤ 3u of the computed pair); the accumulated V inherits the
+// same. At most 6 rotations per sweep of a 4×4 matrix: backward error ≤ 24ε·sweeps·‖A‖_F.
+inline constexpr double jacobi_per_sweep = 24.0;
+// An eigenvector whose eigenvalue is separated from the rest by g moves by ≤ ‖E‖₂/g under a
+// perturbation E (Davis–Kahan sin θ); the unit vector's components move by ≤ sin θ (2-norm).
+
+// align_vectors against the known rotation R of noiseless data aᵢ = R bᵢ rounded to S,
+// W = Σ wᵢ|aᵢ||bᵢ|, N pairs. K is linear in B = Σ wᵢaᵢbᵢᵀ and each pair's share Kᵢ = −L(aᵢ)R(bᵢ)
+// (L, R the matrices of left and right multiplication) has ‖Kᵢ‖_F = 2|aᵢ||bᵢ| (L(âᵢ) is
+// orthogonal, ‖R(b)‖_F = 2|b|), so an error of size δ|aᵢ||bᵢ| in a rank-one share costs 2δ.
+// The rounding of aᵢ (u|aᵢ| in 2-norm): ‖ΔK‖_F ≤ 2u·W = 1εW. Forming B: each product (wᵢaᵣ)b_c
+// 2u, the N-term sums γ_{N−1}: ≤ (N + 1)u·W in ‖·‖_F, ×2 through K: (N + 1)εW; K's own sums of
+// ≤ 3 entries of B: 2u of ‖K‖_F ≤ 2W: 2εW. Jacobi: 24ε·sweeps·‖K‖_F ≤ 48ε·sweeps·W. The
+// eigenvector then moves by ≤ (all that)/g, g the gap of K's top eigenvalue (for noiseless
+// data 2(μ₂ + μ₃), μ the eigenvalues of Σ wᵢbᵢbᵢᵀ, computed in the oracle), plus normalize's
+// 2.55ε (the formula below rounds N + 3 up to N + 6):
+//   ((1 + N + 5 + 48·sweeps)·W/g + 2.55)ε.
+inline double align_vectors(int pairs, int sweeps, double w_over_gap) {
+  return (1.0 + pairs + 5.0 + 2 * jacobi_per_sweep * sweeps) * w_over_gap + 2.55;
+}
+// The cost Σ wᵢ|aᵢ − R bᵢ|² returned for noiseless data, relative to W: Σ wᵢ(|aᵢ|² + |bᵢ|²)
+// (the squares γ_3 and the N-term sum γ_N relative to 2W: ≤ (N + 3)εW), minus 2λ (λ within
+// the Jacobi backward error 48ε·sweeps·W, doubled: 96ε·sweeps·W, and its rounding 1εW); the
+// true cost of the rounded data is ≤ Σ wᵢ(u|aᵢ|)² ≪ εW. With 6εW of room for K's formation
+// error entering λ (‖ΔK‖₂ ≤ (N + 3)εW from above, through 2λ: that is in the N term twice):
+//   (N + 10 + 96·sweeps)εW.
+inline double align_cost(int pairs, int sweeps) { return pairs + 10.0 + 4 * jacobi_per_sweep * sweeps; }
+
+// chordal_mean against the oracle's top eigenvector of M = Σ wᵢq̂ᵢq̂ᵢᵀ (q̂ᵢ exact unit), Σw = W.
+// normalize(qᵢ) ≤ 2.55ε per component, 5.1ε in 2-norm, moves q̂q̂ᵀ by ≤ 10.2ε in ‖·‖_F; the
+// products (wᵢc_r)c_k 2u and the N-term sums γ_{N−1}: (N + 1)u·W; Jacobi 24ε·sweeps·‖M‖_F,
+// ‖M‖_F ≤ W. Through the gap g (bounded below in the oracle by 2λ₁ − tr M: λ₂ ≤ tr M − λ₁),
+// plus the final normalize 2.55ε:
+//   ((10.2 + (N + 1)/2 + 24·sweeps)·W/g + 2.55)ε.
+// An input set rotated on the left by g in S (g·qᵢ rounded: 2ε per component, 4ε in 2-norm)
+// adds 8ε·W/g.
+inline double chordal_mean(int n, int sweeps, double w_over_gap) {
+  return (10.2 + (n + 1) / 2.0 + jacobi_per_sweep * sweeps) * w_over_gap + 2.55;
+}
+inline constexpr double mean_left_product = 8.0;
+// The chordal cost of the result against that of every input, Σ wᵢ(1 − (qᵢ·m)²) in the
+// oracle: it exceeds the optimum by ≤ λ₁·|Δm|², second order; allowed 1ε·W (the cost of an
+// input can equal the optimum's, e.g. for identical inputs).
+inline constexpr double chordal_cost = 1.0;
+// geodesic_mean: the first-order condition |Σ wᵢ log(m⁻¹qᵢ)|/W (rotation vectors, oracle) at
+// the returned m, relative to 1 + the largest input angle from m (Θ). The computed step δ
+// carries the rounding e of the logs: the product m*qᵢ (γ_4 = 2ε per component, 4ε in 2-norm)
+// through log (rotation vector: ×2, and φ/sin φ ≤ 1.1 for φ ≤ 1/2): 8.8ε, the log's own
+// rounding (atan2, norm, ÷: 4.5ε relative to the angle ≤ Θ, ×2): 9εΘ, the weighted sum
+// γ_N·Θ: (N/2)εΘ — |e| ≤ (8.8 + (9 + N/2)Θ)ε. The iteration stops at |δ| ≤ 256ε not halving,
+// or ≤ ε: there the residual gradient is ≤ 2|e| (the step is noise-dominated, at most as
+// large again as the rounding, and the contraction of the step for clustered data ≤ 1/2),
+// or ≤ ε + |e|; the last step's own rounding (exp, product, normalize: ≤ 7ε in angle,
+// ×2 as a rotation vector) adds 14ε. Total ≤ (2·8.8 + 14 + (18 + N)Θ)ε ≤ (32 + N)(1 + Θ)ε.
+inline double geodesic_gradient(int n) { return 32.0 + n; }
+
+// squad's control points sᵢ = qᵢ exp(−(Lᵢ₊ + Lᵢ₋)/4), keys ≤ 1 rad apart (half-angles ≤ 1/2):
+// each L = log(qᵢ* qᵢ±₁): the product 4ε in 2-norm, through log (φ/sin φ ≤ 1.05) 4.2ε, the
+// log's own rounding ≤ 4.5ε·φ ≤ 2.3ε: 6.5ε; the sum/4: 3.25ε + 0.5ε; exp ≤ 2ε; the product
+// with qᵢ 4ε (2-norm); normalize 5.1ε (2-norm): ≤ 14.9ε in 2-norm.
+inline constexpr double squad_control = 14.9;
+// The velocity jump of squad at a key, in the oracle on the rounded keys and control points:
+// from the right ω = 2(Lᵢ₊ + 2 log(qᵢ*sᵢ)), from the left ω = 2(−Lᵢ₋ − 2 log(qᵢ*sᵢ)) (Dam et
+// al. 1998 §6.2), equal for the exact sᵢ. An error Δ of sᵢ (2-norm) moves log(qᵢ*sᵢ) by ≤ Δ
+// (near the identity), each side's ω by 4Δ, the jump by 8Δ ≤ 8·14.9 = 120ε (rad per unit
+// parameter).
+inline constexpr double squad_velocity_jump = 8 * squad_control;
+// squad of two keys or of keys on one geodesic at equal steps against the oracle's slerp
+// along it: the inner slerps 20ε each (tol::slerp), the control points within 14.9ε of the
+// keys (they equal them exactly in exact arithmetic) — the outer slerp between two points
+// ≤ 20 + 14.9ε apart moves its result by no more than that — and its own 20ε; the keys are
+// the geodesic points rounded (0.5ε per component, ≤ 1ε in 2-norm, ×1 through slerp):
+// 20 + 14.9 + 20 + 1 + 20 = 76ε.
+inline constexpr double squad_is_slerp = 76.0;
+
+// The cubic spline, segment of length h from angle vector θ (|θ| ≤ 2) with end rates ωa, ωb,
+// v = J(θ)⁻¹ωb (|v| ≤ 1.1|ωb|): each coefficient a = (−2θ + h(ωa + v))/h³, b = (3θ −
+// h(2ωa + v))/h² is formed with ≤ 6u = 3ε relative to M_a = (2|θ| + h|ωa| + h|v|)/h³, resp.
+// M_b = (3|θ| + 2h|ωa| + h|v|)/h² (the numerator's 3 roundings, h³ 2, the quotient 1); c = ωa
+// exactly. θ itself: log of the product qᵢ*qᵢ₊₁ (4ε 2-norm, ×1.1, ×2) and its own rounding
+// (4.5ε relative, ×2): ≤ 8.8 + 9|θ| ≤ 27ε in angle for |θ| ≤ 2.
+// C⁰: the end of the segment q exp(p(h)/2) against the next key: |Δp(h)| ≤ h³ΔA + h²ΔB =
+// 3ε(5|θ| + 3h|ωa| + 2h|v|), with θ's error, halved (quaternion of the rotation vector):
+//   ≤ (7.5|θ| + 4.5h|ωa| + 3.3h|ωb| + 13.5)ε.
+inline double spline_key(double theta, double h_wa, double h_wb) { return 7.5 * theta + 4.5 * h_wa + 3.3 * h_wb + 13.5; }
+// C¹: ω from the left J(p(h))ṗ(h) against ωb: ṗ(h) = 3ah² + 2bh + c carries 3h²·3εM_a + 2h·3εM_b
+// = ε(36|θ|/h + 21|ωa| + 15|v|); v itself (J⁻¹ applied in S: cross products γ_2, k to a few u,
+// sums: ≤ 5ε|ωb| for |θ| ≤ 2); ‖J‖ ≤ 1; J(p(h)) vs J(θ) moves it by ½|Δp||v|, second order:
+//   ≤ (36|θ|/h + 21|ωa| + 22|ωb|)ε.
+inline double spline_c1(double theta_over_h, double wa, double wb) { return 36 * theta_over_h + 21 * wa + 22 * wb + 1; }
+// C²: α from the left J p̈(h) + N against 2b of the next segment (equal for the exact
+// solution: the spline's equations are this equality). p̈(h) = 6ah + 2b: 18hεM_a + 6εM_b =
+// ε(54|θ| + 30h|ωa| + 24h|v|)/h²; v's error through 4v/h: 20ε|ωb|/h; on the right 2b's 6εM_b =
+// ε(18|θ'| + 12h'|ωb| + 7h'|ωc|)/h'² and its v: 10ε|ωc|/h'; the solve's rounding (the rhs
+// 6θ/h² terms and N, 3 roundings: 9ε of each; the block elimination's backward error a few ε
+// of |M||ω| ≤ 12W(1/h + 1/h'), W = max|ω|: ≤ 48εW(1/h + 1/h')); the stop at a change ≤ 256εW
+// moves the residual by N's Lipschitz constant ≤ |θ||v|/3 per unit ω: 94ε|θ|W²; the FD and N
+// at the perturbed ṗ: second order. With Θ₂ = |θ|/h² + |θ'|/h'², W₁ = W(1/h + 1/h'):
+//   ≤ (63Θ₂ + 130W₁ + 94|θ|W² + 9|N|)ε.
+inline double spline_c2(double theta_h2, double w_h, double theta_w2, double n_term) {
+  return 63 * theta_h2 + 130 * w_h + 94 * theta_w2 + 9 * n_term + 1;
+}
+// The library's evaluation at an inner point against the oracle's evaluation of the same
+// coefficients: p(τ) by Horner (3 products and 2 sums per component relative to the sum of
+// the terms' sizes: 2.5ε·(|a|τ³ + |b|τ² + |c|τ)), halved, exp (2ε), the product with the key
+// (2ε per component) and normalize (2.55ε): ≤ (1.25P + 6.6)ε, P = |a|τ³ + |b|τ² + |c|τ.
+inline double spline_evaluate(double p_size) { return 1.25 * p_size + 6.6; }
+// The spline of two keys, or of keys on one geodesic at angle steps proportional to the time
+// steps (θᵢ/hᵢ = ω for all i), against the oracle's slerp: in exact arithmetic every rate is ω
+// and a = b = 0. The keys are the geodesic's points rounded (0.5ε per component), so each θᵢ
+// is off by ≤ 27ε (θ's error above, in angle); the solve reproduces ω to its rounding and stop
+// (≤ 256ε·|ω| relative, at most 48ε|ω| for the block elimination in practice); then on each
+// segment a, b are ≤ 3εM + (those differences)/h², and p(τ) deviates from the geodesic's
+// rotation vector by ≤ 3ε(5|θ| + 5h|ω|) + 2·27ε + 2·48ε|θ| = (54 + 126|θ|)ε with h|ω| = |θ|.
+// Halved in the quaternion, plus evaluate's 6.6ε and the keys' 1ε (the oracle starts at the
+// rounded first key): ≤ (35 + 63Θ)ε, Θ the largest segment angle. (Measured: ≤ 1.5ε.)
+inline double spline_is_slerp(double theta) { return 35 + 63 * theta; }
+}  // namespace rot_props::tol

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "distance.hpp"
 #include "error.hpp"
 #include "quaternion.hpp"
 #include "scalar.hpp"
@@ -68,6 +69,30 @@ Vec3<S> scaled_to_unit_binade(const Vec3<S>& v) {
   return {S(ldexp(v.x, -e)), S(ldexp(v.y, -e)), S(ldexp(v.z, -e))};
 }
 
+// a·b − c·d with a relative error ≤ 2u where it cancels (and ≤ 3u elsewhere), for every
+// scalar: Kahan's algorithm (scalar.hpp, diff_of_products) for the built-in types, whose fma
+// is correctly rounded; for the others (cpp_bin_float's fma rounds twice, which turns Kahan's
+// algorithm into the plain difference — measured: an error of 6e46 ε for vectors 2^-160 rad
+// from antiparallel) the same algorithm with its two FMAs emulated by exact products
+// (two_prod, distance.hpp): c·d = w + e₂ and a·b = p + e₁ exactly, fl(a·b − w) = fl((p − w) + e₁)
+// with p − w exact by Sterbenz's lemma when the products cancel, and the result f − e₂.
+template <Scalar S>
+S cross_component(const S& a, const S& b, const S& c, const S& d) {
+  if constexpr (std::is_floating_point_v<S>) {
+    return diff_of_products(a, b, c, d);
+  } else {
+    S w, e2, p, e1;
+    two_prod(c, d, w, e2);
+    two_prod(a, b, p, e1);
+    const S f = S(S(p - w) + e1);
+    return S(f - e2);
+  }
+}
+template <Scalar S>
+Vec3<S> cross_accurate(const Vec3<S>& a, const Vec3<S>& b) {
+  return {cross_component(a.y, b.z, a.z, b.y), cross_component(a.z, b.x, a.x, b.z), cross_component(a.x, b.y, a.y, b.x)};
+}
+
 // A unit vector ⟂ a (a ≠ 0): a × e_k for the coordinate axis e_k of a's smallest component
 // (|a × e_k| ≥ √(2/3)|a|: no cancellation), normalized.
 template <Scalar S>
@@ -87,8 +112,8 @@ Vec3<S> any_perpendicular(const Vec3<S>& a) {
 // by the angle between them, q = normalize(|a||b| + a·b, a × b) (the half-way form;
 // Hanson, "Visualizing quaternions", 2006, §8). The scalar part |a||b| + a·b cancels as b
 // nears −a, and a × b as computed by the textbook formula cancels too, so:
-//  * a × b is computed with each component accurate to 2u (accurate_cross, Kahan's FMA
-//    determinants, vec3.hpp), whatever the angle;
+//  * a × b is computed with each component accurate to 2u where it cancels, 3u elsewhere
+//    (Kahan's FMA determinants, detail::cross_component), whatever the angle;
 //  * for a·b < 0 the scalar part is taken as |a × b|²/(|a||b| − a·b) (the identity
 //    (|a||b|)² − (a·b)² = |a × b|²; the denominator is ≥ |a||b| there, no cancellation).
 // Every factor then has a relative error of a few u, so the result is within a few ε of the
@@ -105,7 +130,7 @@ VectorRotation<S> rotation_between(const Vec3<S>& a_in, const Vec3<S>& b_in) {
   detail::require_finite_nonzero_vector(a_in, "rotation_between", "the first vector");
   detail::require_finite_nonzero_vector(b_in, "rotation_between", "the second vector");
   const Vec3<S> a = detail::scaled_to_unit_binade(a_in), b = detail::scaled_to_unit_binade(b_in);
-  const Vec3<S> v = accurate_cross(a, b);
+  const Vec3<S> v = detail::cross_accurate(a, b);
   const S d = dot(a, b);
   const S nn = S(norm(a) * norm(b));
   VectorRotation<S> r;
@@ -129,6 +154,7 @@ struct Alignment {
   Quaternion<S> q;       // unit, scalar part ≥ 0: the rotation R with R bᵢ ≈ aᵢ
   AlignDegeneracy degeneracy = AlignDegeneracy::none;
   S cost = S(0);         // Σ wᵢ |aᵢ − R bᵢ|², from the eigenvalue: Σ wᵢ(|aᵢ|² + |bᵢ|²) − 2λ_max
+  int iterations = 0;    // Jacobi sweeps (0 for a single pair)
   bool degenerate() const { return degeneracy != AlignDegeneracy::none; }
 };
 
@@ -209,6 +235,7 @@ Alignment<S> align_vectors(std::span<const Vec3<S>> a, std::span<const Vec3<S>> 
   Quaternion<S> q{e.vectors[0][top], e.vectors[1][top], e.vectors[2][top], e.vectors[3][top]};
   if (q.w < S(0)) q = -q;
   out.q = normalize(q);
+  out.iterations = e.sweeps;
   S frob = S(0);
   for (const auto& row : k)
     for (const S& x : row) frob = S(frob + x * x);

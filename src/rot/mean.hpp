@@ -118,7 +118,7 @@ RotationMean<S> chordal_mean(std::span<const Quaternion<S>> q, std::span<const S
 
 // The geodesic (Karcher) mean: the fixed-point iteration m ← m·exp(δ), δ = Σ wᵢ log(m⁻¹qᵢ)
 // / Σ wᵢ (rotation vectors on the shorter arc), from the chordal mean. Stops when |δ| ≤ ε
-// (a step below the spacing of the result's components), or once |δ| is below √ε and no
+// (a step below the spacing of the result's components), or once |δ| is below 256ε and no
 // longer halves (the rounding of the sum of logs, a few ε·max|log|, is reached: further
 // steps only move m within it), or after max_iterations (then unique is false).
 // Same errors as chordal_mean.
@@ -133,7 +133,6 @@ RotationMean<S> geodesic_mean(std::span<const Quaternion<S>> q, std::span<const 
     total = S(total + detail::weight_at(w, i));
   }
   const S eps = std::numeric_limits<S>::epsilon();
-  const S root_eps = S(sqrt(eps));
   Quaternion<S> m = out.q;
   S previous = S(-1);
   bool settled = false;
@@ -147,7 +146,7 @@ RotationMean<S> geodesic_mean(std::span<const Quaternion<S>> q, std::span<const 
     }
     const Vec3<S> delta = sum / total;
     const S step = norm(delta);
-    if (step <= eps || (step <= root_eps && previous >= S(0) && S(S(2) * step) > previous)) {
+    if (step <= eps || (step <= S(S(256) * eps) && previous >= S(0) && S(S(2) * step) > previous)) {
       settled = true;
       if (step > eps) m = normalize(Quaternion<S>(m * detail::exp_rotvec(delta)));  // the last useful step
       ++it;

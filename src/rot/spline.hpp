@@ -137,9 +137,9 @@ Quaternion<S> evaluate(const Squad<S>& sq, const S& u) {
 // with the end rates fixed as SciPy's: ω₀ = θ₀/h₀, ω_{n−1} = θ_{n−2}/h_{n−2}. N makes it
 // nonlinear: it is solved by the fixed-point iteration that evaluates N at the previous
 // rates (SciPy's), each step a block Thomas solve (the system is block diagonally dominant
-// for segment angles below ~2 rad: ‖J‖ ≤ 1, ‖J⁻¹‖ ≤ θ/2 / sin(θ/2)). It stops when no rate
-// changes by more than 4ε(1 + its size)… relative to the largest rate (rounding level), or
-// when the change no longer halves below √ε, or after max_iterations (converged = false).
+// for segment angles below ~2 rad: ‖J‖ ≤ 1, ‖J⁻¹‖ ≤ (θ/2)/sin(θ/2)). It stops when no rate
+// changes by more than 4ε of the largest rate, or by less than 256ε without halving (the
+// rounding floor), or after max_iterations (then converged = false).
 // Two keys: ω₀ = ω₁ = θ₀/h₀, a = b = 0 to rounding: SLERP at constant speed. Keys on one
 // geodesic at angular steps proportional to their time steps: N = 0 and every ωᵢ = θ/h, so
 // the spline is that SLERP too.
@@ -342,7 +342,6 @@ RotationSpline<S> make_rotation_spline(std::span<const S> times, std::span<const
       jinv[i] = detail::jacobian_matrix(theta[i], true);
     }
     const S eps = std::numeric_limits<S>::epsilon();
-    const S root_eps = S(sqrt(eps));
     S previous = S(-1);
     sp.converged = false;
     std::vector<Mat3<S>> dprime(k);
@@ -400,10 +399,12 @@ RotationSpline<S> make_rotation_spline(std::span<const S> times, std::span<const
         w[r + 1] = next[r];
       }
       // Converged: the change is at the rounding level of the rates (4ε of the largest), or
-      // below √ε of it and no longer halving (the rounding of the solve is reached).
+      // below 256ε of it and no longer halving: the rounding floor of the block solve (its
+      // backward error, a few ε times the system's condition, ≤ ~3 for these diagonally
+      // dominant blocks) is reached, and further steps only move the rates within it.
       const S scale = size > S(0) ? size : S(1);
       const S rel = S(change / scale);
-      if (rel <= S(S(4) * eps) || (rel <= root_eps && previous >= S(0) && S(S(2) * rel) > previous)) {
+      if (rel <= S(S(4) * eps) || (rel <= S(S(256) * eps) && previous >= S(0) && S(S(2) * rel) > previous)) {
         sp.converged = true;
         break;
       }
