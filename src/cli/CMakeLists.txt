@@ -1,6 +1,8 @@
 # The rotcheck command-line tool: the one place that wires the stages together.
 add_executable(rotcheck main.cpp convert.cpp opcount.cpp study_drift.cpp)
 target_link_libraries(rotcheck PRIVATE rot::rot rot_project_options CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+# `rotcheck mean` and `rotcheck align` (rot/mean.hpp, rot/align.hpp)
+target_sources(rotcheck PRIVATE fit.cpp)
 # `rotcheck report` (reports/README.md)
 target_sources(rotcheck PRIVATE report.cpp readme.cpp)
 target_link_libraries(rotcheck PRIVATE rot_reports)

@@ -23,6 +23,8 @@ class usage_error : public std::runtime_error {
 // One line per command below; keep the list in the order of `rotcheck --help`.
 void add_convert_command(CLI::App& app, Context& ctx);
 void add_opcount_command(CLI::App& app, Context& ctx);
+void add_mean_command(CLI::App& app, Context& ctx);   // fit.cpp
+void add_align_command(CLI::App& app, Context& ctx);  // fit.cpp
 void add_blend_command(CLI::App& app, Context& ctx);  // blend.cpp
 void add_study_blend_command(CLI::App& study, Context& ctx);  // study_blend.cpp
 void add_study_drift_command(CLI::App& study, Context& ctx);  // study_drift.cpp

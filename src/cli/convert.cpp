@@ -34,6 +34,7 @@
 #include <rot/quaternion.hpp>
 
 #include "commands.hpp"
+#include "input_text.hpp"
 
 namespace rotcheck::cli {
 namespace {
@@ -109,45 +110,6 @@ Rep parse_rep(const std::string& text, const char* option) {
 }
 
 // ---- numbers in and out ---------------------------------------------------------------
-
-// The error of one input: the problem, then the offending input; main prints it as one line.
-class input_error : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// One finite double from the whole token, else input_error naming the token. Underflow to a
-// subnormal or zero is accepted (1e-400 is a tiny number, not an error); overflow is not.
-double parse_number(std::string_view tok) {
-  std::string_view body = tok;
-  // from_chars takes no leading '+'; accept one (but not "+-1" or "++1").
-  if (body.size() > 1 && body.front() == '+' && body[1] != '-' && body[1] != '+') body.remove_prefix(1);
-  double v = 0;
-  const auto [ptr, ec] = std::from_chars(body.data(), body.data() + body.size(), v);
-  if (ec == std::errc::invalid_argument || ptr != body.data() + body.size())
-    throw input_error("\"" + std::string(tok) + "\" is not a number");
-  if (ec == std::errc::result_out_of_range) {
-    // from_chars reports both overflow and underflow; strtod tells them apart.
-    const std::string copy(body);
-    v = std::strtod(copy.c_str(), nullptr);
-    if (std::abs(v) > 1) throw input_error("\"" + std::string(tok) + "\" is out of the range of double");
-  }
-  if (!std::isfinite(v))
-    throw input_error("\"" + std::string(tok) + "\" is not finite (NaN and infinity are not rotations)");
-  return v;
-}
-
-std::vector<std::string_view> split_whitespace(std::string_view line) {
-  std::vector<std::string_view> out;
-  std::size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
-    const std::size_t start = i;
-    while (i < line.size() && !(line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
-    if (i > start) out.push_back(line.substr(start, i - start));
-  }
-  return out;
-}
 
 // Degrees ↔ radians in long double, so that 90° is the double nearest π/2 and back.
 double to_radians(double deg) {
@@ -407,14 +369,6 @@ void convert_text(std::string_view text, const Rep& from, const Rep& to, const O
   } else {
     append_text(out, c);
   }
-}
-
-std::string quoted_input(std::string_view text) {
-  std::string t(text);
-  if (!t.empty() && t.back() == '\r') t.pop_back();
-  constexpr std::size_t kMax = 200;  // keep the one error line readable
-  if (t.size() > kMax) t = t.substr(0, kMax) + "...";
-  return "(input: \"" + t + "\")";
 }
 
 void write_all(const std::string& s) {

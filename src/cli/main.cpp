@@ -56,6 +56,8 @@ int main(int argc, char** argv) {
   // add_*_command(app, ctx) / add_study_*_command(*study, ctx) calls, one per subcommand:
   rotcheck::cli::add_convert_command(app, ctx);
   rotcheck::cli::add_opcount_command(app, ctx);
+  rotcheck::cli::add_mean_command(app, ctx);
+  rotcheck::cli::add_align_command(app, ctx);
   rotcheck::cli::add_blend_command(app, ctx);
   rotcheck::cli::add_study_blend_command(*study, ctx);
   rotcheck::cli::add_study_drift_command(*study, ctx);

@@ -642,7 +642,7 @@ TEST(Help, everyOptionShowsItsDefaultOrIsRequired) {
   const std::vector<std::vector<std::string>> commands = {
       {},          {"study", "drift"}, {"study", "accuracy"}, {"study", "lecture"}, {"study", "blend"}, {"study", "merge"},
       {"convert"}, {"opcount"},        {"blend"},             {"report"},           {"prove"},          {"peers"},
-      {"readme"}};
+      {"readme"},  {"mean"},           {"align"}};
   const std::regex option(R"(^  (-[A-Za-z],)?--[A-Za-z0-9-]+ ([A-Z]+)(\S*)(.*)$)");
   int checked = 0;
   for (auto args : commands) {
@@ -667,3 +667,120 @@ TEST(Help, everyOptionShowsItsDefaultOrIsRequired) {
   const Result convert = run({"convert", "--help"});
   EXPECT_NE(convert.out.find("convert [OPTIONS] [VALUES...]"), std::string::npos) << convert.out.substr(0, 300);
 }
+
+namespace {
+
+// ---- rotcheck mean / rotcheck align (fit.cpp) ----------------------------------------------------
+
+std::vector<double> first_numbers(const Result& r) {
+  const auto ls = lines(r.out);
+  return ls.empty() ? std::vector<double>{} : numbers(ls.front());
+}
+
+// Identity (weight 3) and a quarter turn about z given as −q (weight 1): the chordal mean turns
+// about z by atan2(1, 3), the geodesic mean by the weighted mean angle π/8.
+TEST(Mean, rotationsAboutOneAxis) {
+  const std::string input = "# w x y z weight\n1 0 0 0 3\n\n-0.70710678118654757 0 0 -0.70710678118654757 1\n";
+  const Result c = run({"mean"}, input);
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  const std::vector<double> q = first_numbers(c);
+  ASSERT_EQ(q.size(), 4u) << c.out;
+  const double half = std::atan2(1.0, 3.0) / 2;
+  EXPECT_NEAR(q[0], std::cos(half), 4 * kEps);
+  EXPECT_NEAR(q[3], std::sin(half), 4 * kEps);
+  EXPECT_EQ(q[1], 0.0);
+  EXPECT_EQ(q[2], 0.0);
+  EXPECT_TRUE(c.err.empty()) << c.err;
+  const Result g = run({"mean", "--geodesic", "--json"}, input);
+  ASSERT_EQ(g.exit_code, 0) << g.err;
+  const auto j = nlohmann::json::parse(g.out);
+  EXPECT_EQ(j["method"], "geodesic");
+  EXPECT_EQ(j["rotations"], 2);
+  EXPECT_TRUE(j["unique"].get<bool>());
+  EXPECT_NEAR(j["quaternion"][0].get<double>(), std::cos(std::numbers::pi / 16), 8 * kEps);
+  EXPECT_NEAR(j["quaternion"][3].get<double>(), std::sin(std::numbers::pi / 16), 8 * kEps);
+}
+
+// Two half turns about perpendicular axes: every rotation in their plane is a mean; said so.
+TEST(Mean, notUniqueIsSaidSo) {
+  const Result r = run({"mean"}, "0 1 0 0\n0 0 1 0\n");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.err.find("not unique"), std::string::npos) << r.err;
+}
+
+TEST(Mean, badInputIsOneLineError) {
+  expect_one_line_error({{"mean"}, "", 1, {"mean: no rotations on standard input"}});
+  expect_one_line_error({{"mean"}, "# only a comment\n\n", 1, {"mean: no rotations"}});
+  expect_one_line_error({{"mean"}, "1 0 0 0\n0 0 0 0\n", 1, {"mean: line 2: quaternion is zero", "(input: \"0 0 0 0\")"}});
+  expect_one_line_error({{"mean"}, "1 0 inf 0\n", 1, {"line 1", "\"inf\" is not finite"}});
+  expect_one_line_error({{"mean"}, "1 0 nan 0\n", 1, {"line 1", "\"nan\" is not finite"}});
+  expect_one_line_error({{"mean"}, "1 0 0\n", 1, {"line 1", "expected 4 values (w x y z)", "got 3"}});
+  expect_one_line_error({{"mean"}, "1 0 0 0 -2\n", 1, {"line 1", "the weight is negative"}});
+  expect_one_line_error({{"mean"}, "1 0 0 0 0\n", 1, {"mean: every weight is zero"}});
+  expect_one_line_error({{"mean"}, "1 0 x 0\n", 1, {"\"x\" is not a number"}});
+}
+
+// The issue's acceptance case: b = (−1, 2^-40, 0), 9.1e-13 rad from antiparallel to a = (1, 0, 0).
+// The rotation from b to a turns about −z by π − atan(2^-40): q = (sin(atan(δ)/2), 0, 0,
+// −cos(atan(δ)/2)), i.e. w = 2^-41 (to a relative 2^-81) and z = −1 (to 2^-83). The textbook
+// normalize(1 + a·b, a × b) loses w in the cancellation of 1 + a·b (an error of ~u/δ relative
+// to w); required here: within 16ε absolute (properties/support/tolerances.hpp,
+// rotation_between: 15.2ε), and never NaN.
+TEST(Align, nearlyAntiparallelPairIsAccurate) {
+  const double delta = std::ldexp(1.0, -40);
+  char line[128];
+  std::snprintf(line, sizeof line, "1 0 0 -1 %.17g 0\n", delta);
+  const Result r = run({"align"}, line);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<double> q = first_numbers(r);
+  ASSERT_EQ(q.size(), 4u) << r.out;
+  std::printf("[ measured ] align 2^-40 rad from antiparallel: w error %.3g eps (relative %.3g eps), z error %.3g eps\n",
+              std::abs(q[0] - delta / 2) / kEps, std::abs(q[0] - delta / 2) / (delta / 2) / kEps, std::abs(q[3] + 1) / kEps);
+  EXPECT_LE(std::abs(q[0] - delta / 2), 16 * kEps);
+  EXPECT_LE(std::abs(q[0] - delta / 2), 16 * kEps * (delta / 2));  // here even relative to w
+  EXPECT_EQ(q[1], 0.0);
+  EXPECT_EQ(q[2], 0.0);
+  EXPECT_LE(std::abs(q[3] + 1), 16 * kEps);
+  EXPECT_NE(r.err.find("one pair"), std::string::npos) << r.err;  // a single pair: rotation about a free
+}
+
+TEST(Align, exactlyAntiparallelSaysSo) {
+  const Result r = run({"align", "--json"}, "1 2 3 -2 -4 -6\n");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["degenerate"], "antiparallel");
+  EXPECT_EQ(j["quaternion"][0].get<double>(), 0.0);  // a half turn
+  const double ax = j["quaternion"][1], ay = j["quaternion"][2], az = j["quaternion"][3];
+  EXPECT_LE(std::abs(ax * 1 + ay * 2 + az * 3), 16 * kEps);  // about an axis ⟂ a
+  EXPECT_NE(r.err.find("exactly antiparallel"), std::string::npos) << r.err;
+  const Result text = run({"align"}, "1 2 3 -2 -4 -6\n");
+  EXPECT_EQ(lines(text.out).size(), 1u);
+  EXPECT_EQ(text.out.find("nan"), std::string::npos) << text.out;
+}
+
+// Two coplanar pairs (not degenerate) of a quarter turn about z, weighted; and collinear pairs.
+TEST(Align, knownRotationAndCollinearSets) {
+  const Result r = run({"align"}, "0 1 0 1 0 0 2\n-1 0 0 0 1 0 0.5\n");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<double> q = first_numbers(r);
+  ASSERT_EQ(q.size(), 4u);
+  EXPECT_NEAR(q[0], std::sqrt(0.5), 8 * kEps);
+  EXPECT_NEAR(q[3], std::sqrt(0.5), 8 * kEps);
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  const Result c = run({"align"}, "0 0 1 1 0 0\n0 0 -2 -2 0 0\n");
+  EXPECT_EQ(c.exit_code, 0);
+  EXPECT_NE(c.err.find("lie on one line"), std::string::npos) << c.err;
+}
+
+TEST(Align, badInputIsOneLineError) {
+  expect_one_line_error({{"align"}, "", 1, {"align: no vector pairs on standard input", "at least one is needed"}});
+  expect_one_line_error({{"align"}, "0 0 0 1 0 0\n", 1, {"align: line 1: the target vector a is zero"}});
+  expect_one_line_error({{"align"}, "1 0 0 1 0 0\n1 0 0 0 0 0\n", 1, {"align: line 2: the source vector b is zero", "(input: \"1 0 0 0 0 0\")"}});
+  expect_one_line_error({{"align"}, "1 0 0 nan 1 0\n", 1, {"line 1", "\"nan\" is not finite"}});
+  expect_one_line_error({{"align"}, "1 0 0 1e999 1 0\n", 1, {"line 1", "out of the range of double"}});
+  expect_one_line_error({{"align"}, "1 0 0 1 0\n", 1, {"line 1", "expected 6 values", "got 5"}});
+  expect_one_line_error({{"align"}, "1 0 0 1 0 0 -1\n", 1, {"the weight is negative"}});
+  expect_one_line_error({{"align"}, "1 0 0 1 0 0 0\n", 1, {"align: every weight is zero"}});
+}
+
+}  // namespace
