@@ -4,7 +4,7 @@ rot_add_test(rotcheck_cli_test
   SOURCES cli_test.cpp
   LABELS cli
   LIBS nlohmann_json::nlohmann_json)
-target_compile_definitions(rotcheck_cli_test PRIVATE ROTCHECK_BINARY="$<TARGET_FILE:rotcheck>")
+target_compile_definitions(rotcheck_cli_test PRIVATE ROTCHECK_BINARY="$<TARGET_FILE:rotcheck>" ROT_MOCAP_DIR="${PROJECT_SOURCE_DIR}/data/mocap")
 add_dependencies(rotcheck_cli_test rotcheck)
 # `rotcheck prove`: runs the built property executables, so it depends on them.
 rot_add_test(rotcheck_prove_test

@@ -642,7 +642,7 @@ TEST(Help, everyOptionShowsItsDefaultOrIsRequired) {
   const std::vector<std::vector<std::string>> commands = {
       {},          {"study", "drift"}, {"study", "accuracy"}, {"study", "lecture"}, {"study", "blend"}, {"study", "merge"},
       {"convert"}, {"opcount"},        {"blend"},             {"report"},           {"prove"},          {"peers"},
-      {"readme"},  {"mean"},           {"align"}};
+      {"readme"},  {"mean"},           {"align"},             {"resample"}};
   const std::regex option(R"(^  (-[A-Za-z],)?--[A-Za-z0-9-]+ ([A-Z]+)(\S*)(.*)$)");
   int checked = 0;
   for (auto args : commands) {
@@ -781,6 +781,67 @@ TEST(Align, badInputIsOneLineError) {
   expect_one_line_error({{"align"}, "1 0 0 1 0\n", 1, {"line 1", "expected 6 values", "got 5"}});
   expect_one_line_error({{"align"}, "1 0 0 1 0 0 -1\n", 1, {"the weight is negative"}});
   expect_one_line_error({{"align"}, "1 0 0 1 0 0 0\n", 1, {"align: every weight is zero"}});
+}
+
+}  // namespace
+
+#include <rot/bvh.hpp>
+#include <rot/distance.hpp>
+
+namespace {
+
+// ---- rotcheck resample (resample.cpp) -------------------------------------------------------------
+// Every method on a real clip (CMU 131_01, 994 frames at 120 Hz) with K = 4: the output has
+// the input's frame count, frame time and skeleton, the key frames (0, 4, ..., and the last)
+// exactly as read, and the frames in between near the true ones: the median joint error below
+// 1 degree (a sanity bound; the maximum is printed, not bounded: in the clip itself RThumb
+// turns by 179.4 degrees between frames 242 and 243, a capture glitch that no interpolation of
+// the keys can follow).
+TEST(Resample, keysAreKeptAndTheRestIsRebuilt) {
+  const std::string in = std::string(ROT_MOCAP_DIR) + "/131_01.bvh";
+  const rot::Clip truth = rot::read_bvh(in);
+  for (const std::string method : {"euler", "slerp", "squad", "spline"}) {
+    const std::string out = (std::filesystem::path(::testing::TempDir()) / ("resample_" + method + ".bvh")).string();
+    const Result r = run({"resample", in, "--keep-every", "4", "--method", method, "--out", out});
+    ASSERT_EQ(r.exit_code, 0) << method << ": " << r.err;
+    const rot::Clip c = rot::read_bvh(out);
+    std::filesystem::remove(out);
+    ASSERT_EQ(c.frame_count, truth.frame_count);
+    EXPECT_EQ(c.frame_time, truth.frame_time);
+    ASSERT_EQ(c.skeleton.channel_count, truth.skeleton.channel_count);
+    double worst = 0;
+    std::vector<double> errors;
+    for (std::size_t f = 0; f < c.frame_count; ++f) {
+      const bool key = f % 4 == 0 || f + 1 == c.frame_count;
+      for (const rot::Joint& j : c.skeleton.joints) {
+        if (!rot::has_rotation(j)) continue;
+        const rot::Quaternion<double> a = rot::local_rotation<double>(j, c.frame(f)), b = rot::local_rotation<double>(j, truth.frame(f));
+        const double deg = rot::angular_distance(a, b) * 180 / std::numbers::pi;
+        if (key) {
+          for (std::size_t k = 0; k < j.channels.size(); ++k)
+            ASSERT_EQ(c.frame(f)[j.first_channel + k], truth.frame(f)[j.first_channel + k]) << method << " key frame " << f << " " << j.name;
+        }
+        worst = std::max(worst, deg);
+        if (!key) errors.push_back(deg);
+      }
+    }
+    std::sort(errors.begin(), errors.end());
+    const double median = errors[errors.size() / 2], p95 = errors[errors.size() * 95 / 100];
+    std::printf("[ measured ] resample 131_01 K=4 %s: joint error median %.3g deg, p95 %.3g deg, max %.3g deg\n", method.c_str(), median, p95, worst);
+    EXPECT_LT(median, 1.0) << method;
+  }
+}
+
+TEST(Resample, badArgumentsAreUsageErrors) {
+  const std::string in = std::string(ROT_MOCAP_DIR) + "/131_01.bvh";
+  const Result m = run({"resample", in, "--keep-every", "4", "--method", "cubic", "--out", "/dev/null"});
+  EXPECT_EQ(m.exit_code, 2);
+  EXPECT_NE(m.err.find("unknown --method \"cubic\""), std::string::npos) << m.err;
+  const Result k = run({"resample", in, "--keep-every", "0", "--out", "/dev/null"});
+  EXPECT_EQ(k.exit_code, 2);
+  EXPECT_NE(k.err.find("--keep-every must be at least 1"), std::string::npos) << k.err;
+  const Result f = run({"resample", "/nonexistent.bvh", "--out", "/dev/null"});
+  EXPECT_EQ(f.exit_code, 1);
 }
 
 }  // namespace
