@@ -834,14 +834,17 @@ TEST(Resample, keysAreKeptAndTheRestIsRebuilt) {
 
 TEST(Resample, badArgumentsAreUsageErrors) {
   const std::string in = std::string(ROT_MOCAP_DIR) + "/131_01.bvh";
-  const Result m = run({"resample", in, "--keep-every", "4", "--method", "cubic", "--out", "/dev/null"});
+  // An output path in the test's temporary folder (never a device: the output is renamed into place).
+  const std::string out = (std::filesystem::path(::testing::TempDir()) / "resample_bad_arguments.bvh").string();
+  const Result m = run({"resample", in, "--keep-every", "4", "--method", "cubic", "--out", out});
   EXPECT_EQ(m.exit_code, 2);
   EXPECT_NE(m.err.find("unknown --method \"cubic\""), std::string::npos) << m.err;
-  const Result k = run({"resample", in, "--keep-every", "0", "--out", "/dev/null"});
+  const Result k = run({"resample", in, "--keep-every", "0", "--out", out});
   EXPECT_EQ(k.exit_code, 2);
   EXPECT_NE(k.err.find("--keep-every must be at least 1"), std::string::npos) << k.err;
-  const Result f = run({"resample", "/nonexistent.bvh", "--out", "/dev/null"});
+  const Result f = run({"resample", "/nonexistent.bvh", "--out", out});
   EXPECT_EQ(f.exit_code, 1);
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 }  // namespace
