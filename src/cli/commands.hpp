@@ -28,6 +28,7 @@ void add_align_command(CLI::App& app, Context& ctx);  // fit.cpp
 void add_blend_command(CLI::App& app, Context& ctx);  // blend.cpp
 void add_resample_command(CLI::App& app, Context& ctx);  // resample.cpp
 void add_study_blend_command(CLI::App& study, Context& ctx);  // study_blend.cpp
+void add_study_resample_command(CLI::App& study, Context& ctx);  // study_resample.cpp
 void add_study_drift_command(CLI::App& study, Context& ctx);  // study_drift.cpp
 void add_study_merge_command(CLI::App& study, Context& ctx);  // study_drift.cpp
 void add_study_accuracy_command(CLI::App& study, Context& ctx);  // study_accuracy.cpp

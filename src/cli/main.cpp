@@ -61,6 +61,7 @@ int main(int argc, char** argv) {
   rotcheck::cli::add_blend_command(app, ctx);
   rotcheck::cli::add_resample_command(app, ctx);
   rotcheck::cli::add_study_blend_command(*study, ctx);
+  rotcheck::cli::add_study_resample_command(*study, ctx);
   rotcheck::cli::add_study_drift_command(*study, ctx);
   rotcheck::cli::add_study_merge_command(*study, ctx);
   rotcheck::cli::add_study_accuracy_command(*study, ctx);

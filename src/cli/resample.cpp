@@ -11,91 +11,18 @@
 // Key frames are copied as read. Position channels (the root's translation) are linear
 // between keys for every method. The quaternion methods write the rotation back as the
 // joint's Euler angles (its channel order; degrees in (−180, 180]), as `rotcheck blend` does.
-#include <array>
-#include <cmath>
+// The reconstruction is studies/resample/reconstruct.hpp, shared with `rotcheck study resample`.
 #include <cstdio>
 #include <memory>
 #include <string>
-#include <vector>
 
 #include <rot/bvh.hpp>
-#include <rot/euler.hpp>
-#include <rot/skeleton.hpp>
-#include <rot/slerp.hpp>
-#include <rot/spline.hpp>
 
 #include "commands.hpp"
 #include "common/study_io.hpp"
+#include "resample/reconstruct.hpp"
 
 namespace rotcheck::cli {
-namespace {
-
-enum class Method { euler, slerp, squad, spline };
-
-Method parse_method(const std::string& m) {
-  if (m == "euler") return Method::euler;
-  if (m == "slerp") return Method::slerp;
-  if (m == "squad") return Method::squad;
-  if (m == "spline") return Method::spline;
-  throw usage_error("resample: unknown --method \"" + m + "\": expected euler, slerp, squad or spline");
-}
-
-// The reconstructed clip (see the header comment). keep ≥ 1; clips of fewer than 2 frames
-// are returned as they are.
-rot::Clip resample(const rot::Clip& in, std::size_t keep, Method method) {
-  rot::Clip out = in;
-  const std::size_t n = in.frame_count;
-  if (n < 2 || keep < 2) return out;
-  std::vector<std::size_t> keys;
-  for (std::size_t f = 0; f < n; f += keep) keys.push_back(f);
-  if (keys.back() != n - 1) keys.push_back(n - 1);
-  std::vector<double> key_times;
-  for (const std::size_t k : keys) key_times.push_back(static_cast<double>(k));
-  const double to_deg = 180.0 / rot::pi<double>();
-  for (const rot::Joint& j : in.skeleton.joints) {
-    if (j.channels.empty()) continue;
-    const rot::ChannelLayout l = rot::channel_layout(j);
-    const bool rotates = rot::has_rotation(j);
-    std::vector<rot::Quaternion<double>> q;
-    if (rotates)
-      for (const std::size_t k : keys) q.push_back(rot::local_rotation<double>(j, in.frame(k)));
-    rot::Squad<double> sq;
-    rot::RotationSpline<double> sp;
-    if (rotates && method == Method::squad) sq = rot::make_squad<double>(q);
-    if (rotates && method == Method::spline) sp = rot::make_rotation_spline<double>(key_times, q);
-    for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
-      const std::size_t k0 = keys[i], k1 = keys[i + 1];
-      const auto f0 = in.frame(k0), f1 = in.frame(k1);
-      for (std::size_t f = k0 + 1; f < k1; ++f) {
-        const double t = static_cast<double>(f - k0) / static_cast<double>(k1 - k0);
-        auto frame = out.frame(f);
-        for (std::size_t ax = 0; ax < 3; ++ax)
-          if (l.position[ax] >= 0) {
-            const std::size_t c = j.first_channel + static_cast<std::size_t>(l.position[ax]);
-            frame[c] = (1 - t) * f0[c] + t * f1[c];
-          }
-        if (!rotates) continue;
-        if (method == Method::euler) {
-          for (std::size_t r = 0; r < 3; ++r) {
-            const std::size_t c = j.first_channel + static_cast<std::size_t>(l.rotation[r]);
-            frame[c] = (1 - t) * f0[c] + t * f1[c];
-          }
-          continue;
-        }
-        rot::Quaternion<double> r;
-        if (method == Method::slerp) r = rot::slerp(q[i], q[i + 1], t);
-        else if (method == Method::squad) r = rot::evaluate(sq, static_cast<double>(i) + t);
-        else r = rot::evaluate(sp, static_cast<double>(f)).q;
-        const rot::EulerAngles<double> e = rot::to_euler(r, rot::rotation_sequence(j));
-        const double deg[3] = {e.a * to_deg, e.b * to_deg, e.c * to_deg};
-        for (std::size_t k = 0; k < 3; ++k) frame[j.first_channel + static_cast<std::size_t>(l.rotation[k])] = deg[k];
-      }
-    }
-  }
-  return out;
-}
-
-}  // namespace
 
 void add_resample_command(CLI::App& app, Context& ctx) {
   struct Options {
@@ -110,10 +37,11 @@ void add_resample_command(CLI::App& app, Context& ctx) {
   cmd->add_option("--method,-m", o->method, "euler (angles linearly), slerp, squad, spline (C2 cubic through the keys)")->default_str("spline");
   cmd->add_option("--out,-o", o->out, "output BVH file (written atomically)")->required();
   cmd->callback([o, &ctx] {
-    const Method m = parse_method(o->method);
+    const auto m = rot::studies::resample::parse_method(o->method);
+    if (!m) throw usage_error("resample: unknown --method \"" + o->method + "\": expected euler, slerp, squad or spline");
     if (o->keep < 1) throw usage_error("resample: --keep-every must be at least 1, got " + std::to_string(o->keep));
     const rot::Clip in = rot::read_bvh(o->in);
-    const rot::Clip out = resample(in, static_cast<std::size_t>(o->keep), m);
+    const rot::Clip out = rot::studies::resample::resample_clip(in, static_cast<std::size_t>(o->keep), *m);
     rot::studies::write_file_atomically(o->out, rot::format_bvh(out));
     std::printf("resample: %zu frames of %s, every %ld-th kept, the others by %s, written to %s\n", out.frame_count, o->in.c_str(), o->keep,
                 o->method.c_str(), o->out.c_str());

@@ -50,6 +50,12 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/blend_test.cpp)
     LIBS rot_studies
     TIMEOUT 120)
 endif()
+# The resampling study (studies/resample): one clip at k = 4 and 8, its invariants.
+rot_add_test(rot_study_resample_test
+  SOURCES resample_test.cpp
+  LABELS study
+  LIBS rot_studies
+  TIMEOUT 120)
 # The Reynolds 2020 reproduction (studies/reynolds): quick preset, his schedule, the palindrome
 # law and its broken variants.
 rot_add_test(rot_study_reynolds_test
