@@ -67,6 +67,7 @@ report: build
 	@if $(ROTCHECK) opcount --help >/dev/null 2>&1; then $(ROTCHECK) opcount --json > $(STUDY_DIR)/opcount.json.tmp && \
 	  mv $(STUDY_DIR)/opcount.json.tmp $(STUDY_DIR)/opcount.json; else echo "report: rotcheck has no 'opcount' yet"; fi
 	$(ROTCHECK) study blend --out $(STUDY_DIR)
+	$(ROTCHECK) study resample --out $(STUDY_DIR)
 	@# Recorded runs the report shows beside this run's studies, not rerun here: Reynolds 2020
 	@# reproduced (make reynolds, minutes) and the long drift sweep (make drift-sweep, hours).
 	cp studies/reynolds/last-run/reynolds.json studies/reynolds/last-run/reynolds.csv \

@@ -354,6 +354,20 @@ Dataset load_dataset(const std::filesystem::path& dir) {
           "not found: no skeleton figure (written by rotcheck study blend since it draws the artefact frame; rerun it)");
   }
 
+  // resample (optional: rebuilding dropped frames of the CMU clips, issue 20); the report reads
+  // the sidecar's summary and the poses at the worst frame, not the per-joint resample.csv.
+  if (read_sidecar(d, "resample") && d.present["resample.json"]) {
+    const bool a = read_csv(
+        d,
+        {"resample_pose.csv", "resample", {"study", "clip", "k", "frame", "pose", "joint", "parent", "x", "y", "z"},
+         {"k", "frame", "x", "y", "z"}},
+        [&](const auto& f, const auto& n, std::size_t ln) {
+          d.resample_poses.push_back({f[1], f[4], f[5], f[6], n[2], n[3], n[7], n[8], n[9]});
+          (void)ln;
+        });
+    if (!a) add(d, Diagnostic::Level::warning, "resample_pose.csv", "not found: no skeleton view of the resample study's worst frame");
+  }
+
   // reynolds (optional: Reynolds 2020 reproduced, issue 17)
   if (read_sidecar(d, "reynolds")) {
     const bool a = read_csv(

@@ -305,6 +305,66 @@ std::string blend_table(const Dataset& d) {
   return out;
 }
 
+// ---- resample (studies/resample/README.md: the recorded run) -----------------------------
+// Per k: each method's pooled p95 (median) error, the winner by the sidecar's rule, and the
+// angular-velocity jump at keys (p95, max), all from resample.json's summary and winners.
+std::string resample_table(const Dataset& d) {
+  if (!d.sidecars.count("resample")) throw std::runtime_error("resample.json is missing");
+  const Json& r = d.sidecars.at("resample");
+  const Json* summary = json_path(r, "summary");
+  const Json* methods = json_path(r, "configuration.methods");
+  if (!summary || !summary->is_array() || !methods || !methods->is_array())
+    throw std::runtime_error("resample.json has no summary or configuration.methods");
+  const auto get = [](const Json& m, const char* k) {
+    if (!m.contains(k) || !m[k].is_number()) throw std::runtime_error(std::string("resample.json: a summary entry has no ") + k);
+    return m[k].get<double>();
+  };
+  std::string head = "| k |", rule = "| ---: |", jhead = "| k |", jrule = "| ---: |";
+  for (const auto& m : *methods) {
+    head += " " + m.get<std::string>() + " p95 (median) |", rule += " ---: |";
+    jhead += " " + m.get<std::string>() + " p95 / max |", jrule += " ---: |";
+  }
+  head += " lowest p95 |\n", rule += " --- |\n", jhead += "\n", jrule += "\n";
+  std::string errors = head + rule, jumps = jhead + jrule;
+  for (const auto& e : *summary) {
+    const std::string k = e.at("k").dump();
+    const Json* w = json_path(r, "winners." + k + ".method");
+    const std::string winner = w && w->is_string() ? w->get<std::string>() : "?";
+    errors += "| " + k + " |";
+    jumps += "| " + k + " |";
+    for (const auto& m : *methods) {
+      const std::string name = m.get<std::string>();
+      const Json& v = e.at("methods").at(name);
+      const std::string cell = fmt::format("{:.3g}° ({:.3g}°)", get(v, "error_p95_deg"), get(v, "error_median_deg"));
+      errors += " " + (name == winner ? "**" + cell + "**" : cell) + " |";
+      jumps += fmt::format(" {:.3g} / {:.3g} |", get(v, "angvel_jump_p95_deg_s"), get(v, "angvel_jump_max_deg_s"));
+    }
+    errors += " " + winner + " |\n";
+    jumps += "\n";
+  }
+  // The winner per k with its runner-up, and the largest single error at the largest k.
+  std::string won, largest;
+  for (const auto& e : *summary) {
+    const std::string k = e.at("k").dump();
+    const Json* w = json_path(r, "winners." + k);
+    if (!w || !w->is_object()) throw std::runtime_error("resample.json has no winners." + k);
+    const Json& ru = w->value("runner_up", Json());
+    won += fmt::format("{}k = {}: {} ({:.3g}°; runner-up {}, {:.3g}°)", won.empty() ? "" : "; ", k, w->value("method", std::string("?")),
+                       w->value("error_p95_deg", std::nan("")), ru.is_object() ? ru.value("method", std::string("?")) : std::string("none"),
+                       ru.is_object() ? ru.value("error_p95_deg", std::nan("")) : std::nan(""));
+  }
+  const Json& last = summary->back();
+  for (const auto& m : *methods) {
+    const Json& v = last.at("methods").at(m.get<std::string>());
+    const Json& at = v.value("error_max_at", Json::object());
+    largest += fmt::format("{}{} {:.4g}° ({} of {}, frame {})", largest.empty() ? "" : ", ", m.get<std::string>(), get(v, "error_max_deg"),
+                           at.value("joint", std::string("?")), at.value("clip", std::string("?")), at.value("frame", -1));
+  }
+  return "Angular error at the dropped frames, pooled over every joint of every clip (degrees; bold: the lowest p95):\n\n" + errors +
+         "\nLowest pooled p95 per k (the sidecar's winner_rule): " + won + ".\n\nThe largest single error at k = " + last.at("k").dump() +
+         ": " + largest + ".\n\nAngular-velocity jump at the interior keys, pooled likewise (deg/s):\n\n" + jumps;
+}
+
 // ---- drift -------------------------------------------------------------------------------
 // Per (scalar, representation, policy) of drift_fits.csv: the RMS over seeds of angle_rad at
 // the last checkpoint, c = RMS(angle_u)/sqrt(N) there, and the fit's exponent and c_sqrtN
@@ -551,6 +611,7 @@ std::string render_readme_block(const std::string& name, const Dataset& data) {
   if (name == "accuracy-euler-table") return accuracy_euler_table(data);
   if (name == "accuracy-peers-table") return accuracy_peers_table(data);
   if (name == "blend-table") return blend_table(data);
+  if (name == "resample-table") return resample_table(data);
   if (name == "lecture-summary") return lecture_summary(data);
   if (name == "drift-table") return drift_table(data);
   if (name == "reynolds-table") return reynolds_table(data);

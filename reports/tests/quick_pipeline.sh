@@ -14,6 +14,7 @@ for s in drift accuracy; do
 done
 [ -f "$BASE" ] || { echo "SKIP: no baseline $BASE yet (make one: rotcheck report --update-baseline)"; exit 77; }
 rm -rf "$W" && mkdir -p "$W/studies" || exit 1
+src_mocap=$(cd "$(dirname "$0")/../../data/mocap" && pwd)
 "$R" study drift --preset gate --out "$W/studies" || { echo "FAIL: study drift --preset gate"; exit 1; }
 "$R" study accuracy --preset quick --out "$W/studies" || { echo "FAIL: study accuracy --preset quick"; exit 1; }
 if "$R" study lecture --help >/dev/null 2>&1; then
@@ -23,6 +24,11 @@ if "$R" study blend --help >/dev/null 2>&1; then
   # The character-animation study (one pair, one weight: ~1 s) on the CMU clips of data/mocap.
   "$R" study blend --pairs 131_01+131_02 --weights 0.5 --out "$W/studies" >/dev/null ||
     { echo "FAIL: study blend (the CMU clips are in data/mocap)"; exit 1; }
+fi
+if "$R" study resample --help >/dev/null 2>&1; then
+  # The resampling study (one clip, k = 4 and 16: ~0.5 s) on the CMU clips of data/mocap.
+  "$R" study resample --clips "$src_mocap/131_01.bvh" --keep-every 4,16 --out "$W/studies" >/dev/null ||
+    { echo "FAIL: study resample (the CMU clips are in data/mocap)"; exit 1; }
 fi
 if "$R" opcount --help >/dev/null 2>&1; then
   "$R" opcount --json > "$W/studies/opcount.json.tmp" && mv "$W/studies/opcount.json.tmp" "$W/studies/opcount.json" ||

@@ -76,6 +76,12 @@ struct BlendPoseRow {
   std::string pair, artefact_joint, pose, joint, parent;
   double weight = 0, frame = 0, x = 0, y = 0, z = 0;
 };
+// resample_pose.csv (study resample): joint positions, front view, of the true pose and each
+// method's rebuilt pose at the worst frame (resample.json's worst_frame).
+struct ResamplePoseRow {
+  std::string clip, pose, joint, parent;
+  double k = 0, frame = 0, x = 0, y = 0, z = 0;
+};
 // reynolds_compare.csv (study reynolds): per compared pair of series and level x, his published
 // value and our maximum and RMS over the same trial schedule (studies/reynolds/README.md).
 struct ReynoldsRow {
@@ -95,6 +101,7 @@ struct Dataset {
   std::vector<GimbalRow> gimbal;
   std::vector<BlendSummaryRow> blend_summary;
   std::vector<BlendPoseRow> blend_poses;
+  std::vector<ResamplePoseRow> resample_poses;
   std::vector<ReynoldsRow> reynolds_compare;
   // drift-sweep/ (optional): a recorded long drift sweep, one folder per generator with its
   // merged drift_fits.csv and drift.json (studies/drift/last-run/drift-sweep, SWEEP.md), and

@@ -21,7 +21,7 @@ add_test(NAME readme.numbers_come_from_the_data
   COMMAND rotcheck readme --root ${PROJECT_SOURCE_DIR}
           ${PROJECT_SOURCE_DIR}/studies/accuracy/README.md ${PROJECT_SOURCE_DIR}/studies/lecture/README.md
           ${PROJECT_SOURCE_DIR}/studies/drift/README.md
-          ${PROJECT_SOURCE_DIR}/studies/blend/README.md
+          ${PROJECT_SOURCE_DIR}/studies/blend/README.md ${PROJECT_SOURCE_DIR}/studies/resample/README.md
           ${PROJECT_SOURCE_DIR}/studies/reynolds/README.md ${PROJECT_SOURCE_DIR}/studies/drift/SWEEP.md
           ${PROJECT_SOURCE_DIR}/properties/peers/README.md ${PROJECT_SOURCE_DIR}/README.md)
 set_tests_properties(readme.numbers_come_from_the_data PROPERTIES LABELS report)
