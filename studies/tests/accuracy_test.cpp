@@ -1,6 +1,6 @@
 // The accuracy study's own invariants, on its quick preset (label study, seconds):
 // it runs, the library's algorithms never return NaN or throw, double errors stay within the
-// 4u goal for the operations that meet it, the naive algorithms are visibly worse near their
+// goal (within 2u of the floor) for the operations that meet it, the naive algorithms are visibly worse near their
 // singularity, and the same seed gives the same bytes.
 #include <gtest/gtest.h>
 
@@ -84,9 +84,10 @@ TEST(AccuracyStudy, libraryAlgorithmsNeverReturnNanOrThrow) {
   }
 }
 
-// The 4u goal in double: asserted for every library operation that meets it in the default
-// run (README.md lists them); the others are reported on stdout, not asserted.
-TEST(AccuracyStudy, doubleErrorsMeetTheFourUGoalWhereTheLibraryMeetsIt) {
+// The goal in double (within 2u of the correctly rounded floor, issue 19): asserted for every
+// library operation that meets it in the default run (README.md lists them); the others are
+// reported on stdout, not asserted.
+TEST(AccuracyStudy, doubleErrorsMeetTheGoalWhereTheLibraryMeetsIt) {
   const acc::Result& r = quick();
   std::size_t met = 0;
   for (const auto& g : r.goals) {
@@ -97,19 +98,28 @@ TEST(AccuracyStudy, doubleErrorsMeetTheFourUGoalWhereTheLibraryMeetsIt) {
     std::printf("[ goal not met ] %s %s: %.3g u in %s, %llu NaN\n", g.operation.c_str(), g.algorithm.c_str(),
                 g.worst_u, g.worst_regime.c_str(), static_cast<unsigned long long>(g.nan_count));
   }
-  // These operations meet 4u in every regime of the default run (10 000 inputs per operation,
-  // README.md); the quick run's inputs are a prefix of those streams, so they must meet it
-  // here too — a regression fails. The others are printed above, not asserted.
-  std::set<std::string> expected_met{
-      "quaternion_to_matrix", "quaternion_to_axis_angle", "axis_angle_to_quaternion", "quaternion_log",
-      "angular_distance_quaternion", "angular_distance_matrix", "rotation_angle_quaternion",
-      "rotation_angle_matrix", "rotate_matrix", "rotate_sandwich", "rotate_fast", "slerp"};
+  // These operations meet the goal in every regime of the default run (README.md); the
+  // quick run's inputs are a prefix of those streams, so they meet it here too — a
+  // regression fails. (Under issue 5's fixed 4u the list differed: quaternion_log,
+  // rotate_sandwich, rotate_fast and slerp were within 4u but are more than 2u above their
+  // floors of 0.8–1.5u; the Euler extractions are above 4u but within 2u of floors of ~4u.)
+  // The others are printed above, not asserted.
+  std::set<std::pair<std::string, std::string>> expected_met;
+  for (const char* op : {"quaternion_to_matrix", "quaternion_to_axis_angle", "axis_angle_to_quaternion", "angular_distance_quaternion",
+                         "angular_distance_matrix", "rotation_angle_quaternion", "rotation_angle_matrix", "rotate_matrix"})
+    expected_met.insert({op, "rot"});
+  expected_met.insert({"quaternion_to_matrix", "unit"});
   for (const char* seq : {"XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ", "XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"})
-    expected_met.insert(std::string("euler_to_matrix_") + seq);
+    for (const char* fam : {"euler_to_matrix_", "matrix_to_euler_", "quaternion_to_euler_"})
+      expected_met.insert({std::string(fam) + seq, "rot"});
+  std::size_t asserted = 0;
   for (const auto& g : r.goals)
-    if (g.algorithm == "rot" && expected_met.count(g.operation)) {
-      EXPECT_TRUE(g.met) << g.operation << ": " << g.worst_u << " u in " << g.worst_regime;
+    if (expected_met.count({g.operation, g.algorithm})) {
+      ++asserted;
+      EXPECT_TRUE(g.met) << g.operation << " " << g.algorithm << ": " << g.worst_u << " u in " << g.worst_regime
+                         << " (floor " << g.floor_u << " u)";
     }
+  EXPECT_EQ(asserted, expected_met.size());
   EXPECT_GE(met, expected_met.size());
 }
 
