@@ -24,6 +24,7 @@ add_library(rot_reports STATIC
   src/sections/gimbal.cpp
   src/sections/cost.cpp
   src/sections/blend.cpp
+  src/sections/resample.cpp
   src/sections/peers.cpp
   src/sections/gate.cpp
   src/readme.cpp

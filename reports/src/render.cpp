@@ -30,7 +30,7 @@ ReportResult render_report(const Dataset& data, const ReportOptions& options) {
   doc.first_screen = first_screen(data, options);
   // Reading order. A new study adds a file in sections/ and a line here.
   for (Section s : {ledger_section(data), header_section(data, options), thorough_section(data), drift_section(data), drift_sweep_section(data), reynolds_section(data),
-                    accuracy_section(data), interpolation_section(data), blend_section(data), gimbal_section(data),
+                    accuracy_section(data), interpolation_section(data), blend_section(data), resample_section(data), gimbal_section(data),
                     cost_section(data), peers_section(data)})
     if (!s.empty()) doc.sections.push_back(std::move(s));
   if (options.baseline) doc.sections.push_back(gate_section(*options.baseline));

@@ -83,7 +83,7 @@ Run run(const std::string& command, const fs::path& scratch) {
 constexpr int kWidth = 1400, kFirstScreen = 900;
 const std::map<std::string, int> kHeightBudget = {
     {"header", 400},       {"ledger", 1700}, {"problems", 2500}, {"run", 1200},    {"thorough", 1500},
-    {"drift", 6500},       {"reynolds", 1800}, {"drift-sweep", 2500}, {"accuracy", 9000}, {"interpolation", 2600}, {"blend", 7000}, {"gimbal", 1300},
+    {"drift", 6500},       {"reynolds", 1800}, {"drift-sweep", 2500}, {"accuracy", 9000}, {"interpolation", 2600}, {"blend", 7000}, {"resample", 2600}, {"gimbal", 1300},
     {"cost", 5000},        {"peers", 3000},  {"gate", 3000}};
 
 std::string unescape_html(std::string s) {

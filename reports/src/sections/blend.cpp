@@ -27,6 +27,30 @@ int body_side(const std::string& joint) {
 
 std::string deg(double v) { return std::isfinite(v) ? fmt::format("{:.1f}°", v) : g3(v); }
 
+void add_stick_figure(Panel& p, const std::vector<StickJoint>& pose, const std::string& mark_joint, const std::string& mark_label) {
+  std::map<std::string, const StickJoint*> by_joint;
+  for (const StickJoint& r : pose) by_joint[r.joint] = &r;
+  Series side_series[3] = {{"spine and head", {}, {}, {}, {}, "lines", 6, 1},
+                           {"left limbs", {}, {}, {}, {}, "lines", 0, 1},
+                           {"right limbs (the lecture's arm)", {}, {}, {}, {}, "lines", 1, 1}};
+  for (const StickJoint& r : pose) {
+    if (r.parent.empty() || !by_joint.count(r.parent)) continue;
+    const StickJoint* q = by_joint.at(r.parent);
+    Series& ser = side_series[body_side(r.joint)];
+    for (const auto& [x, y] : {std::pair{q->x, q->y}, std::pair{r.x, r.y}, std::pair{std::nan(""), std::nan("")}}) {
+      ser.x.push_back(x);
+      ser.y.push_back(y);
+    }
+  }
+  for (auto& ser : side_series)
+    if (!ser.x.empty()) p.series.push_back(std::move(ser));
+  if (by_joint.count(mark_joint)) {
+    Series mark{mark_label, {by_joint.at(mark_joint)->x}, {by_joint.at(mark_joint)->y}, {}, {}, "points pt 7 ps 1.6", 7, 1};
+    p.series.push_back(std::move(mark));
+  }
+  p.guides = {{"0", "ground (y = 0)"}};
+}
+
 Section blend_section(const Dataset& d) {
   Section s{"blend", "Character animation: blending two motion-capture clips, Euler angles vs SLERP (C22)", {}};
   const Json* side = d.sidecars.count("blend") ? &d.sidecars.at("blend") : nullptr;
@@ -144,29 +168,10 @@ Section blend_section(const Dataset& d) {
               fmt::format("set size ratio -1\nset xrange [{:.4g}:{:.4g}]\nset yrange [{:.4g}:{:.4g}]\n{}"
                           "set bmargin 5\nset title offset 0,-0.3\n",
                           x0 - pad, x1 + pad, std::min(y0, 0.0) - pad, y1 + pad, key)};
-      std::map<std::string, const BlendPoseRow*> by_joint;
+      std::vector<StickJoint> stick;
       for (const BlendPoseRow* r : rows)
-        if (r->pose == pose) by_joint[r->joint] = r;
-      Series side_series[3] = {{"spine and head", {}, {}, {}, {}, "lines", 6, 1},
-                               {"left limbs", {}, {}, {}, {}, "lines", 0, 1},
-                               {"right limbs (the lecture's arm)", {}, {}, {}, {}, "lines", 1, 1}};
-      for (const BlendPoseRow* r : rows) {
-        if (r->pose != pose || r->parent.empty() || !by_joint.count(r->parent)) continue;
-        const BlendPoseRow* q = by_joint.at(r->parent);
-        Series& ser = side_series[body_side(r->joint)];
-        for (const auto& [x, y] : {std::pair{q->x, q->y}, std::pair{r->x, r->y}, std::pair{std::nan(""), std::nan("")}}) {
-          ser.x.push_back(x);
-          ser.y.push_back(y);
-        }
-      }
-      for (auto& ser : side_series)
-        if (!ser.x.empty()) p.series.push_back(std::move(ser));
-      if (by_joint.count(art_joint)) {
-        Series mark{art_joint + " (largest artefact)", {by_joint.at(art_joint)->x}, {by_joint.at(art_joint)->y}, {}, {},
-                    "points pt 7 ps 1.6", 7, 1};
-        p.series.push_back(std::move(mark));
-      }
-      p.guides = {{"0", "ground (y = 0)"}};
+        if (r->pose == pose) stick.push_back({r->joint, r->parent, r->x, r->y});
+      add_stick_figure(p, stick, art_joint, art_joint + " (largest artefact)");
       f.panels.push_back(std::move(p));
     }
     f.caption = fmt::format(

@@ -244,6 +244,17 @@ Section drift_sweep_section(const Dataset& d);
 Section accuracy_section(const Dataset& d);
 Section interpolation_section(const Dataset& d);
 Section blend_section(const Dataset& d);
+Section resample_section(const Dataset& d);
+// The stick figure of the blend and resample sections (blend.cpp): a pose's joints in the
+// front view, drawn into p as spine / left / right limbs (body_side: 0 centre, 1 left, 2 right
+// from the CMU names), one marked joint, and the ground line.
+struct StickJoint {
+  std::string joint, parent;
+  double x = 0, y = 0;
+};
+int body_side(const std::string& joint);
+std::string deg(double v);
+void add_stick_figure(Panel& p, const std::vector<StickJoint>& pose, const std::string& mark_joint, const std::string& mark_label);
 Section gimbal_section(const Dataset& d);
 Section cost_section(const Dataset& d);
 Section peers_section(const Dataset& d);
