@@ -16,7 +16,10 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
+#include <type_traits>
 
+#include "double_double.hpp"
 #include "quaternion.hpp"
 #include "scalar.hpp"
 #include "vec3.hpp"
@@ -33,6 +36,95 @@ inline S sinc(const S& x) {
   if (x == S(0)) return S(1);  // the 0/0 limit
   return S(S(sin(x)) / x);
 }
+
+// atan2(|V|, w)/|V| = k · k_scale, k a double-double (relative error ~2^-100), k_scale a
+// power of two (1 but for a tiny |V| with w < 0, below), for a double quaternion
+// (w, V), V ≠ 0; false where the double-double path does not apply (|w| or |V| beyond
+// [2^-400, 2^400], or the quotient would overflow), and the caller takes the plain formula.
+// The plain quotient S(atan2(n, w))/n has four roundings — |V| (~1.5u, vec3.hpp), atan2
+// (≤ 1 ulp of φ, which is 2u absolute for φ ∈ [1, 2)), the division — ≈ 3.5u relative,
+// measured (studies/accuracy: log 3.98u, floor 0.98u; the rotation vector 11.1u at |v| ≈ π,
+// floor 2.78u). Here |V| is the double-double root of exact squares and φ the
+// double-double atan2 (double_double.hpp), so the only rounding left is the caller's last.
+//  * |V| < 2^-30 |w|, w > 0: atan(t)/t = 1 − t²/3 + … with t = |V|/w, and t²/3 < 2^-61,
+//    so the quotient is 1/w (as a double-double, from the exact remainder 1 − (1/w)·w);
+//    this covers tiny angles without squaring components that would underflow.
+//  * otherwise |V| and |w| are within 2^30 of each other, and one power-of-two scaling of V
+//    (exact) keeps every square and error term normal.
+inline bool atan2_over_norm_dd(double w, double x, double y, double z, dd::DD& k,
+                               double& k_scale) {
+  using std::abs;
+  const double aw = abs(w);
+  double m = abs(x);
+  if (abs(y) > m) m = abs(y);
+  if (abs(z) > m) m = abs(z);
+  // A power of two that brings the largest component to [1, 2), exactly, only when needed.
+  double scale = 1.0;
+  if (!dd::in_range(m)) {
+    if (!(m > 0.0) || !(m <= std::numeric_limits<double>::max())) return false;
+    scale = std::ldexp(1.0, -std::ilogb(m));
+  }
+  const dd::DD n2 = dd::sum_of_squares(x * scale, y * scale, z * scale);
+  const dd::DD ns = dd::sqrt(n2);
+  const dd::DD n{ns.hi / scale, ns.lo / scale};  // |V|, exact rescaling (lo may go subnormal)
+  k_scale = 1.0;
+  if (w > 0.0 && n.hi < 0x1p-30 * aw) {
+    if (!dd::in_range(aw)) return false;
+    const double r = 1.0 / aw;
+    const dd::DD p = dd::two_prod(r, aw);
+    k = dd::fast_two_sum(r, ((1.0 - p.hi) - p.lo) / aw);
+    return true;
+  }
+  const double big = n.hi > aw ? n.hi : aw;
+  if (!dd::in_range(big) || !(n.hi >= 0x1p-1000)) return false;
+  if (n.hi < 0x1p-400) {
+    // w < 0 and a tiny |V| (log of a rotation near 2π): the quotient ~π/|V| would overflow
+    // the split of the products below (2^27 |k| > max for |k| > 2^996) and give NaN. The
+    // quotient is formed for 2^600 |V| instead (exact), and the caller scales its products
+    // back by 2^600 (exact: k v ~ π is far from overflow).
+    k_scale = 0x1p600;
+    k = dd::div(dd::atan2(n, w), dd::DD{n.hi * 0x1p600, n.lo * 0x1p600});
+    return true;
+  }
+  k = dd::div(dd::atan2(n, w), n);
+  return true;
+}
+
+// For a double vector v with λ|v| > ¼ (λ = ½ or 1): the double-doubles c = cos(λ|v|) and
+// k = sin(λ|v|)/|v|, so that (c, k v) = exp(λ v) as a quaternion. false where |v|'s
+// components leave [2^-400, 2^400] (the caller then takes the plain formula).
+// Why: the plain |v| (vec3.hpp, ~1.5u) is an absolute error of up to ~5u in the angle
+// λ|v| ≤ π/2·…, and c = cos(λ|v|) inherits it (measured: the rotation vector → quaternion
+// 7.45u near π, floor 1.54u; exp 4.79u, floor 0.82u). Here |v| is the double-double root of
+// exact squares, h = λ|v| = h₁ + h₂ exactly, and
+//   cos h = cos h₁ − h₂ sin h₁,  sin h = sin h₁ + h₂ cos h₁   (+ O(h₂²), h₂² ≤ 2^-104 h²),
+// so what is left is libm's rounding of cos h₁ and sin h₁ (≤ 1 ulp, glibc) and the
+// caller's final rounding of each component.
+inline bool cos_sinc_dd(double x, double y, double z, double lambda, dd::DD& c, dd::DD& k) {
+  using std::abs;
+  double m = abs(x);
+  if (abs(y) > m) m = abs(y);
+  if (abs(z) > m) m = abs(z);
+  if (!dd::in_range(m)) return false;
+  const dd::DD n = dd::sqrt(dd::sum_of_squares(x, y, z));
+  const double h1 = lambda * n.hi, h2 = lambda * n.lo;  // exact: λ is a power of two
+  const double sh = std::sin(h1), ch = std::cos(h1);
+  c = dd::two_sum(ch, -h2 * sh);  // c.hi: cos h rounded once (after libm's cos h₁)
+  k = dd::div(dd::two_sum(sh, h2 * ch), n);
+  return true;
+}
+
+// k·v rounded once (k a double-double): the product's error term ≤ 2^-100 |k v|, then one
+// rounding of the sum.
+inline double mul_round(const dd::DD& k, double v) {
+  if constexpr (dd::has_fast_fma) {
+    return std::fma(k.hi, v, k.lo * v);
+  } else {
+    const dd::DD p = dd::two_prod(k.hi, v);
+    return p.hi + (p.lo + k.lo * v);
+  }
+}
+
 }  // namespace detail
 
 // exp(q) = e^w (cos|V|, sin|V| · V/|V|). Throws invalid_rotation for a non-finite q.
@@ -44,6 +136,19 @@ inline Quaternion<S> exp(const Quaternion<S>& q) {
     throw invalid_rotation("exp: quaternion has a non-finite component");
   const Vec3<S> v = q.vec();
   const S theta = norm(v);
+  if constexpr (std::is_same_v<S, double>) {
+    // The metric is relative to |exp q| = e^w; the plain formula's error (4.8u, from |V|
+    // and the roundings of sin|V|/|V|, see cos_sinc_dd) scales with the angle |V|, so
+    // below |V| = ¼ it is under ~0.8u and the double-double is paid for only above.
+    detail::dd::DD c, k;
+    if (theta > 0.25 && detail::cos_sinc_dd(v.x, v.y, v.z, 1.0, c, k)) {
+      if (q.w == 0.0)  // e^0 = 1: no rounding of the factor (the pure quaternion of a rotation)
+        return {c.hi, detail::mul_round(k, v.x), detail::mul_round(k, v.y), detail::mul_round(k, v.z)};
+      const double ew = std::exp(q.w);
+      k = detail::dd::mul(k, ew);
+      return {ew * c.hi, detail::mul_round(k, v.x), detail::mul_round(k, v.y), detail::mul_round(k, v.z)};
+    }
+  }
   const S ew = exp(q.w);
   const S k = S(ew * detail::sinc(theta));  // e^w sin|V|/|V|, e^w at |V| = 0
   return {S(ew * S(cos(theta))), S(k * v.x), S(k * v.y), S(k * v.z)};
@@ -61,10 +166,39 @@ inline Quaternion<S> log(const Quaternion<S>& q) {
   detail::require_finite_nonzero(q, "log");
   const Vec3<S> v = q.vec();
   const S n = norm(v);
-  const S ln_norm = log(norm(q));
+  S ln_norm;
+  if constexpr (std::is_same_v<S, double>) {
+    // ln|q| of a near-unit q is ≈ |q| − 1, a few u: the ~1.5u of the rounded |q| is all of
+    // it, an absolute error that no final rounding explains (the floor is ≈ 0). From the
+    // exact |q|² = s (double-double), ln|q| = ½ log1p(s − 1) with s − 1 exact (Sterbenz,
+    // s.hi ∈ [½, 2]): log1p's ≤ 1 ulp of a ~u value is ~u².
+    const detail::dd::DD s3 = detail::dd::sum_of_squares(q.x, q.y, q.z);
+    const detail::dd::DD ww = detail::dd::two_prod(q.w, q.w);
+    const detail::dd::DD s = detail::dd::add(s3, ww);
+    if (s.hi >= 0.5 && s.hi <= 2.0)
+      ln_norm = 0.5 * std::log1p((s.hi - 1.0) + s.lo);
+    else
+      ln_norm = log(norm(q));
+  } else {
+    ln_norm = log(norm(q));
+  }
   if (n == S(0)) {  // real q: no axis; the angle is 0 (w > 0) or π (w < 0, axis i chosen)
     if (q.w > S(0)) return {ln_norm, S(0), S(0), S(0)};
     return {ln_norm, pi<S>(), S(0), S(0)};
+  }
+  if constexpr (std::is_same_v<S, double>) {
+    // The metric of log is relative (the vector part is half the rotation vector), so the
+    // quotient's ≈ 3.5u of the plain formula counts in every regime: double-double always.
+    detail::dd::DD kk;
+    double ks;
+    if (detail::atan2_over_norm_dd(q.w, v.x, v.y, v.z, kk, ks))
+      return {ln_norm, detail::mul_round(kk, v.x) * ks, detail::mul_round(kk, v.y) * ks,
+              detail::mul_round(kk, v.z) * ks};
+  } else if constexpr (std::is_same_v<S, float>) {
+    // float: the plain formula in double (≈ 3.5 · 2^-53 relative), rounded once to float.
+    const double nd = norm(Vec3<double>{v.x, v.y, v.z});
+    const double kd = std::atan2(nd, double(q.w)) / nd;
+    return {ln_norm, float(kd * double(v.x)), float(kd * double(v.y)), float(kd * double(v.z))};
   }
   const S k = S(S(atan2(n, q.w)) / n);  // φ/|V|; = 1/w to full accuracy for tiny |V|
   return {ln_norm, S(k * v.x), S(k * v.y), S(k * v.z)};
