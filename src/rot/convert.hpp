@@ -186,24 +186,28 @@ inline Mat3<S> rodrigues(const Vec3<S>& u, const S& a, const S& b) {
 // are formed in double-double (relative error ~2^-100 of the terms, which are ≤ 2 for a
 // near-unit q), and divided by |q|² = 1 + e as E − E e (e ~ u, so e² ~ u² is dropped);
 // what is left is libm's rounding of cos and sin (≤ 1u of angle) and the final rounding.
-inline Mat3<double> matrix_dd(const dd::DD& w, const dd::DD& k, const Vec3<double>& u) {
+// S is double or a wrapper that gives its bits (dd::is_binary64_v).
+template <class S>
+inline Mat3<S> matrix_dd(const dd::DDT<S>& w, const dd::DDT<S>& k, const Vec3<S>& u) {
   using namespace dd;
+  using DD = DDT<S>;
   const DD x = mul(k, u.x), y = mul(k, u.y), z = mul(k, u.z);
   const DD ww = mul(w, w), xx = mul(x, x), yy = mul(y, y), zz = mul(z, z);
   const DD xy = mul(x, y), xz = mul(x, z), yz = mul(y, z);
   const DD wx = mul(w, x), wy = mul(w, y), wz = mul(w, z);
   const DD n = add(add(ww, xx), add(yy, zz));
-  const double e = (n.hi - 1.0) + n.lo;  // n.hi ∈ [½, 2]: n.hi − 1 exact (Sterbenz)
-  const auto out = [e](const DD& v) { return v.hi + (v.lo - v.hi * e); };
-  const auto twice = [&](const DD& a, const DD& b, double sign) {
-    const DD d = add(a, DD{sign * b.hi, sign * b.lo});
-    return out(DD{2.0 * d.hi, 2.0 * d.lo});
+  const S e = S(n.hi - S(1)) + n.lo;  // n.hi ∈ [½, 2]: n.hi − 1 exact (Sterbenz)
+  const auto out = [e](const DD& v) { return S(v.hi + S(v.lo - S(v.hi * e))); };
+  // 2(a ± b): the sign is a negation (exact, the bits of ±1 times b), the doubling exact.
+  const auto twice = [&](const DD& a, const DD& b, bool minus) {
+    const DD d = add(a, minus ? DD{S(-b.hi), S(-b.lo)} : b);
+    return out(DD{S(S(2) * d.hi), S(S(2) * d.lo)});
   };
   const DD wwxx = add(ww, xx), yyzz = add(yy, zz), wwyy = add(ww, yy), xxzz = add(xx, zz);
   const DD wwzz = add(ww, zz), xxyy = add(xx, yy);
-  return {{{out(sub(wwxx, yyzz)), twice(xy, wz, -1.0), twice(xz, wy, 1.0)},
-           {twice(xy, wz, 1.0), out(sub(wwyy, xxzz)), twice(yz, wx, -1.0)},
-           {twice(xz, wy, -1.0), twice(yz, wx, 1.0), out(sub(wwzz, xxyy))}}};
+  return {{{out(sub(wwxx, yyzz)), twice(xy, wz, true), twice(xz, wy, false)},
+           {twice(xy, wz, false), out(sub(wwyy, xxzz)), twice(yz, wx, true)},
+           {twice(xz, wy, true), twice(yz, wx, false), out(sub(wwzz, xxyy))}}};
 }
 
 }  // namespace detail
@@ -242,15 +246,15 @@ inline RotationVector<S> to_rotation_vector(const Quaternion<S>& q) {
   const Vec3<S> v = p.vec();
   const S n = norm(v);
   if (n == S(0)) return {{S(0), S(0), S(0)}};  // the identity (the factor's limit 2/w times 0)
-  if constexpr (std::is_same_v<S, double>) {
+  if constexpr (detail::dd::is_binary64_v<S>) {
     // The plain factor's ≈ 3.5u relative error (quaternion_exp.hpp, atan2_over_norm_dd) is
     // an absolute rotation error of θ · 3.5u: up to 11u at θ ≈ π, against a floor of 2.78u
     // (the rounding of three components of size ~π). Below θ = 2·atan(1/4) ≈ 0.49 (|V| <
     // w/4) it stays under 1.8u, so the double-double factor is paid for only above.
-    detail::dd::DD kk;
-    double ks;  // 1 here: |V| > w/4 ≥ 0 is never the tiny |V| with w < 0 that needs a scale
-    if (n > p.w * 0.25 && detail::atan2_over_norm_dd(p.w, v.x, v.y, v.z, kk, ks)) {
-      kk = {2.0 * ks * kk.hi, 2.0 * ks * kk.lo};
+    detail::dd::DDT<S> kk;
+    S ks;  // 1 here: |V| > w/4 ≥ 0 is never the tiny |V| with w < 0 that needs a scale
+    if (n > S(p.w * S(0.25)) && detail::atan2_over_norm_dd(p.w, v.x, v.y, v.z, kk, ks)) {
+      kk = {S(S(S(2) * ks) * kk.hi), S(S(S(2) * ks) * kk.lo)};
       return {{detail::mul_round(kk, v.x), detail::mul_round(kk, v.y), detail::mul_round(kk, v.z)}};
     }
   } else if constexpr (std::is_same_v<S, float>) {
@@ -271,12 +275,12 @@ inline Quaternion<S> to_quaternion(const RotationVector<S>& r) {
   using std::sin;
   detail::require_finite(r.v, "to_quaternion(RotationVector)", "rotation vector");
   const S theta = norm(r.v);
-  if constexpr (std::is_same_v<S, double>) {
+  if constexpr (detail::dd::is_binary64_v<S>) {
     // The plain formula's error (7.45u near π against a floor of 1.54u: the ~1.5u of |v| is
     // up to 5u of angle, see cos_sinc_dd) scales with θ; below θ = ½ it is under ~1.1u, so
     // the double-double is paid for only above.
-    detail::dd::DD c, k;
-    if (theta > 0.5 && detail::cos_sinc_dd(r.v.x, r.v.y, r.v.z, 0.5, c, k))
+    detail::dd::DDT<S> c, k;
+    if (theta > S(0.5) && detail::cos_sinc_dd(r.v.x, r.v.y, r.v.z, S(0.5), c, k))
       return {c.hi, detail::mul_round(k, r.v.x), detail::mul_round(k, r.v.y), detail::mul_round(k, r.v.z)};
   } else if constexpr (std::is_same_v<S, float>) {
     // float: the plain formula in double (a few 2^-53), rounded once to float.
@@ -309,7 +313,7 @@ inline Mat3<S> to_matrix_rodrigues(const AxisAngle<S>& a) {
 // rotation as Rodrigues' formula with a smaller error (4.0u against 11.8u, see above).
 template <Scalar S>
 inline Mat3<S> to_matrix(const AxisAngle<S>& a) {
-  if constexpr (std::is_same_v<S, double>) {
+  if constexpr (detail::dd::is_binary64_v<S>) {
     // Measured 3.19u (uniform) against a floor of 0.70u: the rounded axis n = a/|a| (~1u),
     // the rounded quaternion and to_matrix's own error add. Here n is never rounded:
     // q = (cos θ/2, (sin(θ/2)/|a|) a) with |a| the double-double root of exact squares, and
@@ -317,15 +321,18 @@ inline Mat3<S> to_matrix(const AxisAngle<S>& a) {
     // stays under ~0.4u (its errors scale with sin θ and 1 − cos θ), so the double-double is
     // paid for only above.
     using std::abs;
-    const Vec3<double>& u = a.axis;
-    double m = abs(u.x);
+    using std::cos;
+    using std::sin;
+    using DD = detail::dd::DDT<S>;
+    const Vec3<S>& u = a.axis;
+    S m = abs(u.x);
     if (abs(u.y) > m) m = abs(u.y);
     if (abs(u.z) > m) m = abs(u.z);
-    if (abs(a.angle) > 0.5 && abs(a.angle) <= 8.0 && detail::dd::in_range(m)) {
-      const detail::dd::DD na = detail::dd::sqrt(detail::dd::sum_of_squares(u.x, u.y, u.z));
-      const double h = a.angle / 2.0;
-      const double sh = std::sin(h), ch = std::cos(h);
-      return detail::matrix_dd({ch, 0.0}, detail::dd::div({sh, 0.0}, na), u);
+    if (abs(a.angle) > S(0.5) && abs(a.angle) <= S(8) && detail::dd::in_range(m)) {
+      const DD na = detail::dd::sqrt(detail::dd::sum_of_squares(u.x, u.y, u.z));
+      const S h = a.angle / S(2);
+      const S sh = sin(h), ch = cos(h);
+      return detail::matrix_dd(DD{ch, S(0)}, detail::dd::div(DD{sh, S(0)}, na), u);
     }
   }
   const Vec3<S> n = detail::unit_axis(a, "to_matrix(AxisAngle)");
@@ -347,13 +354,13 @@ inline Mat3<S> to_matrix_rodrigues(const RotationVector<S>& r) {
 template <Scalar S>
 inline Mat3<S> to_matrix(const RotationVector<S>& r) {
   detail::require_finite(r.v, "to_matrix(RotationVector)", "rotation vector");
-  if constexpr (std::is_same_v<S, double>) {
+  if constexpr (detail::dd::is_binary64_v<S>) {
     // As to_matrix(AxisAngle): 7.45u near π through the rounded quaternion (the rounded |v|,
     // the rounded quaternion, to_matrix's own error), floor 0.74u; the double-double
     // quaternion of cos_sinc_dd goes into matrix_dd unrounded, for θ > ½ (below, the plain
     // path's error scales with θ and stays under ~0.4u).
-    detail::dd::DD c, k;
-    if (norm(r.v) > 0.5 && detail::cos_sinc_dd(r.v.x, r.v.y, r.v.z, 0.5, c, k))
+    detail::dd::DDT<S> c, k;
+    if (norm(r.v) > S(0.5) && detail::cos_sinc_dd(r.v.x, r.v.y, r.v.z, S(0.5), c, k))
       return detail::matrix_dd(c, k, r.v);
   }
   return to_matrix(to_quaternion(r));

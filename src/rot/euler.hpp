@@ -237,21 +237,21 @@ inline Quaternion<S> to_quaternion(const EulerAngles<S>& e) {
     order[0] = 2;
     order[2] = 0;
   }
-  if constexpr (std::is_same_v<S, double>) {
+  if constexpr (detail::dd::is_binary64_v<S>) {
     // Measured 4.9u (worst of the 12 sequences) against a floor of 1.65u: the second
     // product rounds each component once and the third (Kahan's difference of products)
     // up to 2u more. Here the three elemental products are taken in double-double and the
     // result is rounded once, with libm's error in each half-angle pair corrected (below).
-    using detail::dd::DD;
-    DD r[4] = {{1.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}};  // w, x, y, z
+    using DD = detail::dd::DDT<S>;
+    DD r[4] = {{S(1), S(0)}, {S(0), S(0)}, {S(0), S(0)}, {S(0), S(0)}};  // w, x, y, z
     int halves = 0;
     for (int n = 0; n < 3; ++n) {
       const int idx = order[n];
-      double c, s;
+      S c, s;
       bool root_half = false;
       detail::half_angle_cos_sin(angles[idx], c, s, &root_half);
       halves += root_half ? 1 : 0;
-      DD cc{c, 0.0}, ss{s, 0.0};
+      DD cc{c, S(0)}, ss{s, S(0)};
       // libm's cos and sin of h = angle/2 are each off by up to ½ ulp: up to 1u of rotation
       // per elemental, most of what is left above the floor. Their angle error is
       // δ = h − atan2(s, c), taken in double-double (double_double.hpp; first order, δ ~ u):
@@ -260,14 +260,14 @@ inline Quaternion<S> to_quaternion(const EulerAngles<S>& e) {
       // of half_angle_cos_sin (c or s 0, |c| = |s|), and not for |s| < 2^-20, whose
       // elemental error is below 2^-20 u.
       using std::abs;
-      if (c != 0.0 && s != 0.0 && abs(c) != abs(s) && abs(s) >= 0x1p-20 &&
-          abs(angles[idx]) <= pi<double>()) {
-        const DD phi = detail::dd::atan2(DD{abs(s), 0.0}, c);
-        const double h = abs(angles[idx]) / 2.0;
-        double delta = (h - phi.hi) - phi.lo;  // h − phi.hi exact (Sterbenz)
-        if (s < 0.0) delta = -delta;
-        cc = detail::dd::two_sum(c, -s * delta);
-        ss = detail::dd::two_sum(s, c * delta);
+      if (c != S(0) && s != S(0) && abs(c) != abs(s) && abs(s) >= S(0x1p-20) &&
+          abs(angles[idx]) <= pi<S>()) {
+        const DD phi = detail::dd::atan2(DD{abs(s), S(0)}, c);
+        const S h = abs(angles[idx]) / S(2);
+        S delta = S(h - phi.hi) - phi.lo;  // h − phi.hi exact (Sterbenz)
+        if (s < S(0)) delta = -delta;
+        cc = detail::dd::two_sum(c, S(-s * delta));
+        ss = detail::dd::two_sum(s, S(c * delta));
       }
       // r · (c + s e_k), as times_elemental: w' = w c − s v_k, v'_k = v_k c + w s,
       // v'_j = v_j c + s v_l, v'_l = v_l c − s v_j.
@@ -283,11 +283,12 @@ inline Quaternion<S> to_quaternion(const EulerAngles<S>& e) {
       r[1 + j] = vj;
       r[1 + l] = vl;
     }
-    Quaternion<double> out{r[0].hi, r[1].hi, r[2].hi, r[3].hi};
+    Quaternion<S> out{r[0].hi, r[1].hi, r[2].hi, r[3].hi};
     if (halves > 0) {  // as below: exact powers of ½, and √½ at most once (one rounding)
-      double scale = halves >= 2 ? 0.5 : 1.0;
+      using std::sqrt;
+      S scale = halves >= 2 ? S(1) / S(2) : S(1);
       if (halves % 2 == 1) {
-        scale *= std::sqrt(0.5);
+        scale *= S(sqrt(S(1) / S(2)));
         out = {detail::dd::mul(r[0], scale).hi, detail::dd::mul(r[1], scale).hi,
                detail::dd::mul(r[2], scale).hi, detail::dd::mul(r[3], scale).hi};
       } else {

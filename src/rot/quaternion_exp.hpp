@@ -51,39 +51,43 @@ inline S sinc(const S& x) {
 //    this covers tiny angles without squaring components that would underflow.
 //  * otherwise |V| and |w| are within 2^30 of each other, and one power-of-two scaling of V
 //    (exact) keeps every square and error term normal.
-inline bool atan2_over_norm_dd(double w, double x, double y, double z, dd::DD& k,
-                               double& k_scale) {
+// S is double or a wrapper that gives its bits (dd::is_binary64_v), as for the helpers below.
+template <class S>
+inline bool atan2_over_norm_dd(const S& w, const S& x, const S& y, const S& z, dd::DDT<S>& k,
+                               S& k_scale) {
   using std::abs;
-  const double aw = abs(w);
-  double m = abs(x);
+  using DD = dd::DDT<S>;
+  const S aw = abs(w);
+  S m = abs(x);
   if (abs(y) > m) m = abs(y);
   if (abs(z) > m) m = abs(z);
-  // A power of two that brings the largest component to [1, 2), exactly, only when needed.
-  double scale = 1.0;
+  // A power of two that brings the largest component to [1, 2), exactly, only when needed
+  // (an exponent read off m, not arithmetic).
+  S scale = S(1);
   if (!dd::in_range(m)) {
-    if (!(m > 0.0) || !(m <= std::numeric_limits<double>::max())) return false;
-    scale = std::ldexp(1.0, -std::ilogb(m));
+    if (!(m > S(0)) || !(m <= std::numeric_limits<S>::max())) return false;
+    scale = S(std::ldexp(1.0, -std::ilogb(static_cast<double>(m))));
   }
-  const dd::DD n2 = dd::sum_of_squares(x * scale, y * scale, z * scale);
-  const dd::DD ns = dd::sqrt(n2);
-  const dd::DD n{ns.hi / scale, ns.lo / scale};  // |V|, exact rescaling (lo may go subnormal)
-  k_scale = 1.0;
-  if (w > 0.0 && n.hi < 0x1p-30 * aw) {
+  const DD n2 = dd::sum_of_squares(S(x * scale), S(y * scale), S(z * scale));
+  const DD ns = dd::sqrt(n2);
+  const DD n{S(ns.hi / scale), S(ns.lo / scale)};  // |V|, exact rescaling (lo may go subnormal)
+  k_scale = S(1);
+  if (w > S(0) && n.hi < S(S(0x1p-30) * aw)) {
     if (!dd::in_range(aw)) return false;
-    const double r = 1.0 / aw;
-    const dd::DD p = dd::two_prod(r, aw);
-    k = dd::fast_two_sum(r, ((1.0 - p.hi) - p.lo) / aw);
+    const S r = S(1) / aw;
+    const DD p = dd::two_prod(r, aw);
+    k = dd::fast_two_sum(r, S(S(S(S(1) - p.hi) - p.lo) / aw));
     return true;
   }
-  const double big = n.hi > aw ? n.hi : aw;
-  if (!dd::in_range(big) || !(n.hi >= 0x1p-1000)) return false;
-  if (n.hi < 0x1p-400) {
+  const S big = n.hi > aw ? n.hi : aw;
+  if (!dd::in_range(big) || !(n.hi >= S(0x1p-1000))) return false;
+  if (n.hi < S(0x1p-400)) {
     // w < 0 and a tiny |V| (log of a rotation near 2π): the quotient ~π/|V| would overflow
     // the split of the products below (2^27 |k| > max for |k| > 2^996) and give NaN. The
     // quotient is formed for 2^600 |V| instead (exact), and the caller scales its products
     // back by 2^600 (exact: k v ~ π is far from overflow).
-    k_scale = 0x1p600;
-    k = dd::div(dd::atan2(n, w), dd::DD{n.hi * 0x1p600, n.lo * 0x1p600});
+    k_scale = S(0x1p600);
+    k = dd::div(dd::atan2(n, w), DD{S(n.hi * S(0x1p600)), S(n.lo * S(0x1p600))});
     return true;
   }
   k = dd::div(dd::atan2(n, w), n);
@@ -100,28 +104,34 @@ inline bool atan2_over_norm_dd(double w, double x, double y, double z, dd::DD& k
 //   cos h = cos h₁ − h₂ sin h₁,  sin h = sin h₁ + h₂ cos h₁   (+ O(h₂²), h₂² ≤ 2^-104 h²),
 // so what is left is libm's rounding of cos h₁ and sin h₁ (≤ 1 ulp, glibc) and the
 // caller's final rounding of each component.
-inline bool cos_sinc_dd(double x, double y, double z, double lambda, dd::DD& c, dd::DD& k) {
+template <class S>
+inline bool cos_sinc_dd(const S& x, const S& y, const S& z, const S& lambda, dd::DDT<S>& c,
+                        dd::DDT<S>& k) {
   using std::abs;
-  double m = abs(x);
+  using std::cos;
+  using std::sin;
+  S m = abs(x);
   if (abs(y) > m) m = abs(y);
   if (abs(z) > m) m = abs(z);
   if (!dd::in_range(m)) return false;
-  const dd::DD n = dd::sqrt(dd::sum_of_squares(x, y, z));
-  const double h1 = lambda * n.hi, h2 = lambda * n.lo;  // exact: λ is a power of two
-  const double sh = std::sin(h1), ch = std::cos(h1);
-  c = dd::two_sum(ch, -h2 * sh);  // c.hi: cos h rounded once (after libm's cos h₁)
-  k = dd::div(dd::two_sum(sh, h2 * ch), n);
+  const dd::DDT<S> n = dd::sqrt(dd::sum_of_squares(x, y, z));
+  const S h1 = lambda * n.hi, h2 = lambda * n.lo;  // exact: λ is a power of two
+  const S sh = sin(h1), ch = cos(h1);
+  c = dd::two_sum(ch, S(-h2 * sh));  // c.hi: cos h rounded once (after libm's cos h₁)
+  k = dd::div(dd::two_sum(sh, S(h2 * ch)), n);
   return true;
 }
 
 // k·v rounded once (k a double-double): the product's error term ≤ 2^-100 |k v|, then one
 // rounding of the sum.
-inline double mul_round(const dd::DD& k, double v) {
+template <class S>
+inline S mul_round(const dd::DDT<S>& k, const S& v) {
   if constexpr (dd::has_fast_fma) {
-    return std::fma(k.hi, v, k.lo * v);
+    using std::fma;
+    return fma(k.hi, v, S(k.lo * v));
   } else {
-    const dd::DD p = dd::two_prod(k.hi, v);
-    return p.hi + (p.lo + k.lo * v);
+    const dd::DDT<S> p = dd::two_prod(k.hi, v);
+    return p.hi + S(p.lo + S(k.lo * v));
   }
 }
 
@@ -136,17 +146,17 @@ inline Quaternion<S> exp(const Quaternion<S>& q) {
     throw invalid_rotation("exp: quaternion has a non-finite component");
   const Vec3<S> v = q.vec();
   const S theta = norm(v);
-  if constexpr (std::is_same_v<S, double>) {
+  if constexpr (detail::dd::is_binary64_v<S>) {
     // The metric is relative to |exp q| = e^w; the plain formula's error (4.8u, from |V|
     // and the roundings of sin|V|/|V|, see cos_sinc_dd) scales with the angle |V|, so
     // below |V| = ¼ it is under ~0.8u and the double-double is paid for only above.
-    detail::dd::DD c, k;
-    if (theta > 0.25 && detail::cos_sinc_dd(v.x, v.y, v.z, 1.0, c, k)) {
-      if (q.w == 0.0)  // e^0 = 1: no rounding of the factor (the pure quaternion of a rotation)
+    detail::dd::DDT<S> c, k;
+    if (theta > S(0.25) && detail::cos_sinc_dd(v.x, v.y, v.z, S(1), c, k)) {
+      if (q.w == S(0))  // e^0 = 1: no rounding of the factor (the pure quaternion of a rotation)
         return {c.hi, detail::mul_round(k, v.x), detail::mul_round(k, v.y), detail::mul_round(k, v.z)};
-      const double ew = std::exp(q.w);
+      const S ew = exp(q.w);
       k = detail::dd::mul(k, ew);
-      return {ew * c.hi, detail::mul_round(k, v.x), detail::mul_round(k, v.y), detail::mul_round(k, v.z)};
+      return {S(ew * c.hi), detail::mul_round(k, v.x), detail::mul_round(k, v.y), detail::mul_round(k, v.z)};
     }
   }
   const S ew = exp(q.w);
@@ -167,16 +177,17 @@ inline Quaternion<S> log(const Quaternion<S>& q) {
   const Vec3<S> v = q.vec();
   const S n = norm(v);
   S ln_norm;
-  if constexpr (std::is_same_v<S, double>) {
+  if constexpr (detail::dd::is_binary64_v<S>) {
     // ln|q| of a near-unit q is ≈ |q| − 1, a few u: the ~1.5u of the rounded |q| is all of
     // it, an absolute error that no final rounding explains (the floor is ≈ 0). From the
     // exact |q|² = s (double-double), ln|q| = ½ log1p(s − 1) with s − 1 exact (Sterbenz,
     // s.hi ∈ [½, 2]): log1p's ≤ 1 ulp of a ~u value is ~u².
-    const detail::dd::DD s3 = detail::dd::sum_of_squares(q.x, q.y, q.z);
-    const detail::dd::DD ww = detail::dd::two_prod(q.w, q.w);
-    const detail::dd::DD s = detail::dd::add(s3, ww);
-    if (s.hi >= 0.5 && s.hi <= 2.0)
-      ln_norm = 0.5 * std::log1p((s.hi - 1.0) + s.lo);
+    using std::log1p;
+    const detail::dd::DDT<S> s3 = detail::dd::sum_of_squares(q.x, q.y, q.z);
+    const detail::dd::DDT<S> ww = detail::dd::two_prod(q.w, q.w);
+    const detail::dd::DDT<S> s = detail::dd::add(s3, ww);
+    if (s.hi >= S(0.5) && s.hi <= S(2))
+      ln_norm = S(0.5) * S(log1p(S(S(s.hi - S(1)) + s.lo)));
     else
       ln_norm = log(norm(q));
   } else {
@@ -186,14 +197,14 @@ inline Quaternion<S> log(const Quaternion<S>& q) {
     if (q.w > S(0)) return {ln_norm, S(0), S(0), S(0)};
     return {ln_norm, pi<S>(), S(0), S(0)};
   }
-  if constexpr (std::is_same_v<S, double>) {
+  if constexpr (detail::dd::is_binary64_v<S>) {
     // The metric of log is relative (the vector part is half the rotation vector), so the
     // quotient's ≈ 3.5u of the plain formula counts in every regime: double-double always.
-    detail::dd::DD kk;
-    double ks;
+    detail::dd::DDT<S> kk;
+    S ks;
     if (detail::atan2_over_norm_dd(q.w, v.x, v.y, v.z, kk, ks))
-      return {ln_norm, detail::mul_round(kk, v.x) * ks, detail::mul_round(kk, v.y) * ks,
-              detail::mul_round(kk, v.z) * ks};
+      return {ln_norm, S(detail::mul_round(kk, v.x) * ks), S(detail::mul_round(kk, v.y) * ks),
+              S(detail::mul_round(kk, v.z) * ks)};
   } else if constexpr (std::is_same_v<S, float>) {
     // float: the plain formula in double (≈ 3.5 · 2^-53 relative), rounded once to float.
     const double nd = norm(Vec3<double>{v.x, v.y, v.z});
