@@ -28,7 +28,8 @@ rot::Quaternion<S> random_quaternion(std::mt19937_64& rng, double lo, double hi)
   return {S(c(rng)), S(c(rng)), S(c(rng)), S(c(rng))};
 }
 
-// Shepperd's method with branches, as the library had it before the branch-free form.
+// Shepperd's method with branches, as the library had it before the branch-free form, with
+// the library's later choice of pivot component t_k · inv (convert.hpp) in place of √t_k / 2.
 template <class S>
 rot::Quaternion<S> shepperd_branchy(const rot::Mat3<S>& r) {
   const S m00 = r.m[0][0], m11 = r.m[1][1], m22 = r.m[2][2];
@@ -39,11 +40,11 @@ rot::Quaternion<S> shepperd_branchy(const rot::Mat3<S>& r) {
     if (t[i] > t[k]) k = i;
   const S root = std::sqrt(t[k]), half = S(0.5), inv = half / root;
   if (k == 0)
-    return {half * root, (r.m[2][1] - r.m[1][2]) * inv, (r.m[0][2] - r.m[2][0]) * inv,
+    return {t[k] * inv, (r.m[2][1] - r.m[1][2]) * inv, (r.m[0][2] - r.m[2][0]) * inv,
             (r.m[1][0] - r.m[0][1]) * inv};
   const int i = k - 1, j = (i + 1) % 3, l = (j + 1) % 3;
   S v[3];
-  v[i] = half * root;
+  v[i] = t[k] * inv;
   v[j] = (r.m[i][j] + r.m[j][i]) * inv;
   v[l] = (r.m[i][l] + r.m[l][i]) * inv;
   const S w = (r.m[l][j] - r.m[j][l]) * inv;
