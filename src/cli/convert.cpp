@@ -416,8 +416,6 @@ int run_convert(const Options& opt, const std::vector<std::string>& values) {
   // line; the lines before it have been written), or with --keep-going reports each bad line
   // on stderr, writes the good ones and exits 1 at the end.
   constexpr std::size_t kFlush = 1 << 16;
-  std::string pending;
-  std::vector<char> chunk(1 << 16);
   std::size_t line_no = 0, locked_count = 0, first_locked = 0, bad_lines = 0;
   const auto process = [&](std::string_view line) {
     ++line_no;
@@ -444,17 +442,7 @@ int run_convert(const Options& opt, const std::vector<std::string>& values) {
       out.clear();
     }
   };
-  for (;;) {
-    const std::size_t got = std::fread(chunk.data(), 1, chunk.size(), stdin);
-    if (got == 0) break;
-    pending.append(chunk.data(), got);
-    std::size_t start = 0;
-    for (std::size_t nl; (nl = pending.find('\n', start)) != std::string::npos; start = nl + 1)
-      process(std::string_view(pending).substr(start, nl - start));
-    pending.erase(0, start);
-  }
-  if (std::ferror(stdin)) throw std::runtime_error("convert: cannot read standard input");
-  if (!pending.empty()) process(pending);  // a last line without a newline
+  for_each_stdin_line("convert", process);
   write_all(out);
   if (locked_count > 0) gimbal_notice(locked_count, first_locked, line_no, true, to);
   if (bad_lines > 0) {

@@ -34,8 +34,6 @@ using V = rot::Vec3<double>;
 // an input_error from `take` becomes "WHAT: line N: reason (input: "...")".
 template <class Take>
 std::size_t read_lines(const char* what, Take take) {
-  std::string pending;
-  std::vector<char> chunk(1 << 16);
   std::size_t line_no = 0;
   const auto process = [&](std::string_view line) {
     ++line_no;
@@ -49,17 +47,7 @@ std::size_t read_lines(const char* what, Take take) {
       throw input_error(std::string(what) + ": line " + std::to_string(line_no) + ": " + e.what() + " " + quoted_input(line));
     }
   };
-  for (;;) {
-    const std::size_t got = std::fread(chunk.data(), 1, chunk.size(), stdin);
-    if (got == 0) break;
-    pending.append(chunk.data(), got);
-    std::size_t start = 0;
-    for (std::size_t nl; (nl = pending.find('\n', start)) != std::string::npos; start = nl + 1)
-      process(std::string_view(pending).substr(start, nl - start));
-    pending.erase(0, start);
-  }
-  if (std::ferror(stdin)) throw std::runtime_error(std::string(what) + ": cannot read standard input");
-  if (!pending.empty()) process(pending);
+  for_each_stdin_line(what, process);
   return line_no;
 }
 

@@ -5,6 +5,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
@@ -13,6 +14,25 @@
 #include <vector>
 
 namespace rotcheck::cli {
+
+// Calls process(line) for every line of standard input, read in 64 KiB chunks (a last line
+// without a newline included); throws "<what>: cannot read standard input" on a read error.
+template <class F>
+void for_each_stdin_line(const std::string& what, F&& process) {
+  std::string pending;
+  std::vector<char> chunk(std::size_t{1} << 16);
+  for (;;) {
+    const std::size_t got = std::fread(chunk.data(), 1, chunk.size(), stdin);
+    if (got == 0) break;
+    pending.append(chunk.data(), got);
+    std::size_t start = 0;
+    for (std::size_t nl; (nl = pending.find('\n', start)) != std::string::npos; start = nl + 1)
+      process(std::string_view(pending).substr(start, nl - start));
+    pending.erase(0, start);
+  }
+  if (std::ferror(stdin)) throw std::runtime_error(what + ": cannot read standard input");
+  if (!pending.empty()) process(std::string_view(pending));
+}
 
 // The error of one input: the problem, then the offending input; main prints it as one line.
 class input_error : public std::runtime_error {
