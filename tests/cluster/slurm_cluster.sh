@@ -62,6 +62,11 @@ slurm_cluster_start() {
   ctld_port=$(slurm_cluster_free_port $((27000 + RANDOM % 2000)))
   slurmd_port=$(slurm_cluster_free_port $((ctld_port + 1)))
   SLURM_CLUSTER_NODE=rotcheck-node
+  # cred_expire: a requeued job may start again only this many seconds after the requeue
+  # (Slurm's guard against the old run's late completion message being taken for the new
+  # run's); the default, 120 s, would make the requeue test wait two minutes. sched_interval:
+  # the main scheduling loop, which starts such a job once its begin time has passed, runs every
+  # second instead of every 60 s.
   cat > "$dir/slurm.conf" <<CONF
 ClusterName=rotcheck-test
 SlurmctldHost=localhost(127.0.0.1)
@@ -70,7 +75,7 @@ SlurmdPort=$slurmd_port
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
-AuthInfo=socket=$dir/munge/munge.socket
+AuthInfo=socket=$dir/munge/munge.socket,cred_expire=10
 CredType=cred/munge
 StateSaveLocation=$dir/state
 SlurmdSpoolDir=$dir/spool
@@ -89,6 +94,7 @@ JobCompLoc=$dir/log/jobcomp.txt
 SelectType=select/cons_tres
 SelectTypeParameters=CR_CPU
 SchedulerType=sched/builtin
+SchedulerParameters=sched_interval=1
 DependencyParameters=kill_invalid_depend
 ReturnToService=2
 MpiDefault=none

@@ -18,7 +18,7 @@ t_start=$(date +%s.%N)
 T=$(mktemp -d /tmp/rotcheck-cluster.XXXXXX)
 fail() {
   echo "FAIL: $*" >&2
-  for f in "$T"/sweep/slurm/logs/*.log "$T"/log/slurmctld.log; do
+  for f in "$T"/sweep/slurm/logs/*.log "$T"/cluster/log/slurmctld.log "$T"/cluster/log/slurmd.log; do
     [ -f "$f" ] && { echo "--- $f (last lines)" >&2; tail -n 15 "$f" >&2; }
   done
   exit 1
@@ -59,19 +59,13 @@ ls "$T"/sweep/shards/2/.checkpoint/family-*.json > /dev/null 2>&1 || fail "shard
 sleep 0.5
 scontrol requeue "${jid}_2" || fail "scontrol requeue ${jid}_2 failed"
 t_requeue=$(date +%s.%N)
-# A requeued job gets a begin time ~2 min ahead (reason BeginTime); once it is pending again,
-# let it start at once.
-for _ in $(seq 200); do
-  case "$(squeue -h -t all -j "${jid}_2" -o '%T %r' 2> /dev/null)" in
-    "PENDING BeginTime") scontrol update JobId="${jid}_2" StartTime=now 2> /dev/null ;;
-    PENDING* | RUNNING* | COMPLETED*) [ "$(squeue -h -t all -j "${jid}_2" -o %r)" = BeginTime ] || break ;;
-  esac
-  sleep 0.05
-done
+# The requeued task waits cred_expire (10 s, slurm_cluster.sh) before it may start again: the
+# test does not shorten that (scontrol update StartTime=now once raced the first run's late
+# completion, which Slurm then took for the second run's: FAILED NonZeroExitCode).
 
 # Wait for the merge job (squeue -t all keeps finished jobs: MinJobAge=600).
 state=""
-for _ in $(seq 600); do
+for _ in $(seq 900); do
   state=$(squeue -h -t all -j "$mid" -o %T 2> /dev/null)
   case "$state" in
     COMPLETED | FAILED | CANCELLED | TIMEOUT | OUT_OF_MEMORY | NODE_FAIL) break ;;
