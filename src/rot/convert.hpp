@@ -8,6 +8,7 @@
 #include <string>
 
 #include "axis_angle.hpp"
+#include "double_double.hpp"
 #include "error.hpp"
 #include "matrix.hpp"
 #include "quaternion.hpp"
@@ -98,8 +99,28 @@ inline Quaternion<S> to_quaternion(const Mat3<S>& r) {
   // (against 256-bit MPFR), at no cost. What is left is mostly t_k's own rounding (three
   // sums, up to 5u absolute for t_k ≥ 1, on the pivot component alone): recomputed by
   // Knuth's TwoSum (about twenty more operations) it gave 2.71u but 1.2–1.3× the time of
-  // the peers (studies/bench, mat_to_quat, 2026-12-22), so it is not taken.
+  // the peers (studies/bench, mat_to_quat, 2026-12-22), so it was not taken then. In double
+  // (binary64) a cheaper form is: t_k is rounded to nearest in three sums whose rounding
+  // errors are recovered exactly — tk = ((1 + a) + b) + c, a, b, c = ±m00, ±m11, ±m22 with
+  // row k's signs, by FastTwoSum (|a| ≤ 1) and two TwoSums, whose sums are the very sums
+  // that gave tk — and their total lo corrects the scale of the square root to first order
+  // in ρ = lo/tk (|ρ| ≤ 2^-51; lo is a correction, off the path from tk to √tk and ÷):
+  //   inv = inv₀ (1 − ρ/2),  pivot = tk·inv₀ (1 + ρ/2),  ρ/2 = 2·lo·inv₀² (no division).
   S inv = S(half / root), pivot = S(tk * inv);
+  if constexpr (detail::dd::is_binary64_v<S>) {
+    // Row k's signs (+ + +, + − −, − + −, − − +), as exact products by ±1 from a table.
+    static constexpr double plus_minus[2] = {1.0, -1.0};
+    const unsigned hi_bit = unsigned(k) >> 1, lo_bit = unsigned(k) & 1;
+    const S a = S(S(plus_minus[hi_bit]) * m00), b = S(S(plus_minus[lo_bit]) * m11),
+            c = S(S(plus_minus[hi_bit ^ lo_bit]) * m22);
+    const S s1 = S(S(1) + a), e1 = S(a - S(s1 - S(1)));
+    const S s2 = S(s1 + b), b2 = S(s2 - s1), e2 = S(S(s1 - S(s2 - b2)) + S(b - b2));
+    const S c3 = S(tk - s2), e3 = S(S(s2 - S(tk - c3)) + S(c - c3));
+    const S lo = S(S(e1 + e2) + e3);
+    const S rho_half = S(S(S(2) * lo) * S(inv * inv));
+    inv = S(inv - S(inv * rho_half));
+    pivot = S(pivot + S(pivot * rho_half));
+  }
   if constexpr (std::is_floating_point_v<S>) {
     const S sign = row[0] + S(0);  // −0 + 0 = +0: no flip for w = −0
     inv = std::copysign(inv, sign);

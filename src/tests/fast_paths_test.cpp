@@ -19,6 +19,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <type_traits>
 
 namespace {
 
@@ -29,7 +30,8 @@ rot::Quaternion<S> random_quaternion(std::mt19937_64& rng, double lo, double hi)
 }
 
 // Shepperd's method with branches, as the library had it before the branch-free form, with
-// the library's later choice of pivot component t_k · inv (convert.hpp) in place of √t_k / 2.
+// the library's later choice of pivot component t_k · inv (convert.hpp) in place of √t_k / 2,
+// and in double its correction of the scale by the rounding error of t_k.
 template <class S>
 rot::Quaternion<S> shepperd_branchy(const rot::Mat3<S>& r) {
   const S m00 = r.m[0][0], m11 = r.m[1][1], m22 = r.m[2][2];
@@ -38,13 +40,30 @@ rot::Quaternion<S> shepperd_branchy(const rot::Mat3<S>& r) {
   int k = 0;
   for (int i = 1; i < 4; ++i)
     if (t[i] > t[k]) k = i;
-  const S root = std::sqrt(t[k]), half = S(0.5), inv = half / root;
+  const S root = std::sqrt(t[k]), half = S(0.5);
+  S inv = half / root, pivot = t[k] * inv;
+  if constexpr (std::is_same_v<S, double>) {
+    // In double, the library corrects the scale by the rounding errors of t_k's three sums
+    // (convert.hpp): the exact errors by Knuth's TwoSum, written out here with the signs of
+    // t[k]'s definition above.
+    const S d[3] = {m00, m11, m22};
+    const int sign[4][3] = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
+    S sum = S(1), lo = S(0);
+    for (int n = 0; n < 3; ++n) {
+      const S a = sum, b = S(sign[k][n]) * d[n], s = a + b, bb = s - a;
+      lo = n == 0 ? (a - (s - bb)) + (b - bb) : lo + ((a - (s - bb)) + (b - bb));
+      sum = s;
+    }
+    const S rho_half = (S(2) * lo) * (inv * inv);
+    inv = inv - inv * rho_half;
+    pivot = pivot + pivot * rho_half;
+  }
   if (k == 0)
-    return {t[k] * inv, (r.m[2][1] - r.m[1][2]) * inv, (r.m[0][2] - r.m[2][0]) * inv,
+    return {pivot, (r.m[2][1] - r.m[1][2]) * inv, (r.m[0][2] - r.m[2][0]) * inv,
             (r.m[1][0] - r.m[0][1]) * inv};
   const int i = k - 1, j = (i + 1) % 3, l = (j + 1) % 3;
   S v[3];
-  v[i] = t[k] * inv;
+  v[i] = pivot;
   v[j] = (r.m[i][j] + r.m[j][i]) * inv;
   v[l] = (r.m[i][l] + r.m[l][i]) * inv;
   const S w = (r.m[l][j] - r.m[j][l]) * inv;

@@ -98,19 +98,24 @@ TEST(AccuracyStudy, doubleErrorsMeetTheGoalWhereTheLibraryMeetsIt) {
     std::printf("[ goal not met ] %s %s: %.3g u in %s, %llu NaN\n", g.operation.c_str(), g.algorithm.c_str(),
                 g.worst_u, g.worst_regime.c_str(), static_cast<unsigned long long>(g.nan_count));
   }
-  // These operations meet the goal in every regime of the default run (README.md); the
-  // quick run's inputs are a prefix of those streams, so they meet it here too — a
-  // regression fails. (Under issue 5's fixed 4u the list differed: quaternion_log,
-  // rotate_sandwich, rotate_fast and slerp were within 4u but are more than 2u above their
-  // floors of 0.8–1.5u; the Euler extractions are above 4u but within 2u of floors of ~4u.)
-  // The others are printed above, not asserted.
+  // These operations meet the goal in every regime of the last recorded double run at 10^5
+  // inputs (studies/bench/last-run/accuracy.json, git 5c0a679: 64 of 72, and
+  // matrix_to_quaternion and matrix_to_axis_angle since the exact pivot sum of this commit's
+  // to_quaternion(Mat3)); the quick run's inputs are a prefix of those streams, so they meet
+  // it here too — a regression fails. Not met there, printed above and not asserted:
+  // rotate_sandwich, rotate_fast, rotate_rodrigues and slerp (issue 19), and the lecture's
+  // literal SLERP forms slerp_sine and slerp_power, kept as the claims' counter-examples
+  // (C18, C19).
   std::set<std::pair<std::string, std::string>> expected_met;
-  for (const char* op : {"quaternion_to_matrix", "quaternion_to_axis_angle", "axis_angle_to_quaternion", "angular_distance_quaternion",
+  for (const char* op : {"quaternion_to_matrix", "matrix_to_quaternion", "quaternion_to_axis_angle",
+                         "axis_angle_to_quaternion", "quaternion_to_rotation_vector", "rotation_vector_to_quaternion",
+                         "matrix_to_axis_angle", "axis_angle_to_matrix", "matrix_to_rotation_vector",
+                         "rotation_vector_to_matrix", "quaternion_log", "quaternion_exp", "angular_distance_quaternion",
                          "angular_distance_matrix", "rotation_angle_quaternion", "rotation_angle_matrix", "rotate_matrix"})
     expected_met.insert({op, "rot"});
   expected_met.insert({"quaternion_to_matrix", "unit"});
   for (const char* seq : {"XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ", "XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"})
-    for (const char* fam : {"euler_to_matrix_", "matrix_to_euler_", "quaternion_to_euler_"})
+    for (const char* fam : {"euler_to_matrix_", "euler_to_quaternion_", "matrix_to_euler_", "quaternion_to_euler_"})
       expected_met.insert({std::string(fam) + seq, "rot"});
   std::size_t asserted = 0;
   for (const auto& g : r.goals)
