@@ -9,7 +9,7 @@
 #                  README's tables from it (studies/bench/README.md, "Last run")
 #   make properties-thorough   every property with at least 10,000 cases
 #   make accuracy-full         the accuracy study at 10^6 inputs per operation and scalar
-#                              (~75 min on 2 cores), then the report again
+#                              (ten times the default run: hours), then the report again
 #   make reynolds  Reynolds 2020 reproduced with his whole trial schedule (a few minutes),
 #                  recorded in studies/reynolds/last-run (the report shows that recorded run)
 #   make drift-sweep  the 10^7-step drift sweep through a throw-away one-node Slurm
