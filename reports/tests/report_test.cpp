@@ -314,6 +314,37 @@ TEST(CostSection, WorstPatternIsTheLargestRatioOverThePatterns) {
   EXPECT_TRUE(std::regex_search(md, std::regex(R"(\| mat_mul \| double \| [^|]+ \| [^|]+ \| — \| [^|(]+\((throughput|latency), )"))) << md;
 }
 
+// Issue 19: an accuracy cell in double is marked (class "over") when the library's max is more
+// than 2u above the operation's correctly rounded floor (the floor's worst over the regimes),
+// not at 2u; a peer's cells and the floor's own are never marked.
+TEST(AccuracySection, cellsMoreThanTwoUAboveTheFloorAreMarked) {
+  const fs::path in = fixture_copy("accuracy-goal");
+  std::string csv = slurp(in / "accuracy.csv");
+  for (const auto& [op, alg, regime, value] : std::vector<std::tuple<std::string, std::string, std::string, double>>{
+           {"goal_op", "correctly-rounded", "uniform", 1.25},
+           {"goal_op", "correctly-rounded", "near-pi", 0.5},  // the floor is the worst regime's: 1.25
+           {"goal_op", "rot", "uniform", 3.25},                // = floor + 2u: met
+           {"goal_op", "rot", "near-pi", 3.375},               // 2.125u above: marked
+           {"goal_op", "eigen", "uniform", 10.5}})             // a peer: not marked
+    csv += "accuracy,double," + op + "," + alg + "," + regime + ",max_u," + std::to_string(value) + "\n";
+  write_file_atomically(in / "accuracy.csv", csv);
+  const Dataset data = load_dataset(in);
+  const fs::path out = fs::path(ROT_REPORT_TEST_OUT) / "accuracy-goal-report";
+  fs::remove_all(out);
+  render_report(data, {in, out, "gnuplot", std::nullopt});
+  const std::string tables = slurp(out / "accuracy-tables.html");
+  const auto row_of = [&](const std::string& alg) {
+    const std::size_t at = tables.find(">goal_op</td><td>" + alg + "</td>");
+    EXPECT_NE(at, std::string::npos) << alg;
+    return at == std::string::npos ? std::string() : tables.substr(at, tables.find("</tr>", at) - at);
+  };
+  const std::string rot_row = row_of("rot"), eigen_row = row_of("eigen"), floor_row = row_of("correctly-rounded");
+  EXPECT_EQ(count_of(rot_row, "num over"), 1) << rot_row;
+  EXPECT_NE(rot_row.find("class=\"num over\">3.38"), std::string::npos) << rot_row;
+  EXPECT_EQ(count_of(eigen_row, "over"), 0) << eigen_row;
+  EXPECT_EQ(count_of(floor_row, "over"), 0) << floor_row;
+}
+
 TEST(BadInput, TruncatedLastLineIsNamedAndTheRestRenders) {
   const fs::path in = fixture_copy("truncated");
   std::string csv = slurp(in / "drift.csv");
