@@ -160,6 +160,17 @@ template <Scalar S>
   throw invalid_rotation("normalize: quaternion has a non-finite component or is zero");
 }
 
+// |q|² summed pairwise, (w² + x²) + (y² + z²): relative error ≤ γ₃ (three roundings on any
+// path to the result) against γ₄ for the left-to-right sum, and a shorter dependency chain.
+// normalize's far-from-unit path: over 10⁶ non-unit quaternions (studies/accuracy,
+// peers_normalize, regime uniform) the left-to-right sum made rot's largest error exceed
+// Eigen's, whose SSE reduction sums in pairs too, and above floor + 2u; in pairs it is below
+// both (HISTORY.md of the bench has the numbers).
+template <Scalar S>
+inline S squared_norm_pairwise(const Quaternion<S>& q) {
+  return S(S(q.w * q.w + q.x * q.x) + S(q.y * q.y + q.z * q.z));
+}
+
 // q / |q| for a finite, non-zero q whose |q|² over- or underflows: scaled first by a power of
 // two (exact), so the result is the one of the same formula without exponent limits.
 template <Scalar S>
@@ -170,7 +181,7 @@ template <Scalar S>
   int e = 0;
   (void)frexp(detail::max_abs(q), &e);  // max_abs = f · 2^e, f in [1/2, 1)
   const Quaternion<S> s{S(ldexp(q.w, -e)), S(ldexp(q.x, -e)), S(ldexp(q.y, -e)), S(ldexp(q.z, -e))};
-  const S n = sqrt_no_errno(squared_norm(s));
+  const S n = sqrt_no_errno(squared_norm_pairwise(s));
   return {S(s.w / n), S(s.x / n), S(s.y / n), S(s.z / n)};
 }
 
@@ -256,7 +267,7 @@ inline Quaternion<S> normalize(const Quaternion<S>& q) {
         return detail::near_unit_normalize(q, t);
     }
 #endif
-    const S n2 = squared_norm(q);
+    const S n2 = detail::squared_norm_pairwise(q);
     // No square lost to underflow is worth ε² relative to n2 ≥ min/ε²; n2 finite means none
     // overflowed.
     const S lo = std::numeric_limits<S>::min() / (std::numeric_limits<S>::epsilon() *

@@ -130,12 +130,12 @@ TEST(FastPaths, floatNormalizeIsCorrectlyRoundedButForDoubleRounding) {
 }
 
 TEST(FastPaths, doubleNormalizeIsEigensFormulaAtEveryScale) {
-  // q_i / √|q|² in the common case; scaled by a power of two (exactly) when |q|² would over-
+  // q_i / √|q|² (|q|² summed in pairs) in the common case; scaled by a power of two (exactly) when |q|² would over-
   // or underflow, which gives the same bits as the unscaled formula on the scaled input.
   std::mt19937_64 rng(17);
   for (int i = 0; i < 20000; ++i) {
     const auto q = random_quaternion<double>(rng, -3, 3);
-    const double n = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+    const double n = std::sqrt((q.w * q.w + q.x * q.x) + (q.y * q.y + q.z * q.z));  // pairwise, as Eigen's SSE sum
     const rot::Quaternion<double> plain{q.w / n, q.x / n, q.y / n, q.z / n};
     ASSERT_EQ(rot::normalize(q), plain) << i;
     for (const int e : {-1060, -900, 600, 1000}) {  // |q|² underflows or overflows
