@@ -76,6 +76,16 @@ void write_out(const std::string& s, const char* what) {
   if (std::fwrite(s.data(), 1, s.size(), stdout) != s.size()) throw std::runtime_error(std::string(what) + ": cannot write to standard output");
 }
 
+// The weights are each ≥ 0 (numbers_of checks them); at least one must be positive.
+void require_a_positive_weight(const std::vector<double>& w, const char* command) {
+  for (double x : w)
+    if (x > 0) return;
+  throw input_error(std::string(command) + ": every weight is zero");
+}
+
+// w x y z as a JSON array (+ 0.0: no −0 in the output).
+nlohmann::json quaternion_json(const Quat& q) { return {q.w + 0.0, q.x + 0.0, q.y + 0.0, q.z + 0.0}; }
+
 struct MeanOptions {
   bool geodesic = false;
   bool json = false;
@@ -92,15 +102,13 @@ int run_mean(const MeanOptions& opt) {
     w.push_back(v[4]);
   });
   if (q.empty()) throw input_error("mean: no rotations on standard input (one per line: w x y z [weight])");
-  bool positive = false;
-  for (double x : w) positive = positive || x > 0;
-  if (!positive) throw input_error("mean: every weight is zero");
+  require_a_positive_weight(w, "mean");
   const rot::RotationMean<double> m = opt.geodesic ? rot::geodesic_mean<double>(q, w) : rot::chordal_mean<double>(q, w);
   const char* method = opt.geodesic ? "geodesic" : "chordal";
   if (opt.json) {
     nlohmann::json o;
     o["method"] = method;
-    o["quaternion"] = {m.q.w + 0.0, m.q.x + 0.0, m.q.y + 0.0, m.q.z + 0.0};
+    o["quaternion"] = quaternion_json(m.q);
     o["rotations"] = q.size();
     o["unique"] = m.unique;
     o["iterations"] = m.iterations;
@@ -133,13 +141,11 @@ int run_align(const AlignOptions& opt) {
     w.push_back(v[6]);
   });
   if (a.empty()) throw input_error("align: no vector pairs on standard input (at least one is needed; one per line: ax ay az bx by bz [weight])");
-  bool positive = false;
-  for (double x : w) positive = positive || x > 0;
-  if (!positive) throw input_error("align: every weight is zero");
+  require_a_positive_weight(w, "align");
   const rot::Alignment<double> al = rot::align_vectors<double>(a, b, w);
   if (opt.json) {
     nlohmann::json o;
-    o["quaternion"] = {al.q.w + 0.0, al.q.x + 0.0, al.q.y + 0.0, al.q.z + 0.0};
+    o["quaternion"] = quaternion_json(al.q);
     o["pairs"] = a.size();
     o["cost"] = al.cost;
     o["degenerate"] = rot::to_string(al.degeneracy);
