@@ -185,6 +185,14 @@ TEST(LawPower, polarFormReconstructsZ_atanWithoutQuadrant) {
 TEST(LawPower, rotationFormsAgreeAndPreserveNorm_inverseRotation) {
   expect_caught(&rotation::rotationFormsAgreeAndPreserveNorm<double, broken::RotateFastInverse>, "rotate_fast");
 }
+
+TEST(LawPower, rotationFormsAgreeAndPreserveNorm_uncompensatedRotate) {
+  expect_caught(&rotation::rotationFormsAgreeAndPreserveNorm<double, broken::RotateUncompensated>, "rotate(q, v)");
+}
+
+TEST(LawPower, rodriguesMatchesTheRotation_plainRodrigues) {
+  expect_caught(&conversions::rodriguesMatchesTheRotation<double, broken::RotateAxisAnglePlain>, "rotate(AxisAngle, v)");
+}
 TEST(LawPower, compositionAppliesTheRightFactorFirst_wrongOrder) {
   expect_caught(&rotation::compositionAppliesTheRightFactorFirst<double, broken::ComposeWrongOrder>, "to_matrix(compose(q2, q1))");
 }

@@ -27,6 +27,25 @@ struct RotateFastInverse : RotImpl {
   }
 };
 
+// rotate(q, v) evaluated in plain arithmetic (rotate_fast, as Eigen's q * v): the right
+// rotation, but up to 6u off near the half turn where the library promises ½ε.
+struct RotateUncompensated : RotImpl {
+  template <class S>
+  static Vec3<S> rotate(const Quaternion<S>& q, const Vec3<S>& v) {
+    return rot::rotate_fast(q, v);
+  }
+  using RotImpl::rotate;
+};
+
+// rotate(AxisAngle, v) by the plain Rodrigues formula (the library's before compensation).
+struct RotateAxisAnglePlain : RotImpl {
+  template <class S>
+  static Vec3<S> rotate(const rot::AxisAngle<S>& a, const Vec3<S>& v) {
+    return rot::detail::rotate_rodrigues_plain(a, v);
+  }
+  using RotImpl::rotate;
+};
+
 // The rotation matrix through the angle 2·acos(w) and the axis V/|V| (glm's route): the
 // same rotation for q and −q mathematically, but computed from different angles (θ and
 // 2π − θ), so not the same matrix.

@@ -156,7 +156,9 @@ void rodriguesMatchesTheRotation() {
     return;
   }
   const ref::V ev = ref::mvec(exact, ref::promote(v.v));
-  require_within<S>(ref::in_u<S>(ref::diff(rotated, ev) / nv), bound + tol::matrix_rotate, "rotate(AxisAngle, v)");
+  const double compensated = tol::rodrigues_compensated<S>();
+  require_within<S>(ref::in_u<S>(ref::diff(rotated, ev) / nv), compensated >= 0 ? compensated : bound + tol::matrix_rotate,
+                    "rotate(AxisAngle, v)");
 }
 
 }  // namespace rot_props::conversions

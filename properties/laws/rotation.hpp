@@ -47,7 +47,8 @@ void rotationFormsAgreeAndPreserveNorm() {
   const double defect = unit_defect_eps(q.q);
   require_within<S>(ref::in_u<S>(ref::diff(Impl::rotate_sandwich(q.q, v.v), exact) / nv), tol::rotate_sandwich + tol::unit_defect_sandwich * defect, "rotate_sandwich");
   require_within<S>(ref::in_u<S>(ref::diff(Impl::rotate_fast(q.q, v.v), exact) / nv), tol::rotate_fast + tol::unit_defect_fast * defect, "rotate_fast");
-  require_within<S>(ref::in_u<S>(ref::diff(Impl::rotate(q.q, v.v), exact) / nv), tol::rotate_fast + tol::unit_defect_fast * defect, "rotate(q, v)");
+  require_within<S>(ref::in_u<S>(ref::diff(Impl::rotate(q.q, v.v), exact) / nv), tol::rotate_compensated<S>() + tol::unit_defect_fast * defect,
+                    "rotate(q, v)");
   const Mat3<S> r = Impl::to_matrix(q.q);
   require_within<S>(ref::in_u<S>(ref::diff(Vec3<S>(r * v.v), exact) / nv), tol::matrix_rotate, "R v");
   require_within<S>(ref::in_u<S>(ref::diff(Impl::rotate(r, v.v), exact) / nv), tol::matrix_rotate, "rotate(R, v)");

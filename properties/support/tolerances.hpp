@@ -78,6 +78,17 @@ inline constexpr double rotate_fast = 9.0;
 // rotate_sandwich: q·(0,v) (3-term sums: γ_3|q||v|) and ·q* (γ_4 plus the first product's
 // ‖Δ‖₂ ≤ √3·γ_3): (2 + 1.5·√3 + 1.5)ε ≤ 6.2ε.
 inline constexpr double rotate_sandwich = 6.2;
+// rotate(q, v) in double: rotate_fast's formula with every product's and sum's rounding error
+// carried to first order (src/rot/compensated.hpp), then one rounding per component: ≤ u|r_i|,
+// so ≤ u|r| = ½ε|v| in 2-norm, plus the second-order terms (the error terms' own roundings,
+// below 20u² of the terms' sizes): ½ε + 0.01. In float, the plain formula in double (its 9ε
+// of double is 2^-28ε of float) and one rounding to float: the same ½ε + 0.01. The other
+// scalars take rotate_fast itself. The value is the fast formula's, so the unit defect term
+// below is unit_defect_fast's.
+template <class S>
+constexpr double rotate_compensated() {
+  return std::is_same_v<S, double> || std::is_same_v<S, float> ? 0.51 : rotate_fast;
+}
 // A non-unit input quaternion (|q|² = 1 + δ, δ from the generator's rounding) rotates with
 // rotate_fast to |q|²R v − δ v: an extra ≤ 2|δ||v|; with the sandwich to |q|²R v: ≤ |δ||v|.
 // The properties add these with the δ of each case measured in the oracle.
@@ -166,6 +177,22 @@ inline constexpr double rotation_vector = 7.55;
 // unit after normalization), the sums of the K² term (γ_3): 6ε on top of the trig budgets;
 // off-diagonals scale with min(θ, 1) (every term carries a factor sin θ or sin²(θ/2)).
 inline constexpr double rodrigues = 6.0;
+// rotate(AxisAngle, v) in double: v' = cos θ v + (1 − cos θ)(n̂·v) n̂ + sin θ (n̂ × v) with every
+// product's and sum's rounding error carried and |n|² − 1 taken to first order
+// (src/rot/compensated.hpp, rodrigues); what remains is libm's rounding of cos θ and sin θ,
+// which move v' by Δc·v⊥ + Δs·(n̂ × v) — two orthogonal vectors of size |v⊥| ≤ |v| — and the
+// final rounding, ½ε. glibc's double sin and cos are faithful (< 1 ulp, see trig<S> above), and
+// a result of size ≤ 1 has an ulp ≤ ε/2 (the ulp of [½, 1) is ε/2), so |Δc|, |Δs| < ε/2
+// (trig<S> budgets more, 1ε + ε|x|/2, to cover every scalar and libm; the compensated path
+// runs on double only): ½ε + √2·½ε + 0.01 = 1.22ε. In float, the same in
+// double (2^-29 of float's ε), then one rounding: ½ε + 0.01. The other scalars take the plain
+// form: -1, the caller keeps the plain bound (rodrigues above, plus matrix_rotate).
+template <class S>
+double rodrigues_compensated() {
+  if constexpr (std::is_same_v<S, double>) return 0.51 + 1.4143 * 0.5;
+  if constexpr (std::is_same_v<S, float>) return 0.51;
+  return -1;
+}
 }  // namespace rot_props::tol
 
 namespace rot_props::tol {

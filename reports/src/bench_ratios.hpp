@@ -73,8 +73,8 @@ inline Data read(const nlohmann::json& b) {
 // The benchmark's operations in the order of its README's table, and its input patterns in
 // the order the README describes them; names not listed follow, alphabetically.
 inline const std::vector<std::string>& op_order() {
-  static const std::vector<std::string> o = {"quat_mul",        "mat_mul",          "mat_vec",     "quat_rotate_sandwich",
-                                             "quat_rotate_fast", "axis_angle_rotate", "quat_to_mat", "mat_to_quat",
+  static const std::vector<std::string> o = {"quat_mul",        "mat_mul",     "mat_vec",           "quat_rotate_sandwich",
+                                             "quat_rotate_fast", "quat_rotate", "axis_angle_rotate", "quat_to_mat", "mat_to_quat",
                                              "slerp",           "normalize",        "normalize_near_unit",
                                              "euler_from_quat", "euler_from_mat"};
   return o;
@@ -161,6 +161,7 @@ inline const std::vector<AccuracyPair>& accuracy_pairs() {
                                               {"mat_vec", "rotate_matrix", ""},
                                               {"quat_rotate_sandwich", "rotate_sandwich", ""},
                                               {"quat_rotate_fast", "rotate_fast", "peers_rotate_fast"},
+                                              {"quat_rotate", "rotate_quaternion", "peers_rotate_fast"},
                                               {"axis_angle_rotate", "rotate_rodrigues", "peers_rotate_axis_angle"},
                                               {"quat_to_mat", "quaternion_to_matrix", "peers_quaternion_to_matrix"},
                                               {"mat_to_quat", "matrix_to_quaternion", "peers_matrix_to_quaternion"},

@@ -39,7 +39,9 @@ inline Costs measure_costs() {
   c.rotate_sandwich = count_ops([&] { return rot::rotate_sandwich(q0, v); });
   c.rotate_fast = count_ops([&] { return rot::rotate_fast(q0, v); });
   const auto aa = rot::to_axis_angle(q0);
-  c.rotate_aa = count_ops([&] { return rot::rotate(aa, v); });
+  // Rodrigues' formula as the lecture counts it: the plain form (rotate(AxisAngle, v) evaluates
+  // it with compensated arithmetic in double, counted by rotcheck opcount as its own row).
+  c.rotate_aa = count_ops([&] { return rot::detail::rotate_rodrigues_plain(aa, v); });
   const auto rv = rot::to_rotation_vector(q0);
   c.rotvec_to_q = count_ops([&] { return rot::to_quaternion(rv); });
   return c;

@@ -116,7 +116,7 @@ void add_compose_and_rotate(std::vector<Row>& rows) {
   {
     const auto a0 = rot::to_axis_angle(q0);
     const rot::OpCounts unit_axis = measure([&] { return rot::detail::unit_axis(a0, "opcount"); });
-    const rot::OpCounts total = measure([&] { return rot::rotate(a0, v); });
+    const rot::OpCounts total = measure([&] { return rot::detail::rotate_rodrigues_plain(a0, v); });
     rows.push_back({"rotate", "axis-angle", total, LectureFigure{23, 16, 2},
                     "Rodrigues v + sin t (n x v) + 2 sin^2(t/2) n x (n x v). The library renormalizes the "
                     "axis on every call (an overflow-safe norm and a division, " +
@@ -124,7 +124,15 @@ void add_compose_and_rotate(std::vector<Row>& rows) {
                         counts_text(total - unit_axis) +
                         ": it uses n x (n x v) for n (n.v) - v and 2 sin^2(t/2) for 1 - cos t, which "
                         "cancels for small t"});
+    rows.push_back({"rotate", "axis-angle-compensated", measure([&] { return rot::rotate(a0, v); }), std::nullopt,
+                    "rotate(AxisAngle, v) in double: cos t v + k n + (sin t/|n|) (n x v) with every product's "
+                    "and sum's rounding error carried (compensated.hpp), within 1.5u where the plain form "
+                    "above reaches ~10u near the half turn (studies/accuracy, rotate_rodrigues)"});
   }
+  rows.push_back({"rotate", "quaternion-compensated", measure([&] { return rot::rotate(q0, v); }), std::nullopt,
+                  "rotate(q, v) in double: the fast form's value with every product's and sum's rounding "
+                  "error carried (compensated.hpp), within 1u where the plain fast form reaches ~6u near "
+                  "the half turn (studies/accuracy, rotate_quaternion)"});
 }
 
 void add_conversions(std::vector<Row>& rows) {

@@ -454,10 +454,14 @@ inline RotationVector<S> to_rotation_vector(const AxisAngle<S>& a) {
   return {a.angle * n};
 }
 
-// Rotate v by an axis-angle with Rodrigues' formula, using n × (n × v) = n (n·v) − v:
-//   v' = v cos θ + (n × v) sin θ + n (n·v)(1 − cos θ) = v + sin θ (n × v) + 2 sin²(θ/2) n × (n × v).
+namespace detail {
+// Rodrigues' formula as it is usually written, using n × (n × v) = n (n·v) − v:
+//   v' = v cos θ + (n × v) sin θ + n (n·v)(1 − cos θ) = v + sin θ (n × v) + 2 sin²(θ/2) n × (n × v),
+// in plain arithmetic, the axis renormalized first: rotate(AxisAngle, v) for the scalars
+// other than double and float, and for inputs out of the compensated range. It reaches ~10u
+// near the half turn in double; the lecture's operation counts (C25) are this form's.
 template <Scalar S>
-inline Vec3<S> rotate(const AxisAngle<S>& a, const Vec3<S>& v) {
+inline Vec3<S> rotate_rodrigues_plain(const AxisAngle<S>& a, const Vec3<S>& v) {
   using std::cos;
   using std::sin;
   const Vec3<S> n = detail::unit_axis(a, "rotate(AxisAngle)");
@@ -468,6 +472,38 @@ inline Vec3<S> rotate(const AxisAngle<S>& a, const Vec3<S>& v) {
   const S sh = sin(h), ch = cos(h);
   const Vec3<S> nv = cross(n, v);
   return v + S(S(2) * sh * ch) * nv + S(S(2) * sh * sh) * cross(n, nv);
+}
+}  // namespace detail
+
+// Rotate v by an axis-angle (Rodrigues' rotation). In double, Rodrigues' formula is evaluated
+// with compensated arithmetic (compensated.hpp, rodrigues): within 1.5u of the exact rotation
+// about the normalized axis, where the plain form above reaches ~10u near the half turn
+// (studies/accuracy, rotate_rodrigues), at about 2.5 times its cost (studies/bench,
+// axis_angle_rotate). An axis with |axis|² within 2^-30 of 1 is used as it is, its
+// normalization carried to first order; another is normalized first (its rounding, ≤ 1u of
+// direction, then adds to the error). float is computed in double. Other scalars, and inputs
+// out of range, take the plain form. Throws invalid_rotation for a non-finite axis or angle,
+// or a zero axis with a non-zero angle.
+template <Scalar S>
+inline Vec3<S> rotate(const AxisAngle<S>& a, const Vec3<S>& v) {
+  if constexpr (std::is_same_v<S, float>) {
+    const Vec3<double> r =
+        rotate(AxisAngle<double>{{a.axis.x, a.axis.y, a.axis.z}, a.angle}, Vec3<double>{v.x, v.y, v.z});
+    return {float(r.x), float(r.y), float(r.z)};
+  } else if constexpr (detail::dd::is_binary64_v<S>) {
+    namespace c = detail::compensated;
+    using std::abs;
+    const S mn = c::max_abs(a.axis.x, a.axis.y, a.axis.z), mv = c::max_abs(v.x, v.y, v.z);
+    if (is_finite(a.angle) && detail::dd::in_range(mn) && c::in_range(S(1), mv)) {
+      const detail::dd::DDT<S> nn = detail::dd::sum_of_squares(a.axis.x, a.axis.y, a.axis.z);
+      const S delta = S(S(nn.hi - S(1)) + nn.lo);  // nn.hi − 1 exact near 1 (Sterbenz)
+      if (abs(delta) <= S(0x1p-30)) return c::rodrigues(a.axis, a.angle, delta, v);
+      const Vec3<S> n = detail::unit_axis(a, "rotate(AxisAngle)");  // |n|² − 1 now ~u
+      const detail::dd::DDT<S> n2 = detail::dd::sum_of_squares(n.x, n.y, n.z);
+      return c::rodrigues(n, a.angle, S(S(n2.hi - S(1)) + n2.lo), v);
+    }
+  }
+  return detail::rotate_rodrigues_plain(a, v);
 }
 
 // Rotate v by a rotation vector (through its axis-angle).

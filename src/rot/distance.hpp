@@ -98,6 +98,24 @@ Quaternion<S> accurate_relative_rotation(const Quaternion<S>& q0, const Quaterni
   return {detail::dot2(aw, bw), detail::dot2(ax, bx), detail::dot2(ay, by), detail::dot2(az, bz)};
 }
 
+namespace detail {
+// Dot2 as above, its result split into the rounded value (dot2's, bit for bit) and the
+// rounding error of that last sum: hi + lo is the twice-the-precision dot product.
+template <Scalar S, int N>
+dd::DDT<S> dot2_pair(const S (&a)[N], const S (&b)[N]) {
+  S p, s, h, r, q;
+  two_prod(a[0], b[0], p, s);
+  for (int i = 1; i < N; ++i) {
+    two_prod(a[i], b[i], h, r);
+    two_sum(p, h, p, q);
+    s = S(s + S(q + r));
+  }
+  S hi, lo;
+  two_sum(p, s, hi, lo);
+  return {hi, lo};
+}
+}  // namespace detail
+
 // The rotation angle of q in [0, π]: 2·atan2(|V|, |w|) (q ≡ −q; scale-invariant, q need not
 // be unit). Throws invalid_rotation for a zero or non-finite q.
 template <Scalar S>
@@ -115,6 +133,31 @@ template <Scalar S>
 S angular_distance(const Quaternion<S>& q0, const Quaternion<S>& q1) {
   detail::require_finite_nonzero(q0, "angular_distance");
   detail::require_finite_nonzero(q1, "angular_distance");
+  if constexpr (detail::dd::is_binary64_v<S>) {
+    // |vec p| from the double-double components of p (Dot2 before its last rounding), its
+    // squares exact and its root a double-double (double_double.hpp): |vec p| rounded once.
+    // The plain norm (vec3.hpp, ~1.5u relative) and the rounding of each component cost up
+    // to 2.4u of angle beyond atan2's own (measured at 10^6 inputs: 4.40u against a floor of
+    // 2u, studies/accuracy, angular_distance_quaternion). Outside the double-double range
+    // (a distance below 2^-450, where the error is relative and the plain path is already
+    // accurate) the plain path below.
+    using std::abs;
+    using std::atan2;
+    const S aw[4] = {q0.w, q0.x, q0.y, q0.z}, bw[4] = {q1.w, q1.x, q1.y, q1.z};
+    const S ax[4] = {q0.w, S(-q1.w), S(-q0.y), q0.z}, bx[4] = {q1.x, q0.x, q1.z, q1.y};
+    const S ay[4] = {q0.w, S(-q1.w), S(-q0.z), q0.x}, by[4] = {q1.y, q0.y, q1.x, q1.z};
+    const S az[4] = {q0.w, S(-q1.w), S(-q0.x), q0.y}, bz[4] = {q1.z, q0.z, q1.y, q1.x};
+    const detail::dd::DDT<S> x = detail::dot2_pair(ax, bx), y = detail::dot2_pair(ay, by), z = detail::dot2_pair(az, bz);
+    S m = abs(x.hi);
+    if (abs(y.hi) > m) m = abs(y.hi);
+    if (abs(z.hi) > m) m = abs(z.hi);
+    if (detail::dd::in_range(m)) {
+      const detail::dd::DDT<S> sq = detail::dd::sum_of_squares(x.hi, y.hi, z.hi);
+      const S cross_terms = S(S(2) * S(S(S(x.hi * x.lo) + S(y.hi * y.lo)) + S(z.hi * z.lo)));
+      const detail::dd::DDT<S> n = detail::dd::sqrt(detail::dd::fast_two_sum(sq.hi, S(sq.lo + cross_terms)));
+      return S(S(2) * S(atan2(n.hi, S(abs(detail::dot2(aw, bw))))));
+    }
+  }
   return rotation_angle(accurate_relative_rotation(q0, q1));
 }
 

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <type_traits>
 
+#include "compensated.hpp"
 #include "error.hpp"
 #include "scalar.hpp"
 #include "vec3.hpp"
@@ -329,9 +331,26 @@ inline Vec3<S> rotate_fast(const Quaternion<S>& q, const Vec3<S>& v) {
   return v + q.w * t + cross(u, t);
 }
 
-// The library's default vector rotation by a quaternion.
+// The library's vector rotation by a quaternion: the value of rotate_fast's formula (for
+// any non-zero q, as rotate_fast), rounded once per component. In double the formula is
+// evaluated with compensated arithmetic (compensated.hpp): within 1u of the exact value
+// (studies/accuracy, rotate_quaternion; rotate_fast's plain evaluation reaches 6u near the
+// half turn), at several times rotate_fast's cost (studies/bench, quat_rotate). float is
+// evaluated in double, whose 29 extra bits leave only float's final rounding. Inputs out of
+// the compensated range (|q| > 2^200, |v| > 2^600, NaN, infinity) and the other scalars take
+// rotate_fast. To rotate many vectors by one quaternion, to_matrix once then rotate(Mat3, v)
+// is cheaper and within 2u.
 template <Scalar S>
 inline Vec3<S> rotate(const Quaternion<S>& q, const Vec3<S>& v) {
+  if constexpr (std::is_same_v<S, float>) {
+    const Vec3<double> r = rotate_fast(Quaternion<double>{q.w, q.x, q.y, q.z}, Vec3<double>{v.x, v.y, v.z});
+    return {float(r.x), float(r.y), float(r.z)};
+  } else if constexpr (is_ieee_binary_v<S> && std::numeric_limits<S>::digits == 53) {
+    namespace c = detail::compensated;
+    const S mq = c::max_abs(q.x, q.y, q.z), mv = c::max_abs(v.x, v.y, v.z);
+    using std::abs;
+    if (c::in_range(S(abs(q.w) > mq ? abs(q.w) : mq), mv)) return c::rotate_fast(q.w, q.vec(), v);
+  }
   return rotate_fast(q, v);
 }
 

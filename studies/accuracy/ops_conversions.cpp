@@ -271,6 +271,19 @@ Errors rotate_fast(std::mt19937_64& rng, Kind kind, long double d) {
   return out;
 }
 
+// rot::rotate(q, v): the value of rotate_fast's formula (compensated in double), so its
+// reference is that formula in MPFR; it reads rotate_fast's streams (the same inputs).
+template <class S>
+Errors rotate_quaternion(std::mt19937_64& rng, Kind kind, long double d) {
+  const rot::Quaternion<S> q = rotation_near<S>(rng, kind, d);
+  const rot::Vec3<S> v = random_vector<S>(rng);
+  const rot::Vec3<Mp> ref = rot::rotate_fast(promote(q), promote(v));
+  Errors out;
+  out.e[0] = guarded([&] { return vector_error(rot::rotate(q, v), ref); });
+  out.e[1] = guarded([&] { return vector_error(down<S>(ref), ref); });
+  return out;
+}
+
 template <class S>
 Errors rotate_rodrigues(std::mt19937_64& rng, Kind kind, long double d) {
   const rot::AxisAngle<S> a = axis_angle_near<S>(rng, kind, d);
@@ -363,6 +376,9 @@ void add_conversion_ops(std::vector<OpDesc>& ops) {
   add("rotate_matrix", {"rot", "correctly-rounded"}, rotation_regimes, none, ROT_ACC_EVALS(rotate_matrix));
   add("rotate_sandwich", {"rot", "correctly-rounded"}, rotation_regimes, none, ROT_ACC_EVALS(rotate_sandwich));
   add("rotate_fast", {"rot", "correctly-rounded"}, rotation_regimes, none, ROT_ACC_EVALS(rotate_fast));
+  add("rotate_quaternion", {"rot", "correctly-rounded"}, rotation_regimes, none,
+      ROT_ACC_EVALS(rotate_quaternion));
+  ops.back().stream = "rotate_fast";  // rotate_fast's inputs (and peers_rotate_fast's), exactly
   add("rotate_rodrigues", {"rot", "naive-1mcos", "correctly-rounded"}, rotation_regimes, {Kind::zero},
       ROT_ACC_EVALS(rotate_rodrigues));
   // slerp_sine is the lecture's acos form (C19) — the naive slerp; slerp_power is C18.

@@ -121,6 +121,7 @@ struct RotImpl {
   static V mv(const M& a, const V& x) { return rotate(a, x); }
   static V sandwich(const Q& a, const V& x) { return rotate_sandwich(a, x); }
   static V fast(const Q& a, const V& x) { return rotate_fast(a, x); }
+  static V qrot(const Q& a, const V& x) { return rotate(a, x); }  // compensated in double
   static V aarot(const AA& a, const V& x) { return rotate(a, x); }
   static M q2m(const Q& a) { return to_matrix_unit(a); }  // unit input, as the peers' (to_matrix divides by |q|²)
   static Q m2q(const M& a) { return to_quaternion(a); }
@@ -180,6 +181,7 @@ struct EigenImpl {
     return (a * Q(S(0), x.x(), x.y(), x.z()) * a.conjugate()).vec();
   }
   static V fast(const Q& a, const V& x) { return a * x; }  // Eigen's _transformVector: t = 2 u × v form
+  static V qrot(const Q& a, const V& x) { return a * x; }  // Eigen's only quaternion rotation
   static V aarot(const AA& a, const V& x) { return a * x; }  // toRotationMatrix() * v
   static M q2m(const Q& a) { return a.toRotationMatrix(); }
   static Q m2q(const M& a) { return Q(a); }
@@ -245,6 +247,7 @@ struct GlmImpl {
     return V(r.x, r.y, r.z);
   }
   static V fast(const Q& a, const V& x) { return a * x; }  // glm: v + 2(w (u × v) + u × (u × v))
+  static V qrot(const Q& a, const V& x) { return a * x; }  // glm's only quaternion rotation
   static V aarot(const AA& a, const V& x) { return glm::rotate(x, a.angle, a.axis); }
   static M q2m(const Q& a) { return glm::mat3_cast(a); }
   static Q m2q(const M& a) { return glm::quat_cast(a); }
@@ -440,6 +443,9 @@ void register_impl() {
       "quat_rotate_fast", [](const P& p, std::size_t i) { return I::fast(p.qa[i], p.v[i]); },
       [](benchmark::State& s, const P& p) { chain(s, p.v[0], [&](const V& x, std::size_t i) { return I::fast(p.qa[i], x); }); });
   add_op<I, S>(
+      "quat_rotate", [](const P& p, std::size_t i) { return I::qrot(p.qa[i], p.v[i]); },
+      [](benchmark::State& s, const P& p) { chain(s, p.v[0], [&](const V& x, std::size_t i) { return I::qrot(p.qa[i], x); }); });
+  add_op<I, S>(
       "axis_angle_rotate", [](const P& p, std::size_t i) { return I::aarot(p.aa[i], p.v[i]); },
       [](benchmark::State& s, const P& p) { chain(s, p.v[0], [&](const V& x, std::size_t i) { return I::aarot(p.aa[i], x); }); });
   add_op<I, S>(
@@ -577,6 +583,7 @@ int validate_impl() {
   bad += check("quat_rotate_sandwich" + tag, bound,
                [&](std::size_t i) { return distance(I::lv(I::sandwich(p.qa[i], p.v[i])), r.qrot[i]); });
   bad += check("quat_rotate_fast" + tag, bound, [&](std::size_t i) { return distance(I::lv(I::fast(p.qa[i], p.v[i])), r.qrot[i]); });
+  bad += check("quat_rotate" + tag, bound, [&](std::size_t i) { return distance(I::lv(I::qrot(p.qa[i], p.v[i])), r.qrot[i]); });
   bad += check("axis_angle_rotate" + tag, bound,
                [&](std::size_t i) { return distance(I::lv(I::aarot(p.aa[i], p.v[i])), r.aarot[i]); });
   bad += check("quat_to_mat" + tag, bound, [&](std::size_t i) { return distance(I::lm(I::q2m(p.qa[i])), r.q2m[i]); });

@@ -55,8 +55,8 @@ double sweep_max(const acc::Result& r, const std::string& scalar, const std::str
 TEST(AccuracyStudy, quickPresetCoversEveryOperationScalarAndRegime) {
   const acc::Result& r = quick();
   EXPECT_FALSE(r.interrupted);
-  // 21 non-Euler operations + 4 × 12 intrinsic Euler ones + 8 peers_ comparisons (ops_peers.cpp).
-  EXPECT_EQ(r.operations, 21u + 48u + 8u);
+  // 22 non-Euler operations + 4 × 12 intrinsic Euler ones + 8 peers_ comparisons (ops_peers.cpp).
+  EXPECT_EQ(r.operations, 22u + 48u + 8u);
   EXPECT_EQ(r.inputs_per_operation, 600u);
   std::set<std::string> ops, scalars;
   for (const auto& row : r.rows) {
@@ -102,16 +102,18 @@ TEST(AccuracyStudy, doubleErrorsMeetTheGoalWhereTheLibraryMeetsIt) {
   // inputs (studies/bench/last-run/accuracy.json, git 5c0a679: 64 of 72, and
   // matrix_to_quaternion and matrix_to_axis_angle since the exact pivot sum of this commit's
   // to_quaternion(Mat3)); the quick run's inputs are a prefix of those streams, so they meet
-  // it here too — a regression fails. Not met there, printed above and not asserted:
-  // rotate_sandwich, rotate_fast, rotate_rodrigues and slerp (issue 19), and the lecture's
-  // literal SLERP forms slerp_sine and slerp_power, kept as the claims' counter-examples
-  // (C18, C19).
+  // it here too — a regression fails. rotate_quaternion (new) and rotate_rodrigues meet it
+  // since the compensated rotations (compensated.hpp), at 10^6 inputs in double too (0.84u and
+  // 1.28u). Not met there, printed above and not asserted: the formulas as written,
+  // rotate_sandwich and rotate_fast, and slerp (issue 19), and the lecture's literal SLERP
+  // forms slerp_sine and slerp_power, kept as the claims' counter-examples (C18, C19).
   std::set<std::pair<std::string, std::string>> expected_met;
   for (const char* op : {"quaternion_to_matrix", "matrix_to_quaternion", "quaternion_to_axis_angle",
                          "axis_angle_to_quaternion", "quaternion_to_rotation_vector", "rotation_vector_to_quaternion",
                          "matrix_to_axis_angle", "axis_angle_to_matrix", "matrix_to_rotation_vector",
                          "rotation_vector_to_matrix", "quaternion_log", "quaternion_exp", "angular_distance_quaternion",
-                         "angular_distance_matrix", "rotation_angle_quaternion", "rotation_angle_matrix", "rotate_matrix"})
+                         "angular_distance_matrix", "rotation_angle_quaternion", "rotation_angle_matrix", "rotate_matrix",
+                         "rotate_quaternion", "rotate_rodrigues"})
     expected_met.insert({op, "rot"});
   expected_met.insert({"quaternion_to_matrix", "unit"});
   for (const char* seq : {"XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ", "XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"})

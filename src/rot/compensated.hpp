@@ -1,0 +1,153 @@
+// Compensated evaluation of the vector rotations for double: the formula's value as if
+// computed in twice the working precision, then rounded once per component (the
+// "compensated" schemes of Ogita, Rump & Oishi, "Accurate sum and dot product", SIAM J. Sci.
+// Comput. 26, 2005, and Graillat, Langlois & Louvet, "Algorithms for accurate, validated and
+// fast polynomial evaluation", 2009, applied to a fixed expression). Every product is split
+// into its rounded value and its exact error (one FMA), every sum into its rounded value and
+// its exact error (TwoSum); the errors are summed in plain arithmetic, which is accurate to
+// first order, and added once at the end. The result's error is half an ulp per component
+// plus O(u²) terms: within the correctly rounded floor for every input in range.
+//
+// Why: the plain formulas round 6–9 times per component, and near the half turn their terms
+// are twice |v| and cancel, so their error reaches 6u (Giesen's form, as Eigen's q * v) or
+// 10u (Rodrigues, as the library had it), against a floor of 0.84u (studies/accuracy). The
+// cost is measured in studies/bench (quat_rotate, axis_angle_rotate).
+//
+// Bits: the FMA is the instruction where the CPU has it and libm's correctly rounded fma
+// otherwise (fused_mul_add, scalar.hpp), so the result is the same on every machine.
+// Templates over T so that Counted<double> (counted.hpp) runs and counts the same operations.
+#pragma once
+
+#include <cmath>
+
+#include "scalar.hpp"
+#include "vec3.hpp"
+
+namespace rot::detail::compensated {
+
+template <class T>
+struct Pair {
+  T hi, lo;
+};
+
+// hi + lo = a·b exactly (no underflow of the error term), one FMA.
+template <class T>
+inline Pair<T> exact_product(const T& a, const T& b) {
+  const T p = T(a * b);
+  return {p, fused_mul_add(a, b, T(-p))};
+}
+
+// hi + lo = a + b exactly (Knuth's TwoSum).
+template <class T>
+inline Pair<T> exact_sum(const T& a, const T& b) {
+  const T s = T(a + b);
+  const T bb = T(s - a);
+  return {s, T(T(a - T(s - bb)) + T(b - bb))};
+}
+
+// a·b − c·d as hi + lo, to first order (two exact products, one TwoSum).
+template <class T>
+inline Pair<T> product_difference(const T& a, const T& b, const T& c, const T& d) {
+  const Pair<T> p = compensated::exact_product(a, b), q = compensated::exact_product(c, d);
+  const Pair<T> s = compensated::exact_sum(p.hi, T(-q.hi));
+  return {s.hi, T(s.lo + T(p.lo - q.lo))};
+}
+
+// a × b as three pairs.
+template <class T>
+inline void cross_pairs(const Vec3<T>& a, const Vec3<T>& b, Pair<T> (&c)[3]) {
+  c[0] = compensated::product_difference(a.y, b.z, a.z, b.y);
+  c[1] = compensated::product_difference(a.z, b.x, a.x, b.z);
+  c[2] = compensated::product_difference(a.x, b.y, a.y, b.x);
+}
+
+// a · b as a pair, to first order.
+template <class T>
+inline Pair<T> dot_pair(const Vec3<T>& a, const Vec3<T>& b) {
+  const Pair<T> p0 = compensated::exact_product(a.x, b.x);
+  const Pair<T> p1 = compensated::exact_product(a.y, b.y);
+  const Pair<T> p2 = compensated::exact_product(a.z, b.z);
+  const Pair<T> s1 = compensated::exact_sum(p0.hi, p1.hi);
+  const Pair<T> s2 = compensated::exact_sum(s1.hi, p2.hi);
+  return {s2.hi, T(T(s2.lo + s1.lo) + T(T(p0.lo + p1.lo) + p2.lo))};
+}
+
+// Whether the products and sums below stay finite for these magnitudes (the error terms may
+// underflow for tiny inputs: then the result degrades towards the plain formula's accuracy,
+// never to a NaN). Also false for a NaN or an infinity, which take the plain formula.
+template <class T>
+inline bool in_range(const T& max_q, const T& max_v) {
+  return max_q <= T(0x1p200) && max_v <= T(0x1p600);
+}
+
+template <class T>
+inline T max_abs(const T& a, const T& b, const T& c) {
+  using std::abs;
+  T m = abs(a);
+  if (abs(b) > m) m = abs(b);
+  if (abs(c) > m) m = abs(c);
+  return m;
+}
+
+// Giesen's form v + w t + u × t, t = 2 u × v (u the vector part of q, w its scalar part),
+// with every first-order rounding error carried: the value of rotate_fast's formula, rounded
+// once per component.
+template <class T>
+inline Vec3<T> rotate_fast(const T& w, const Vec3<T>& u, const Vec3<T>& v) {
+  Pair<T> t[3];
+  compensated::cross_pairs(u, v, t);
+  for (Pair<T>& e : t) e = {T(T(2) * e.hi), T(T(2) * e.lo)};  // exact
+  const Vec3<T> th{t[0].hi, t[1].hi, t[2].hi};
+  Pair<T> c[3];
+  compensated::cross_pairs(u, th, c);
+  // u × (th + tl) = u × th + u × tl: the second term to first order.
+  c[0].lo = T(c[0].lo + T(T(u.y * t[2].lo) - T(u.z * t[1].lo)));
+  c[1].lo = T(c[1].lo + T(T(u.z * t[0].lo) - T(u.x * t[2].lo)));
+  c[2].lo = T(c[2].lo + T(T(u.x * t[1].lo) - T(u.y * t[0].lo)));
+  const T vs[3] = {v.x, v.y, v.z};
+  T r[3];
+  for (int i = 0; i < 3; ++i) {
+    const Pair<T> p = compensated::exact_product(w, t[i].hi);
+    const T err = T(p.lo + T(w * t[i].lo));
+    const Pair<T> a = compensated::exact_sum(vs[i], p.hi);
+    const Pair<T> b = compensated::exact_sum(a.hi, c[i].hi);
+    r[i] = T(b.hi + T(T(a.lo + b.lo) + T(err + c[i].lo)));
+  }
+  return {r[0], r[1], r[2]};
+}
+
+// Rodrigues' formula for an axis n with |n|² = 1 + delta (|delta| tiny: the caller checks)
+// and the angle theta, in the form
+//   v' = cos θ v + k n + a (n × v),  k = (1 − cos θ)(n·v)/|n|²,  a = sin θ/|n|,
+// with 1/|n|² = 1 − delta and 1/|n| = 1 − delta/2 to first order, 1 − cos θ exact (TwoSum),
+// and every product's and sum's error carried. What is left is libm's rounding of sin θ and
+// cos θ (each ≤ ½u absolute, on orthogonal terms) and the final rounding.
+template <class T>
+inline Vec3<T> rodrigues(const Vec3<T>& n, const T& theta, const T& delta, const Vec3<T>& v) {
+  using std::cos;
+  using std::sin;
+  const T s = sin(theta), c = cos(theta);
+  const Pair<T> d = compensated::dot_pair(n, v);
+  const Pair<T> om = compensated::exact_sum(T(1), T(-c));  // 1 − cos θ, exactly
+  const Pair<T> k0 = compensated::exact_product(om.hi, d.hi);
+  const T kh = k0.hi;
+  const T kl = T(T(k0.lo + T(T(om.hi * d.lo) + T(om.lo * d.hi))) - T(kh * delta));
+  const T al = T(T(-s * delta) / T(2));
+  Pair<T> x[3];
+  compensated::cross_pairs(n, v, x);
+  const T vs[3] = {v.x, v.y, v.z}, ns[3] = {n.x, n.y, n.z};
+  T r[3];
+  for (int i = 0; i < 3; ++i) {
+    const Pair<T> p1 = compensated::exact_product(c, vs[i]);
+    const Pair<T> p2 = compensated::exact_product(kh, ns[i]);
+    const Pair<T> p3 = compensated::exact_product(s, x[i].hi);
+    const T first_order = T(T(T(kl * ns[i]) + T(s * x[i].lo)) + T(al * x[i].hi));
+    const T err = T(T(p1.lo + p2.lo) + T(p3.lo + first_order));
+    const Pair<T> a = compensated::exact_sum(p1.hi, p2.hi);
+    const Pair<T> b = compensated::exact_sum(a.hi, p3.hi);
+    r[i] = T(b.hi + T(T(a.lo + b.lo) + err));
+  }
+  return {r[0], r[1], r[2]};
+}
+
+}  // namespace rot::detail::compensated
