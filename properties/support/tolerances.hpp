@@ -184,8 +184,8 @@ inline constexpr double rodrigues = 6.0;
 // final rounding, ½ε. glibc's double sin and cos are faithful (< 1 ulp, see trig<S> above), and
 // a result of size ≤ 1 has an ulp ≤ ε/2 (the ulp of [½, 1) is ε/2), so |Δc|, |Δs| < ε/2
 // (trig<S> budgets more, 1ε + ε|x|/2, to cover every scalar and libm; the compensated path
-// runs on double only): ½ε + √2·½ε + 0.01 = 1.22ε. In float, the same in
-// double (2^-29 of float's ε), then one rounding: ½ε + 0.01. The other scalars take the plain
+// runs on double only): ½ε + √2·½ε + 0.01 = 1.22ε. In float, the plain form in double (rodrigues
+// + matrix_rotate above, ~20ε of double: 2^-25 of float's ε), then one rounding: ½ε + 0.01. The other scalars take the plain
 // form: -1, the caller keeps the plain bound (rodrigues above, plus matrix_rotate).
 template <class S>
 double rodrigues_compensated() {

@@ -66,6 +66,23 @@ inline Mat3<S> to_matrix_unit(const Quaternion<S>& q) {
 // is ≥ 1, and divide only by it. The plain trace formula w = √(1 + tr R)/2 loses every digit
 // near the half turn (tr R → −1), where w → 0.
 
+namespace detail {
+// The index of the largest of t0…t3 (the first of equal ones), and that value in tk: by
+// selects and arithmetic, not jumps (the pivot is data-dependent, and a mispredicted jump per
+// call made to_quaternion 4× slower than glm's, studies/bench, mat_to_quat).
+template <Scalar S>
+inline int largest_pivot(const S& t0, const S& t1, const S& t2, const S& t3, S& tk) {
+  using std::max;  // max(a, b) is b only if a < b: the first of equal ones is kept
+  int k = t0 < t1;
+  tk = max(t0, t1);
+  k += int(tk < t2) * (2 - k);  // arithmetic, not ?: — GCC turned that into a jump
+  tk = max(tk, t2);
+  k += int(tk < t3) * (3 - k);
+  tk = max(tk, t3);
+  return k;
+}
+}  // namespace detail
+
 template <Scalar S>
 inline Quaternion<S> to_quaternion(const Mat3<S>& r) {
   using std::sqrt;
@@ -80,13 +97,8 @@ inline Quaternion<S> to_quaternion(const Mat3<S>& r) {
   // for a rotation. Chosen by selects, not jumps: the pivot and the sign below are
   // data-dependent, and a mispredicted jump per call made this 4× slower than glm's
   // (studies/bench, mat_to_quat, over 2^14 random rotations).
-  using std::max;  // max(a, b) is b only if a < b: the first of equal ones is kept
-  int k = t0 < t1;
-  S tk = max(t0, t1);
-  k += int(tk < t2) * (2 - k);  // arithmetic, not ?: — GCC turned that into a jump
-  tk = max(tk, t2);
-  k += int(tk < t3) * (3 - k);
-  tk = max(tk, t3);
+  S tk;
+  const int k = detail::largest_pivot(t0, t1, t2, t3, tk);
   const S rows[4][4] = {{t0, dx, dy, dz}, {dx, t1, sxy, sxz}, {dy, sxy, t2, syz}, {dz, sxz, syz, t3}};
   const S(&row)[4] = rows[k];
   const S root = sqrt_no_errno(tk);  // 2|q_k|
@@ -419,9 +431,69 @@ inline Mat3<S> to_matrix(const RotationVector<S>& r) {
 // Matrix → axis-angle: Shepperd's quaternion (to_quaternion above, w ≥ 0), then the
 // quaternion's axis-angle. The matrix is assumed to be a rotation (check it with
 // require_rotation, orthonormalize.hpp); entries must be finite.
+namespace detail {
+// Matrix → axis-angle in double without rounding the quaternion. The axis and the angle do
+// not depend on the quaternion's scale, so Shepperd's pivot row p = 4 q_k q (row k of 4 q qᵀ,
+// see to_quaternion) serves as the quaternion itself; its entries are sums of two or four
+// matrix entries, exact as double-doubles (TwoSum). Then |V| is a double-double root of exact
+// squares, the angle 2·atan2(|V|, w) a double-double atan (double_double.hpp) and the axis
+// V/|V| a double-double quotient, each rounded once. Why: through the rounded quaternion
+// (to_quaternion's 3.1u of rotation) and to_axis_angle(Quaternion) the result reached 5.15u
+// over 10^6 uniform rotations (studies/accuracy, matrix_to_axis_angle), against a floor of
+// 2.44u; this is at the floor (2.44u over 3·10^5 in a harness, every regime). false where
+// |V| < 2^-450 (a rotation by less than ~2^-449: the caller takes the quaternion route,
+// accurate there) or an entry is out of the double-double range.
+template <class S>
+inline bool to_axis_angle_dd(const Mat3<S>& r, AxisAngle<S>& out) {
+  namespace dd = detail::dd;
+  using std::abs;
+  const S m00 = r.m[0][0], m11 = r.m[1][1], m22 = r.m[2][2];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (!(abs(r.m[i][j]) <= S(0x1p450))) return false;
+  const S t0 = S(S(1) + m00 + m11 + m22), t1 = S(S(1) + m00 - m11 - m22),
+          t2 = S(S(1) - m00 + m11 - m22), t3 = S(S(1) - m00 - m11 + m22);
+  S tk;
+  const int k = largest_pivot(t0, t1, t2, t3, tk);
+  // t_k = ((1 + a) + b) + c with row k's signs, exactly (as in to_quaternion).
+  static constexpr double plus_minus[2] = {1.0, -1.0};
+  const unsigned hi_bit = unsigned(k) >> 1, lo_bit = unsigned(k) & 1;
+  const dd::DDT<S> s1 = dd::two_sum(S(1), S(S(plus_minus[hi_bit]) * m00));
+  const dd::DDT<S> s2 = dd::two_sum(s1.hi, S(S(plus_minus[lo_bit]) * m11));
+  const dd::DDT<S> s3 = dd::two_sum(s2.hi, S(S(plus_minus[hi_bit ^ lo_bit]) * m22));
+  const dd::DDT<S> t = dd::fast_two_sum(s3.hi, S(S(s1.lo + s2.lo) + s3.lo));
+  const dd::DDT<S> dx = dd::two_sum(r.m[2][1], S(-r.m[1][2])), dy = dd::two_sum(r.m[0][2], S(-r.m[2][0])),
+                   dz = dd::two_sum(r.m[1][0], S(-r.m[0][1]));
+  const dd::DDT<S> sxy = dd::two_sum(r.m[0][1], r.m[1][0]), sxz = dd::two_sum(r.m[0][2], r.m[2][0]),
+                   syz = dd::two_sum(r.m[1][2], r.m[2][1]);
+  const dd::DDT<S> rows[4][4] = {{t, dx, dy, dz}, {dx, t, sxy, sxz}, {dy, sxy, t, syz}, {dz, sxz, syz, t}};
+  dd::DDT<S> w = rows[k][0], x = rows[k][1], y = rows[k][2], z = rows[k][3];
+  if (w.hi < S(0)) {  // the representative with w ≥ 0: angle ≤ π
+    w = {S(-w.hi), S(-w.lo)};
+    x = {S(-x.hi), S(-x.lo)};
+    y = {S(-y.hi), S(-y.lo)};
+    z = {S(-z.hi), S(-z.lo)};
+  }
+  S m = abs(x.hi);
+  if (abs(y.hi) > m) m = abs(y.hi);
+  if (abs(z.hi) > m) m = abs(z.hi);
+  if (!dd::in_range(m)) return false;
+  dd::DDT<S> n2 = dd::sum_of_squares(x.hi, y.hi, z.hi);
+  n2 = dd::fast_two_sum(n2.hi, S(n2.lo + S(S(2) * S(S(S(x.hi * x.lo) + S(y.hi * y.lo)) + S(z.hi * z.lo)))));
+  const dd::DDT<S> n = dd::sqrt(n2);
+  const dd::DDT<S> phi = n.hi <= w.hi ? dd::atan(dd::div(n, w)) : dd::sub(dd::pi_over_2<S>(), dd::atan(dd::div(w, n)));
+  out = {{dd::div(x, n).hi, dd::div(y, n).hi, dd::div(z, n).hi}, S(S(2) * phi.hi)};
+  return true;
+}
+}  // namespace detail
+
 template <Scalar S>
 inline AxisAngle<S> to_axis_angle(const Mat3<S>& r) {
   detail::require_finite(r, "to_axis_angle(Mat3)");
+  if constexpr (detail::dd::is_binary64_v<S>) {
+    AxisAngle<S> a;
+    if (detail::to_axis_angle_dd(r, a)) return a;
+  }
   return to_axis_angle(to_quaternion(r));
 }
 
@@ -481,14 +553,15 @@ inline Vec3<S> rotate_rodrigues_plain(const AxisAngle<S>& a, const Vec3<S>& v) {
 // (studies/accuracy, rotate_rodrigues), at about 2.5 times its cost (studies/bench,
 // axis_angle_rotate). An axis with |axis|² within 2^-30 of 1 is used as it is, its
 // normalization carried to first order; another is normalized first (its rounding, ≤ 1u of
-// direction, then adds to the error). float is computed in double. Other scalars, and inputs
+// direction, then adds to the error). float takes the plain form in double. Other scalars, and inputs
 // out of range, take the plain form. Throws invalid_rotation for a non-finite axis or angle,
 // or a zero axis with a non-zero angle.
 template <Scalar S>
 inline Vec3<S> rotate(const AxisAngle<S>& a, const Vec3<S>& v) {
   if constexpr (std::is_same_v<S, float>) {
-    const Vec3<double> r =
-        rotate(AxisAngle<double>{{a.axis.x, a.axis.y, a.axis.z}, a.angle}, Vec3<double>{v.x, v.y, v.z});
+    // The plain form in double: its ~10u of double is 2^-25 of float's u.
+    const Vec3<double> r = detail::rotate_rodrigues_plain(AxisAngle<double>{{a.axis.x, a.axis.y, a.axis.z}, a.angle},
+                                                          Vec3<double>{v.x, v.y, v.z});
     return {float(r.x), float(r.y), float(r.z)};
   } else if constexpr (detail::dd::is_binary64_v<S>) {
     namespace c = detail::compensated;
