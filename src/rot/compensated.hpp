@@ -23,6 +23,10 @@
 #include "scalar.hpp"
 #include "vec3.hpp"
 
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
+
 namespace rot::detail::compensated {
 
 template <class T>
@@ -149,5 +153,66 @@ inline Vec3<T> rodrigues(const Vec3<T>& n, const T& theta, const T& delta, const
   }
   return {r[0], r[1], r[2]};
 }
+
+#if defined(__x86_64__) && defined(__GNUC__)
+// rotate_fast above for double with the three components in the lanes of one AVX register,
+// where the CPU has AVX2 and FMA (asked once at start-up; rotate(q, v) takes the scalar form
+// otherwise). Every lane does exactly the scalar form's operations in the same order, and the
+// FMA is exact in both, so the bits are the same (tested: src/tests/compensated_test.cpp).
+// Why: the scalar form's ~150 flops cost 6× rotate_fast's time (studies/bench, quat_rotate);
+// in lanes, a third of that.
+namespace avx2 {
+inline const bool available = [] {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2") != 0 && __builtin_cpu_supports("fma") != 0;
+}();
+
+struct Lanes {
+  __m256d hi, lo;
+};
+
+// (a.y, a.z, a.x, 0) and (a.z, a.x, a.y, 0).
+__attribute__((target("avx2,fma"))) inline __m256d yzx(__m256d a) {
+  return _mm256_permute4x64_pd(a, _MM_SHUFFLE(3, 0, 2, 1));
+}
+__attribute__((target("avx2,fma"))) inline __m256d zxy(__m256d a) {
+  return _mm256_permute4x64_pd(a, _MM_SHUFFLE(3, 1, 0, 2));
+}
+
+__attribute__((target("avx2,fma"))) inline Lanes exact_sum(__m256d a, __m256d b) {
+  const __m256d s = _mm256_add_pd(a, b);
+  const __m256d bb = _mm256_sub_pd(s, a);
+  return {s, _mm256_add_pd(_mm256_sub_pd(a, _mm256_sub_pd(s, bb)), _mm256_sub_pd(b, bb))};
+}
+
+// cross_pairs: lane i is product_difference of the scalar form's component i.
+__attribute__((target("avx2,fma"))) inline Lanes cross_pairs(__m256d a, __m256d b) {
+  const __m256d a1 = yzx(a), b1 = zxy(b), a2 = zxy(a), b2 = yzx(b);
+  const __m256d p = _mm256_mul_pd(a1, b1), q = _mm256_mul_pd(a2, b2);
+  const __m256d ep = _mm256_fmsub_pd(a1, b1, p), eq = _mm256_fmsub_pd(a2, b2, q);
+  const Lanes s = exact_sum(p, _mm256_sub_pd(_mm256_setzero_pd(), q));
+  return {s.hi, _mm256_add_pd(s.lo, _mm256_sub_pd(ep, eq))};
+}
+
+__attribute__((target("avx2,fma"))) inline Vec3<double> rotate_fast(double w, const Vec3<double>& u3,
+                                                                   const Vec3<double>& v3) {
+  const __m256d u = _mm256_set_pd(0.0, u3.z, u3.y, u3.x), v = _mm256_set_pd(0.0, v3.z, v3.y, v3.x);
+  const __m256d two = _mm256_set1_pd(2.0);
+  Lanes t = avx2::cross_pairs(u, v);
+  t = {_mm256_mul_pd(two, t.hi), _mm256_mul_pd(two, t.lo)};
+  Lanes c = avx2::cross_pairs(u, t.hi);
+  c.lo = _mm256_add_pd(c.lo, _mm256_sub_pd(_mm256_mul_pd(yzx(u), zxy(t.lo)), _mm256_mul_pd(zxy(u), yzx(t.lo))));
+  const __m256d wv = _mm256_set1_pd(w);
+  const __m256d p = _mm256_mul_pd(wv, t.hi);
+  const __m256d err = _mm256_add_pd(_mm256_fmsub_pd(wv, t.hi, p), _mm256_mul_pd(wv, t.lo));
+  const Lanes a = avx2::exact_sum(v, p);
+  const Lanes b = avx2::exact_sum(a.hi, c.hi);
+  const __m256d r = _mm256_add_pd(b.hi, _mm256_add_pd(_mm256_add_pd(a.lo, b.lo), _mm256_add_pd(err, c.lo)));
+  alignas(32) double out[4];
+  _mm256_store_pd(out, r);
+  return {out[0], out[1], out[2]};
+}
+}  // namespace avx2
+#endif
 
 }  // namespace rot::detail::compensated

@@ -8,6 +8,7 @@
 //    the exponent limits; of a double or long double near unit norm (||q|² − 1| < √ε), it is
 //    correctly rounded but within 2^-20 ulp of a tie, and so without the bias of Eigen's
 //    formula there (studies/drift/README.md, "Renormalized quaternions").
+#include <rot/compensated.hpp>
 #include <rot/convert.hpp>
 #include <rot/quaternion.hpp>
 #include <rot/random.hpp>
@@ -16,6 +17,7 @@
 
 #include "scalar_types.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -232,3 +234,39 @@ TEST(FastPaths, nearUnitNormalizeIsCorrectlyRoundedAndUnbiased) {
 }
 
 }  // namespace
+
+// rotate(q, v) in double takes the compensated fast form in AVX lanes where the CPU has AVX2
+// and FMA (compensated.hpp): bit for bit the scalar compensated form, so that the result does
+// not depend on the machine. Inputs at many scales and non-unit quaternions, and the value
+// checked against the exact fast formula in 256-bit MPFR to within the ½ε of one rounding.
+TEST(FastPaths, laneRotateMatchesTheScalarCompensatedFormBitForBit) {
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (!rot::detail::compensated::avx2::available) GTEST_SKIP() << "this CPU has no AVX2 and FMA";
+  std::mt19937_64 rng(20261222);
+  std::uniform_int_distribution<int> scale(-40, 40);
+  long mismatches = 0;
+  double worst = 0;
+  for (int n = 0; n < 200000; ++n) {
+    rot::Quaternion<double> q = rot::random_rotation<double>(rng);
+    if (n % 4 == 1) q = random_quaternion<double>(rng, -2.0, 2.0);  // any non-zero q
+    const rot::Vec3<double> v = rot::random_unit_vector<double>(rng) * std::ldexp(1.0, scale(rng));
+    const rot::Vec3<double> lanes = rot::detail::compensated::avx2::rotate_fast(q.w, q.vec(), v);
+    const rot::Vec3<double> scalar = rot::detail::compensated::rotate_fast(q.w, q.vec(), v);
+    if (!(lanes.x == scalar.x && lanes.y == scalar.y && lanes.z == scalar.z)) ++mismatches;
+    if (n % 50 == 0) {  // the value: the exact fast formula, in 2-norm relative to its size
+      using M = rot_test::mpfr_256;
+      const rot::Vec3<M> e = rot::rotate_fast(rot::Quaternion<M>{M(q.w), M(q.x), M(q.y), M(q.z)},
+                                              rot::Vec3<M>{M(v.x), M(v.y), M(v.z)});
+      const M dx = M(lanes.x) - e.x, dy = M(lanes.y) - e.y, dz = M(lanes.z) - e.z;
+      const M rel = sqrt(dx * dx + dy * dy + dz * dz) / sqrt(e.x * e.x + e.y * e.y + e.z * e.z);
+      worst = std::max(worst, double(rel) / std::numeric_limits<double>::epsilon());
+    }
+  }
+  EXPECT_EQ(mismatches, 0);
+  // One rounding per component: ≤ ½ε in 2-norm, plus second-order terms (tolerances.hpp,
+  // rotate_compensated).
+  EXPECT_LE(worst, 0.51);
+#else
+  GTEST_SKIP() << "x86-64 with GCC only";
+#endif
+}
