@@ -158,10 +158,18 @@ inline Vec3<T> rodrigues(const Vec3<T>& n, const T& theta, const T& delta, const
 // rotate_fast above for double with the three components in the lanes of one AVX register,
 // where the CPU has AVX2 and FMA (asked once at start-up; rotate(q, v) takes the scalar form
 // otherwise). Every lane does exactly the scalar form's operations in the same order, and the
-// FMA is exact in both, so the bits are the same (tested: src/tests/compensated_test.cpp).
+// FMA is exact in both, and no product and sum is contracted into an FMA in either (the
+// default -O2 target has no FMA instruction to contract to; the lanes forbid it), so the bits
+// are the same (tested: src/tests/fast_paths_test.cpp). A build for an FMA target (-mfma,
+// -march=haswell) may contract the scalar form's error terms, which moves its last bits
+// there, not its accuracy.
 // Why: the scalar form's ~150 flops cost 6× rotate_fast's time (studies/bench, quat_rotate);
 // in lanes, a third of that.
 namespace avx2 {
+// The target, and no contraction of a product and a sum into an FMA (GCC contracts by default
+// in C++): only the explicit FMAs below, as in the scalar form, or the bits would differ.
+#define ROT_AVX2_FMA __attribute__((target("avx2,fma"), optimize("fp-contract=off")))
+
 inline const bool available = [] {
   __builtin_cpu_init();
   return __builtin_cpu_supports("avx2") != 0 && __builtin_cpu_supports("fma") != 0;
@@ -172,21 +180,21 @@ struct Lanes {
 };
 
 // (a.y, a.z, a.x, 0) and (a.z, a.x, a.y, 0).
-__attribute__((target("avx2,fma"))) inline __m256d yzx(__m256d a) {
+ROT_AVX2_FMA inline __m256d yzx(__m256d a) {
   return _mm256_permute4x64_pd(a, _MM_SHUFFLE(3, 0, 2, 1));
 }
-__attribute__((target("avx2,fma"))) inline __m256d zxy(__m256d a) {
+ROT_AVX2_FMA inline __m256d zxy(__m256d a) {
   return _mm256_permute4x64_pd(a, _MM_SHUFFLE(3, 1, 0, 2));
 }
 
-__attribute__((target("avx2,fma"))) inline Lanes exact_sum(__m256d a, __m256d b) {
+ROT_AVX2_FMA inline Lanes exact_sum(__m256d a, __m256d b) {
   const __m256d s = _mm256_add_pd(a, b);
   const __m256d bb = _mm256_sub_pd(s, a);
   return {s, _mm256_add_pd(_mm256_sub_pd(a, _mm256_sub_pd(s, bb)), _mm256_sub_pd(b, bb))};
 }
 
 // cross_pairs: lane i is product_difference of the scalar form's component i.
-__attribute__((target("avx2,fma"))) inline Lanes cross_pairs(__m256d a, __m256d b) {
+ROT_AVX2_FMA inline Lanes cross_pairs(__m256d a, __m256d b) {
   const __m256d a1 = yzx(a), b1 = zxy(b), a2 = zxy(a), b2 = yzx(b);
   const __m256d p = _mm256_mul_pd(a1, b1), q = _mm256_mul_pd(a2, b2);
   const __m256d ep = _mm256_fmsub_pd(a1, b1, p), eq = _mm256_fmsub_pd(a2, b2, q);
@@ -194,7 +202,7 @@ __attribute__((target("avx2,fma"))) inline Lanes cross_pairs(__m256d a, __m256d 
   return {s.hi, _mm256_add_pd(s.lo, _mm256_sub_pd(ep, eq))};
 }
 
-__attribute__((target("avx2,fma"))) inline Vec3<double> rotate_fast(double w, const Vec3<double>& u3,
+ROT_AVX2_FMA inline Vec3<double> rotate_fast(double w, const Vec3<double>& u3,
                                                                    const Vec3<double>& v3) {
   const __m256d u = _mm256_set_pd(0.0, u3.z, u3.y, u3.x), v = _mm256_set_pd(0.0, v3.z, v3.y, v3.x);
   const __m256d two = _mm256_set1_pd(2.0);
@@ -212,6 +220,7 @@ __attribute__((target("avx2,fma"))) inline Vec3<double> rotate_fast(double w, co
   _mm256_store_pd(out, r);
   return {out[0], out[1], out[2]};
 }
+#undef ROT_AVX2_FMA
 }  // namespace avx2
 #endif
 
