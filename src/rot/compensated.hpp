@@ -57,6 +57,16 @@ inline Pair<T> product_difference(const T& a, const T& b, const T& c, const T& d
   return {s.hi, T(s.lo + T(p.lo - q.lo))};
 }
 
+// (a + al)(b + bl) − (c + cl)(d + dl), rounded once: the products of the rounded parts exact,
+// their difference by TwoSum, the lo parts (|lo| ≤ ½ ulp of their hi) at first order.
+template <class T>
+inline T product_difference_rounded(const T& a, const T& al, const T& b, const T& bl, const T& c, const T& cl,
+                                    const T& d, const T& dl) {
+  const Pair<T> p = compensated::product_difference(a, b, c, d);
+  const T first_order = T(T(T(al * b) + T(a * bl)) - T(T(cl * d) + T(c * dl)));
+  return T(p.hi + T(p.lo + first_order));
+}
+
 // a × b as three pairs.
 template <class T>
 inline void cross_pairs(const Vec3<T>& a, const Vec3<T>& b, Pair<T> (&c)[3]) {

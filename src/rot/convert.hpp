@@ -428,9 +428,6 @@ inline Mat3<S> to_matrix(const RotationVector<S>& r) {
   return to_matrix(to_quaternion(r));
 }
 
-// Matrix → axis-angle: Shepperd's quaternion (to_quaternion above, w ≥ 0), then the
-// quaternion's axis-angle. The matrix is assumed to be a rotation (check it with
-// require_rotation, orthonormalize.hpp); entries must be finite.
 namespace detail {
 // Matrix → axis-angle in double without rounding the quaternion. The axis and the angle do
 // not depend on the quaternion's scale, so Shepperd's pivot row p = 4 q_k q (row k of 4 q qᵀ,
@@ -478,15 +475,18 @@ inline bool to_axis_angle_dd(const Mat3<S>& r, AxisAngle<S>& out) {
   if (abs(y.hi) > m) m = abs(y.hi);
   if (abs(z.hi) > m) m = abs(z.hi);
   if (!dd::in_range(m)) return false;
-  dd::DDT<S> n2 = dd::sum_of_squares(x.hi, y.hi, z.hi);
-  n2 = dd::fast_two_sum(n2.hi, S(n2.lo + S(S(2) * S(S(S(x.hi * x.lo) + S(y.hi * y.lo)) + S(z.hi * z.lo)))));
-  const dd::DDT<S> n = dd::sqrt(n2);
+  const dd::DDT<S> n = dd::norm(x, y, z);
   const dd::DDT<S> phi = n.hi <= w.hi ? dd::atan(dd::div(n, w)) : dd::sub(dd::pi_over_2<S>(), dd::atan(dd::div(w, n)));
   out = {{dd::div(x, n).hi, dd::div(y, n).hi, dd::div(z, n).hi}, S(S(2) * phi.hi)};
   return true;
 }
 }  // namespace detail
 
+// Matrix → axis-angle. double: from Shepperd's pivot row in double-double
+// (detail::to_axis_angle_dd); other scalars, and double where that path declines: Shepperd's
+// quaternion (to_quaternion above, w ≥ 0), then the quaternion's axis-angle. The matrix is
+// assumed to be a rotation (check it with require_rotation, orthonormalize.hpp); entries must
+// be finite.
 template <Scalar S>
 inline AxisAngle<S> to_axis_angle(const Mat3<S>& r) {
   detail::require_finite(r, "to_axis_angle(Mat3)");

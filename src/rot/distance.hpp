@@ -73,15 +73,23 @@ void two_prod(const S a, const S b, S& p, S& e) {
 
 // Σ a[i]·b[i] by Dot2 (Ogita, Rump & Oishi 2005, Algorithm 5.3): the result is as accurate
 // as the plain dot product evaluated in twice the precision and rounded.
+// Dot2's loop: p the rounded sum of the products, s the sum of every error term; the dot
+// product in twice the precision is p + s.
 template <Scalar S, int N>
-S dot2(const S (&a)[N], const S (&b)[N]) {
-  S p, s, h, r, q;
+void dot2_sums(const S (&a)[N], const S (&b)[N], S& p, S& s) {
+  S h, r, q;
   two_prod(a[0], b[0], p, s);
   for (int i = 1; i < N; ++i) {
     two_prod(a[i], b[i], h, r);
     two_sum(p, h, p, q);
     s = S(s + S(q + r));
   }
+}
+
+template <Scalar S, int N>
+S dot2(const S (&a)[N], const S (&b)[N]) {
+  S p, s;
+  detail::dot2_sums(a, b, p, s);
   return S(p + s);
 }
 
@@ -103,13 +111,8 @@ namespace detail {
 // rounding error of that last sum: hi + lo is the twice-the-precision dot product.
 template <Scalar S, int N>
 dd::DDT<S> dot2_pair(const S (&a)[N], const S (&b)[N]) {
-  S p, s, h, r, q;
-  two_prod(a[0], b[0], p, s);
-  for (int i = 1; i < N; ++i) {
-    two_prod(a[i], b[i], h, r);
-    two_sum(p, h, p, q);
-    s = S(s + S(q + r));
-  }
+  S p, s;
+  detail::dot2_sums(a, b, p, s);
   S hi, lo;
   two_sum(p, s, hi, lo);
   return {hi, lo};
@@ -152,9 +155,7 @@ S angular_distance(const Quaternion<S>& q0, const Quaternion<S>& q1) {
     if (abs(y.hi) > m) m = abs(y.hi);
     if (abs(z.hi) > m) m = abs(z.hi);
     if (detail::dd::in_range(m)) {
-      const detail::dd::DDT<S> sq = detail::dd::sum_of_squares(x.hi, y.hi, z.hi);
-      const S cross_terms = S(S(2) * S(S(S(x.hi * x.lo) + S(y.hi * y.lo)) + S(z.hi * z.lo)));
-      const detail::dd::DDT<S> n = detail::dd::sqrt(detail::dd::fast_two_sum(sq.hi, S(sq.lo + cross_terms)));
+      const detail::dd::DDT<S> n = detail::dd::norm(x, y, z);
       return S(S(2) * S(atan2(n.hi, S(abs(detail::dot2(aw, bw))))));
     }
   }

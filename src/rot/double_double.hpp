@@ -135,6 +135,16 @@ inline DDT<T> sum_of_squares(const T& x, const T& y, const T& z) {
   return fast_two_sum(t.hi, T(t.lo + T(s.lo + T(T(a.lo + b.lo) + c.lo))));
 }
 
+// |(x, y, z)| for double-double components, to a few 2^-104 relative: the squares of the
+// hi parts exact, the cross terms 2·hi·lo at first order (the lo² terms are below 2^-106
+// relative), a double-double root.
+template <class T>
+inline DDT<T> norm(const DDT<T>& x, const DDT<T>& y, const DDT<T>& z) {
+  const DDT<T> sq = sum_of_squares(x.hi, y.hi, z.hi);
+  const T cross_terms = T(T(2) * T(T(T(x.hi * x.lo) + T(y.hi * y.lo)) + T(z.hi * z.lo)));
+  return dd::sqrt(fast_two_sum(sq.hi, T(sq.lo + cross_terms)));
+}
+
 inline constexpr DD pi_over_2_d{1.5707963267948966, 6.123233995736766e-17};
 inline constexpr DD pi_d{3.141592653589793, 1.2246467991473532e-16};
 // π/2 and π as double-doubles of T (data, not computation).

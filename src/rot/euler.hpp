@@ -13,6 +13,7 @@
 #include <string>
 #include <string_view>
 
+#include "compensated.hpp"
 #include "convert.hpp"
 #include "error.hpp"
 #include "matrix.hpp"
@@ -439,6 +440,21 @@ inline EulerAngles<S> to_euler_in(const Quaternion<W>& q_in, const EulerSequence
     c = W(v[j] + q.w);
     d = W(eps_sign * v[k] - v[i]);
   }
+  // Tait–Bryan in double near lock (one pair below an eighth of the other, a cheap test on
+  // the two norms below): there the written first and third angles add up in the rotation,
+  // so the rounding of the large pair and the four products' own (each ≤ 2u by Kahan's
+  // algorithm) counted twice and kept quaternion → Euler above its floor + 2u
+  // (studies/accuracy, gimbal regime). The pairs' rounding errors are then recovered
+  // (TwoSum) and the products evaluated as if in twice the precision, rounded once.
+  const auto compensated_products = [&](W& fy, W& fx, W& ty, W& tx) {
+    namespace cm = detail::compensated;
+    const W al = cm::exact_sum(q.w, W(-v[j])).lo, bl = cm::exact_sum(v[i], W(eps_sign * v[k])).lo;
+    const W cl = cm::exact_sum(v[j], q.w).lo, dl = cm::exact_sum(W(eps_sign * v[k]), W(-v[i])).lo;
+    fy = cm::product_difference_rounded(b, bl, c, cl, a, al, d, dl);  // (a + ib)(c − id)
+    fx = cm::product_difference_rounded(a, al, c, cl, W(-b), W(-bl), d, dl);
+    ty = cm::product_difference_rounded(a, al, d, dl, W(-b), W(-bl), c, cl);  // (a + ib)(c + id)
+    tx = cm::product_difference_rounded(a, al, c, cl, b, bl, d, dl);
+  };
 
   // IEEE types: √(a² + b²) rather than hypot (a libm call, a third of the time of this
   // function at -O2): with the largest component of q in [1/2, 1), |a|, |b| ≤ 2 cannot
@@ -502,10 +518,14 @@ inline EulerAngles<S> to_euler_in(const Quaternion<W>& q_in, const EulerSequence
       middle = W(atan2(diff_of_products(W(W(2) * q.w), v[j], W(W(2) * eps_sign * v[i]), v[k]),
                        W(n_cd * n_ab)));
     }
-    first_y = diff_of_products(b, c, a, d);  // (a + ib)(c − id)
-    first_x = diff_of_products(a, c, W(-b), d);
-    third_y = diff_of_products(a, d, W(-b), c);  // (a + ib)(c + id)
-    third_x = diff_of_products(a, c, b, d);
+    if (dd::is_binary64_v<W> && !proper && (n_cd < n_ab / W(8) || n_ab < n_cd / W(8))) {
+      compensated_products(first_y, first_x, third_y, third_x);
+    } else {
+      first_y = diff_of_products(b, c, a, d);  // (a + ib)(c − id)
+      first_x = diff_of_products(a, c, W(-b), d);
+      third_y = diff_of_products(a, d, W(-b), c);  // (a + ib)(c + id)
+      third_x = diff_of_products(a, c, b, d);
+    }
   }
   // Tait–Bryan: γ = ε γ_proper (see above).
   if (!proper) third_y = W(eps_sign * third_y);

@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "compensated.hpp"
+#include "double_double.hpp"
 #include "error.hpp"
 #include "scalar.hpp"
 #include "vec3.hpp"
@@ -345,7 +346,7 @@ inline Vec3<S> rotate(const Quaternion<S>& q, const Vec3<S>& v) {
   if constexpr (std::is_same_v<S, float>) {
     const Vec3<double> r = rotate_fast(Quaternion<double>{q.w, q.x, q.y, q.z}, Vec3<double>{v.x, v.y, v.z});
     return {float(r.x), float(r.y), float(r.z)};
-  } else if constexpr (is_ieee_binary_v<S> && std::numeric_limits<S>::digits == 53) {
+  } else if constexpr (detail::dd::is_binary64_v<S>) {
     namespace c = detail::compensated;
     const S mq = c::max_abs(q.x, q.y, q.z), mv = c::max_abs(v.x, v.y, v.z);
     using std::abs;

@@ -12,6 +12,8 @@
 #include <limits>
 #include <type_traits>
 
+#include "compensated.hpp"
+#include "double_double.hpp"
 #include "matrix.hpp"
 #include "quaternion.hpp"
 #include "quaternion_exp.hpp"
@@ -63,6 +65,29 @@ template <Scalar S>
   return {S(a * q0.w + b * r.w), S(a * q0.x + b * r.x), S(a * q0.y + b * r.y),
           S(a * q0.z + b * r.z)};
 }
+// (a0·k) p + (b0·k) q, as if in twice the working precision, rounded once per component: the
+// weights' products by k are split exactly (one FMA each), then every product of a weight's
+// rounded part by a component is split exactly and every sum by TwoSum; the weights' error
+// parts times the components are added at first order. The error is half an ulp per
+// component plus O(u²) terms, so what is left of slerp's error is libm's roundings of the two
+// sines (and the common factor k, which scales the result and does not rotate it).
+// Magnitudes: the products are those of the plain a·p + b·q, so nothing overflows that did not
+// there; an error term that underflows only loses accuracy, never gives a NaN.
+template <class T>
+inline Quaternion<T> weighted_sum_compensated(const T& a0, const T& b0, const T& k, const Quaternion<T>& p,
+                                              const Quaternion<T>& q) {
+  namespace c = compensated;
+  const c::Pair<T> a = c::exact_product(a0, k), b = c::exact_product(b0, k);
+  const T ps[4] = {p.w, p.x, p.y, p.z}, qs[4] = {q.w, q.x, q.y, q.z};
+  T r[4];
+  for (int i = 0; i < 4; ++i) {
+    const c::Pair<T> x = c::exact_product(a.hi, ps[i]), y = c::exact_product(b.hi, qs[i]);
+    const c::Pair<T> s = c::exact_sum(x.hi, y.hi);
+    const T first_order = T(T(a.lo * ps[i]) + T(b.lo * qs[i]));
+    r[i] = T(s.hi + T(T(s.lo + T(x.lo + y.lo)) + first_order));
+  }
+  return {r[0], r[1], r[2], r[3]};
+}
 }  // namespace detail
 
 // SLERP, the library's default (Shoemake 1985):
@@ -80,14 +105,11 @@ template <Scalar S>
 //    root sit on the chain before the libm call (studies/bench, slerp: 1.10–1.16× Eigen's
 //    time with the chords everywhere, 0.88–1.05× with this path).
 // 1/sin Ω is a factor common to both weights: its rounding scales the result by a few u
-// but does not rotate it. Measured against MPFR (max geodesic error over 10⁵ inputs,
-// `rotcheck study accuracy --only slerp`): float 3.73u, double 4.19u, long double 4.22u;
-// the former form (the sinc of 2·atan2 of the scaled chords everywhere, now the rare path
-// detail::slerp_scaled) 3.67u, 3.99u, 4.07u at 1.6–1.9× Eigen's time; Eigen 3.77u, 3.53u,
-// 3.78u. Those maxima are the tail of one sample: over another 10⁵ uniform pairs (double)
-// the max was 4.09u here, 4.45u for Eigen, 4.77u for the former form, and the mean (0.865u)
-// and 99.9th percentile (3.03u) equal Eigen's within 1%. In long double the acos path
-// measured 4.38u against 3.92u for the chords (that sample, uniform): chords only there.
+// but does not rotate it. In double the products by it and the combination of q0 and q1 are
+// compensated (detail::weighted_sum_compensated), which leaves libm's two sines and Ω; float
+// and long double round them as written. The measured error of every scalar, against MPFR
+// and against the peers' slerp on the same inputs, is in studies/accuracy (operation slerp);
+// its history in studies/accuracy/HISTORY.md.
 // Inputs are unit quaternions. Exact at the endpoints: s(0) = q0, s(1) = ±q1 (the sign of
 // the shortest path), and s(t) = q0 for every t when q1 = ±q0 (C21). Any real t
 // extrapolates along the same great circle. Throws invalid_rotation for a non-finite t or a
@@ -130,10 +152,19 @@ inline Quaternion<S> slerp(const Quaternion<S>& q0, const Quaternion<S>& q1, con
       omega = S(S(2) * S(atan(x)));
       k = S(S(S(1) + S(x * x)) / S(S(2) * x));  // 1/sin Ω = (1 + tan²)/(2 tan)
     }
-    const S a = S(S(sin(S(S(S(1) - t) * omega))) * k);
-    const S b = S(S(sin(S(t * omega))) * S(sign * k));  // b·r = (±b)·q1, exactly
-    return {S(a * q0.w + b * q1.w), S(a * q0.x + b * q1.x), S(a * q0.y + b * q1.y),
-            S(a * q0.z + b * q1.z)};
+    if constexpr (detail::dd::is_binary64_v<S>) {
+      // The weights' two products by k and the combination, compensated: with them rounded
+      // separately, the weights' roundings were what kept slerp above its floor + 2u
+      // (studies/accuracy/HISTORY.md).
+      const S a0 = S(sin(S(S(S(1) - t) * omega)));
+      const S b0 = S(sign * S(sin(S(t * omega))));  // b0·q1 = sin(tΩ)·r, exactly
+      return detail::weighted_sum_compensated(a0, b0, k, q0, q1);
+    } else {
+      const S a = S(S(sin(S(S(S(1) - t) * omega))) * k);
+      const S b = S(S(sin(S(t * omega))) * S(sign * k));  // b·r = (±b)·q1, exactly
+      return {S(a * q0.w + b * q1.w), S(a * q0.x + b * q1.x), S(a * q0.y + b * q1.y),
+              S(a * q0.z + b * q1.z)};
+    }
   }
 }
 

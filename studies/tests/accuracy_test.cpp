@@ -104,16 +104,17 @@ TEST(AccuracyStudy, doubleErrorsMeetTheGoalWhereTheLibraryMeetsIt) {
   // to_quaternion(Mat3)); the quick run's inputs are a prefix of those streams, so they meet
   // it here too — a regression fails. rotate_quaternion (new) and rotate_rodrigues meet it
   // since the compensated rotations (compensated.hpp), at 10^6 inputs in double too (0.84u and
-  // 1.28u). Not met there, printed above and not asserted: the formulas as written,
-  // rotate_sandwich and rotate_fast, and slerp (issue 19), and the lecture's literal SLERP
-  // forms slerp_sine and slerp_power, kept as the claims' counter-examples (C18, C19).
+  // 1.28u), and slerp since its weights and blend are compensated (slerp.hpp). Not met
+  // there, printed above and not asserted: the formulas as written, rotate_sandwich and
+  // rotate_fast (issue 19), and the lecture's literal SLERP forms slerp_sine and
+  // slerp_power, kept as the claims' counter-examples (C18, C19).
   std::set<std::pair<std::string, std::string>> expected_met;
   for (const char* op : {"quaternion_to_matrix", "matrix_to_quaternion", "quaternion_to_axis_angle",
                          "axis_angle_to_quaternion", "quaternion_to_rotation_vector", "rotation_vector_to_quaternion",
                          "matrix_to_axis_angle", "axis_angle_to_matrix", "matrix_to_rotation_vector",
                          "rotation_vector_to_matrix", "quaternion_log", "quaternion_exp", "angular_distance_quaternion",
                          "angular_distance_matrix", "rotation_angle_quaternion", "rotation_angle_matrix", "rotate_matrix",
-                         "rotate_quaternion", "rotate_rodrigues"})
+                         "rotate_quaternion", "rotate_rodrigues", "slerp"})
     expected_met.insert({op, "rot"});
   expected_met.insert({"quaternion_to_matrix", "unit"});
   for (const char* seq : {"XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ", "XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"})
