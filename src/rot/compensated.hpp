@@ -164,6 +164,23 @@ inline Vec3<T> rodrigues(const Vec3<T>& n, const T& theta, const T& delta, const
   return {r[0], r[1], r[2]};
 }
 
+// (a0·k) p + (b0·k) q for 4-vectors, as if in twice the working precision, rounded once per
+// component (slerp's blend, slerp.hpp): the weights' products by k split exactly, then every
+// product of a weight's rounded part by a component split exactly and every sum by TwoSum; the
+// weights' error parts times the components at first order. The error is half an ulp per
+// component plus O(u²) terms. Magnitudes: the products are those of the plain a·p + b·q, so
+// nothing overflows that did not there; an error term that underflows only loses accuracy.
+template <class T>
+inline void weighted_sum(const T& a0, const T& b0, const T& k, const T (&p)[4], const T (&q)[4], T (&r)[4]) {
+  const Pair<T> a = compensated::exact_product(a0, k), b = compensated::exact_product(b0, k);
+  for (int i = 0; i < 4; ++i) {
+    const Pair<T> x = compensated::exact_product(a.hi, p[i]), y = compensated::exact_product(b.hi, q[i]);
+    const Pair<T> s = compensated::exact_sum(x.hi, y.hi);
+    const T first_order = T(T(a.lo * p[i]) + T(b.lo * q[i]));
+    r[i] = T(s.hi + T(T(s.lo + T(x.lo + y.lo)) + first_order));
+  }
+}
+
 #if defined(__x86_64__) && defined(__GNUC__)
 // rotate_fast above for double with the three components in the lanes of one AVX register,
 // where the CPU has AVX2 and FMA (asked once at start-up; rotate(q, v) takes the scalar form
@@ -229,6 +246,22 @@ ROT_AVX2_FMA inline Vec3<double> rotate_fast(double w, const Vec3<double>& u3,
   alignas(32) double out[4];
   _mm256_store_pd(out, r);
   return {out[0], out[1], out[2]};
+}
+// weighted_sum above with the four components in the lanes, operation for operation.
+ROT_AVX2_FMA inline void weighted_sum(double a0, double b0, double k, const double (&p4)[4],
+                                      const double (&q4)[4], double (&r4)[4]) {
+  const __m128d a0v = _mm_set_sd(a0), b0v = _mm_set_sd(b0), kv = _mm_set_sd(k);
+  const __m128d ah = _mm_mul_sd(a0v, kv), bh = _mm_mul_sd(b0v, kv);
+  const __m256d a_hi = _mm256_broadcastsd_pd(ah), b_hi = _mm256_broadcastsd_pd(bh);
+  const __m256d a_lo = _mm256_broadcastsd_pd(_mm_fmsub_sd(a0v, kv, ah));
+  const __m256d b_lo = _mm256_broadcastsd_pd(_mm_fmsub_sd(b0v, kv, bh));
+  const __m256d p = _mm256_loadu_pd(p4), q = _mm256_loadu_pd(q4);
+  const __m256d x = _mm256_mul_pd(a_hi, p), y = _mm256_mul_pd(b_hi, q);
+  const __m256d ex = _mm256_fmsub_pd(a_hi, p, x), ey = _mm256_fmsub_pd(b_hi, q, y);
+  const Lanes s = avx2::exact_sum(x, y);
+  const __m256d first_order = _mm256_add_pd(_mm256_mul_pd(a_lo, p), _mm256_mul_pd(b_lo, q));
+  const __m256d r = _mm256_add_pd(s.hi, _mm256_add_pd(_mm256_add_pd(s.lo, _mm256_add_pd(ex, ey)), first_order));
+  _mm256_storeu_pd(r4, r);
 }
 #undef ROT_AVX2_FMA
 }  // namespace avx2

@@ -397,6 +397,28 @@ inline Mat3<S> to_matrix(const EulerAngles<S>& e) {
 // neglected middle-angle distance, ≤ 2 atan(u) ≈ 2u: for β ≈ 0 that combination is α + γ,
 // for β ≈ π it is α − γ (extrinsic) — see the branches below.
 namespace detail {
+// Tait–Bryan in double near lock (one of the pairs (a, b), (c, d) below an eighth of the
+// other, a cheap test on their norms in to_euler_in): there the written first and third
+// angles add up in the rotation, so the rounding of the large pair and the four products' own
+// (each ≤ 2u by Kahan's algorithm) counted twice and kept quaternion → Euler above its floor
+// + 2u (studies/accuracy, gimbal regime; HISTORY.md). The rounding errors of the sums
+// a = w − q_j, b = q_i + ε q_k, c = q_j + w, d = ε q_k − q_i (ek = ε q_k) are recovered by
+// TwoSum and the products of (a + ib)(c ∓ id) evaluated as if in twice the precision, rounded
+// once. Out of line: the path is taken for a few percent of uniform rotations, and inlined it
+// cost the common path's time (studies/bench, euler_from_quat).
+template <class W>
+[[gnu::noinline]] void tait_bryan_products_compensated(const W& w, const W& qi, const W& qj, const W& ek, const W& a,
+                                                       const W& b, const W& c, const W& d, W& first_y, W& first_x,
+                                                       W& third_y, W& third_x) {
+  namespace cm = detail::compensated;
+  const W al = cm::exact_sum(w, W(-qj)).lo, bl = cm::exact_sum(qi, ek).lo;
+  const W cl = cm::exact_sum(qj, w).lo, dl = cm::exact_sum(ek, W(-qi)).lo;
+  first_y = cm::product_difference_rounded(b, bl, c, cl, a, al, d, dl);  // (a + ib)(c − id)
+  first_x = cm::product_difference_rounded(a, al, c, cl, W(-b), W(-bl), d, dl);
+  third_y = cm::product_difference_rounded(a, al, d, dl, W(-b), W(-bl), c, cl);  // (a + ib)(c + id)
+  third_x = cm::product_difference_rounded(a, al, c, cl, b, bl, d, dl);
+}
+
 // The body of to_euler(Quaternion) below, computed in W (W = S, or double for float) with the
 // lock test at S's rounding level, the angles rounded to S once at the end.
 template <Scalar S, Scalar W>
@@ -440,21 +462,6 @@ inline EulerAngles<S> to_euler_in(const Quaternion<W>& q_in, const EulerSequence
     c = W(v[j] + q.w);
     d = W(eps_sign * v[k] - v[i]);
   }
-  // Tait–Bryan in double near lock (one pair below an eighth of the other, a cheap test on
-  // the two norms below): there the written first and third angles add up in the rotation,
-  // so the rounding of the large pair and the four products' own (each ≤ 2u by Kahan's
-  // algorithm) counted twice and kept quaternion → Euler above its floor + 2u
-  // (studies/accuracy, gimbal regime). The pairs' rounding errors are then recovered
-  // (TwoSum) and the products evaluated as if in twice the precision, rounded once.
-  const auto compensated_products = [&](W& fy, W& fx, W& ty, W& tx) {
-    namespace cm = detail::compensated;
-    const W al = cm::exact_sum(q.w, W(-v[j])).lo, bl = cm::exact_sum(v[i], W(eps_sign * v[k])).lo;
-    const W cl = cm::exact_sum(v[j], q.w).lo, dl = cm::exact_sum(W(eps_sign * v[k]), W(-v[i])).lo;
-    fy = cm::product_difference_rounded(b, bl, c, cl, a, al, d, dl);  // (a + ib)(c − id)
-    fx = cm::product_difference_rounded(a, al, c, cl, W(-b), W(-bl), d, dl);
-    ty = cm::product_difference_rounded(a, al, d, dl, W(-b), W(-bl), c, cl);  // (a + ib)(c + id)
-    tx = cm::product_difference_rounded(a, al, c, cl, b, bl, d, dl);
-  };
 
   // IEEE types: √(a² + b²) rather than hypot (a libm call, a third of the time of this
   // function at -O2): with the largest component of q in [1/2, 1), |a|, |b| ≤ 2 cannot
@@ -519,7 +526,8 @@ inline EulerAngles<S> to_euler_in(const Quaternion<W>& q_in, const EulerSequence
                        W(n_cd * n_ab)));
     }
     if (dd::is_binary64_v<W> && !proper && (n_cd < n_ab / W(8) || n_ab < n_cd / W(8))) {
-      compensated_products(first_y, first_x, third_y, third_x);
+      detail::tait_bryan_products_compensated(q.w, v[i], v[j], W(eps_sign * v[k]), a, b, c, d, first_y, first_x,
+                                              third_y, third_x);
     } else {
       first_y = diff_of_products(b, c, a, d);  // (a + ib)(c − id)
       first_x = diff_of_products(a, c, W(-b), d);

@@ -65,29 +65,6 @@ template <Scalar S>
   return {S(a * q0.w + b * r.w), S(a * q0.x + b * r.x), S(a * q0.y + b * r.y),
           S(a * q0.z + b * r.z)};
 }
-// (a0·k) p + (b0·k) q, as if in twice the working precision, rounded once per component: the
-// weights' products by k are split exactly (one FMA each), then every product of a weight's
-// rounded part by a component is split exactly and every sum by TwoSum; the weights' error
-// parts times the components are added at first order. The error is half an ulp per
-// component plus O(u²) terms, so what is left of slerp's error is libm's roundings of the two
-// sines (and the common factor k, which scales the result and does not rotate it).
-// Magnitudes: the products are those of the plain a·p + b·q, so nothing overflows that did not
-// there; an error term that underflows only loses accuracy, never gives a NaN.
-template <class T>
-inline Quaternion<T> weighted_sum_compensated(const T& a0, const T& b0, const T& k, const Quaternion<T>& p,
-                                              const Quaternion<T>& q) {
-  namespace c = compensated;
-  const c::Pair<T> a = c::exact_product(a0, k), b = c::exact_product(b0, k);
-  const T ps[4] = {p.w, p.x, p.y, p.z}, qs[4] = {q.w, q.x, q.y, q.z};
-  T r[4];
-  for (int i = 0; i < 4; ++i) {
-    const c::Pair<T> x = c::exact_product(a.hi, ps[i]), y = c::exact_product(b.hi, qs[i]);
-    const c::Pair<T> s = c::exact_sum(x.hi, y.hi);
-    const T first_order = T(T(a.lo * ps[i]) + T(b.lo * qs[i]));
-    r[i] = T(s.hi + T(T(s.lo + T(x.lo + y.lo)) + first_order));
-  }
-  return {r[0], r[1], r[2], r[3]};
-}
 }  // namespace detail
 
 // SLERP, the library's default (Shoemake 1985):
@@ -106,7 +83,7 @@ inline Quaternion<T> weighted_sum_compensated(const T& a0, const T& b0, const T&
 //    time with the chords everywhere, 0.88–1.05× with this path).
 // 1/sin Ω is a factor common to both weights: its rounding scales the result by a few u
 // but does not rotate it. In double the products by it and the combination of q0 and q1 are
-// compensated (detail::weighted_sum_compensated), which leaves libm's two sines and Ω; float
+// compensated (detail::compensated::weighted_sum), which leaves libm's two sines and Ω; float
 // and long double round them as written. The measured error of every scalar, against MPFR
 // and against the peers' slerp on the same inputs, is in studies/accuracy (operation slerp);
 // its history in studies/accuracy/HISTORY.md.
@@ -158,7 +135,18 @@ inline Quaternion<S> slerp(const Quaternion<S>& q0, const Quaternion<S>& q1, con
       // (studies/accuracy/HISTORY.md).
       const S a0 = S(sin(S(S(S(1) - t) * omega)));
       const S b0 = S(sign * S(sin(S(t * omega))));  // b0·q1 = sin(tΩ)·r, exactly
-      return detail::weighted_sum_compensated(a0, b0, k, q0, q1);
+      const S p[4] = {q0.w, q0.x, q0.y, q0.z}, q[4] = {q1.w, q1.x, q1.y, q1.z};
+      S out[4];
+#if defined(__x86_64__) && defined(__GNUC__)
+      if constexpr (std::is_same_v<S, double>) {
+        if (__builtin_expect(detail::compensated::avx2::available, 1)) {
+          detail::compensated::avx2::weighted_sum(a0, b0, k, p, q, out);
+          return {out[0], out[1], out[2], out[3]};
+        }
+      }
+#endif
+      detail::compensated::weighted_sum(a0, b0, k, p, q, out);
+      return {out[0], out[1], out[2], out[3]};
     } else {
       const S a = S(S(sin(S(S(S(1) - t) * omega))) * k);
       const S b = S(S(sin(S(t * omega))) * S(sign * k));  // b·r = (±b)·q1, exactly

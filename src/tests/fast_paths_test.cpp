@@ -270,3 +270,48 @@ TEST(FastPaths, laneRotateMatchesTheScalarCompensatedFormBitForBit) {
   GTEST_SKIP() << "x86-64 with GCC only";
 #endif
 }
+
+// slerp's compensated blend (a0·k) q0 + (b0·k) q1 in AVX lanes (compensated.hpp): bit for bit
+// the scalar form, and within the ½ε of one rounding per component (relative to the blend's
+// 2-norm, plus second-order terms) of the exact value in 256-bit MPFR. Weights as slerp forms
+// them (two sines of parts of an angle, k up to 2^40) and non-unit 4-vectors at many scales.
+TEST(FastPaths, laneSlerpBlendMatchesTheScalarCompensatedFormBitForBit) {
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (!rot::detail::compensated::avx2::available) GTEST_SKIP() << "this CPU has no AVX2 and FMA";
+  std::mt19937_64 rng(20261223);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::uniform_int_distribution<int> scale(-40, 40);
+  long mismatches = 0;
+  double worst = 0;
+  for (int n = 0; n < 200000; ++n) {
+    const rot::Quaternion<double> q0 = random_quaternion<double>(rng, -2.0, 2.0) * std::ldexp(1.0, scale(rng));
+    const rot::Quaternion<double> q1 = random_quaternion<double>(rng, -2.0, 2.0) * std::ldexp(1.0, scale(rng));
+    const double omega = 1.5707963267948966 * unit(rng), t = unit(rng);
+    const double a0 = std::sin((1.0 - t) * omega), b0 = (n % 2 ? -1.0 : 1.0) * std::sin(t * omega);
+    const double k = std::ldexp(1.0 + unit(rng), scale(rng) / 2 + 20);
+    const double p[4] = {q0.w, q0.x, q0.y, q0.z}, q[4] = {q1.w, q1.x, q1.y, q1.z};
+    double lanes[4], scalar[4];
+    rot::detail::compensated::avx2::weighted_sum(a0, b0, k, p, q, lanes);
+    rot::detail::compensated::weighted_sum(a0, b0, k, p, q, scalar);
+    for (int i = 0; i < 4; ++i)
+      if (!(lanes[i] == scalar[i])) {
+        ++mismatches;
+        break;
+      }
+    if (n % 50 == 0) {
+      using M = rot_test::mpfr_256;
+      M err2 = 0, ref2 = 0;
+      for (int i = 0; i < 4; ++i) {
+        const M e = M(a0) * M(k) * M(p[i]) + M(b0) * M(k) * M(q[i]);
+        err2 += (M(lanes[i]) - e) * (M(lanes[i]) - e);
+        ref2 += e * e;
+      }
+      if (ref2 > 0) worst = std::max(worst, double(sqrt(err2 / ref2)) / std::numeric_limits<double>::epsilon());
+    }
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_LE(worst, 0.51);
+#else
+  GTEST_SKIP() << "x86-64 with GCC only";
+#endif
+}
