@@ -86,7 +86,8 @@ template <Scalar S>
 // compensated (detail::compensated::weighted_sum), which leaves libm's two sines and Ω; float
 // and long double round them as written. The measured error of every scalar, against MPFR
 // and against the peers' slerp on the same inputs, is in studies/accuracy (operation slerp);
-// its history in studies/accuracy/HISTORY.md.
+// its history in studies/accuracy/HISTORY.md. long double takes the chords everywhere: its
+// acos path measured 4.38u against the chords' 3.92u over 10⁵ uniform pairs.
 // Inputs are unit quaternions. Exact at the endpoints: s(0) = q0, s(1) = ±q1 (the sign of
 // the shortest path), and s(t) = q0 for every t when q1 = ±q0 (C21). Any real t
 // extrapolates along the same great circle. Throws invalid_rotation for a non-finite t or a
