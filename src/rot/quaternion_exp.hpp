@@ -215,11 +215,22 @@ inline Quaternion<S> log(const Quaternion<S>& q) {
   return {ln_norm, S(k * v.x), S(k * v.y), S(k * v.z)};
 }
 
+namespace detail {
+// pow's angle tφ and modulus |q|^t: both finite for moderate t, but either overflows for a t
+// large enough (|q| ≠ 1, or |t|·φ beyond the largest finite value), where cos and sin of ±∞
+// or ∞·0 would turn the result into NaN without a word.
+template <Scalar S>
+inline void require_finite_power(const S& angle, const S& modulus) {
+  if (!is_finite(angle)) throw invalid_rotation("pow: exponent t is too large: t times the angle of q overflows");
+  if (!is_finite(modulus)) throw invalid_rotation("pow: exponent t is too large: |q|^t overflows");
+}
+}  // namespace detail
+
 // pow(q, t) = |q|^t (cos tφ, sin tφ · V/|V|), φ = atan2(|V|, w): the lecture's
 // q^t = [cos tθ, u sin tθ] for a unit q = [cos θ, u sin θ] (C18), for any real t.
 // Equal to exp(t log q) but with one trigonometric pair less. pow(q, 0) is exactly 1.
-// Throws invalid_rotation for a zero or non-finite q, or a non-finite t.
-// For a real negative q the axis i is used, as in log.
+// Throws invalid_rotation for a zero or non-finite q, a non-finite t, or a t so large that
+// tφ or |q|^t overflows. For a real negative q the axis i is used, as in log.
 template <Scalar S>
 inline Quaternion<S> pow(const Quaternion<S>& q, const S& t) {
   using std::atan2;
@@ -232,12 +243,17 @@ inline Quaternion<S> pow(const Quaternion<S>& q, const S& t) {
   const S n = norm(v);
   const S r = pow(norm(q), t);
   if (n == S(0)) {  // real q: |q|^t for w > 0; for w < 0, (−1)^t = cos πt + i sin πt
-    if (q.w > S(0)) return {r, S(0), S(0), S(0)};
+    if (q.w > S(0)) {
+      detail::require_finite_power(S(0), r);
+      return {r, S(0), S(0), S(0)};
+    }
     const S a = S(t * pi<S>());
+    detail::require_finite_power(a, r);
     return {S(r * S(cos(a))), S(r * S(sin(a))), S(0), S(0)};
   }
   const S phi = atan2(n, q.w);
   const S a = S(t * phi);
+  detail::require_finite_power(a, r);
   // sin(tφ)/|V|: the quotient of two accurately computed values, accurate for tiny |V|.
   const S k = S(r * S(S(sin(a)) / n));
   return {S(r * S(cos(a))), S(k * v.x), S(k * v.y), S(k * v.z)};

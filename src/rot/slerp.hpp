@@ -49,6 +49,15 @@ inline void require_finite_t(const S& t, const char* where) {
   if (!is_finite(t)) throw invalid_rotation(std::string(where) + ": parameter t is not finite");
 }
 
+// The arguments (1 − t)·Ω and t·Ω of the two sines: finite for every finite t but one so large
+// (|t| near the largest finite value) that the product overflows, where sin(±∞) would turn the
+// result into NaN without a word.
+template <Scalar S>
+inline void require_finite_arguments(const S& a, const S& b, const char* where) {
+  if (!is_finite(a) || !is_finite(b))
+    throw invalid_rotation(std::string(where) + ": parameter t is too large: t times the angle between the quaternions overflows");
+}
+
 // The weights of slerp from Ω by the sinc form, with the chords through the scaled norm
 // (neither overflows nor underflows for any finite input). The rare path of slerp below:
 // taken when |q0 − r|² or |q0 + r|² leaves the range where its rounding is relative
@@ -60,8 +69,10 @@ template <Scalar S>
   if (omega == S(0)) return q0;  // q1 = ±q0 exactly (|q0 − r| = 0): s(t) = q0 (C21)
   const S u = S(S(1) - t);
   const S sinc_omega = detail::sinc(omega);
-  const S a = S(u * detail::sinc(S(u * omega)) / sinc_omega);
-  const S b = S(t * detail::sinc(S(t * omega)) / sinc_omega);
+  const S ua = S(u * omega), ta = S(t * omega);
+  detail::require_finite_arguments(ua, ta, "slerp");
+  const S a = S(u * detail::sinc(ua) / sinc_omega);
+  const S b = S(t * detail::sinc(ta) / sinc_omega);
   return {S(a * q0.w + b * r.w), S(a * q0.x + b * r.x), S(a * q0.y + b * r.y),
           S(a * q0.z + b * r.z)};
 }
@@ -90,8 +101,10 @@ template <Scalar S>
 // acos path measured 4.38u against the chords' 3.92u over 10⁵ uniform pairs.
 // Inputs are unit quaternions. Exact at the endpoints: s(0) = q0, s(1) = ±q1 (the sign of
 // the shortest path), and s(t) = q0 for every t when q1 = ±q0 (C21). Any real t
-// extrapolates along the same great circle. Throws invalid_rotation for a non-finite t or a
-// zero or non-finite quaternion.
+// extrapolates along the same great circle (the angle tΩ is rounded: far out, |t| ≫ 1/u, the
+// two sines no longer belong to one angle and the result leaves the unit sphere). Throws
+// invalid_rotation for a non-finite t, for a t so large that tΩ overflows, or for a zero or
+// non-finite quaternion.
 template <Scalar S>
 inline Quaternion<S> slerp(const Quaternion<S>& q0, const Quaternion<S>& q1, const S& t) {
   using std::abs;
@@ -130,12 +143,14 @@ inline Quaternion<S> slerp(const Quaternion<S>& q0, const Quaternion<S>& q1, con
       omega = S(S(2) * S(atan(x)));
       k = S(S(S(1) + S(x * x)) / S(S(2) * x));  // 1/sin Ω = (1 + tan²)/(2 tan)
     }
+    const S arg_a = S(S(S(1) - t) * omega), arg_b = S(t * omega);
+    detail::require_finite_arguments(arg_a, arg_b, "slerp");
     if constexpr (detail::dd::is_binary64_v<S>) {
       // The weights' two products by k and the combination, compensated: with them rounded
       // separately, the weights' roundings were what kept slerp above its floor + 2u
       // (studies/accuracy/HISTORY.md).
-      const S a0 = S(sin(S(S(S(1) - t) * omega)));
-      const S b0 = S(sign * S(sin(S(t * omega))));  // b0·q1 = sin(tΩ)·r, exactly
+      const S a0 = S(sin(arg_a));
+      const S b0 = S(sign * S(sin(arg_b)));  // b0·q1 = sin(tΩ)·r, exactly
       const S p[4] = {q0.w, q0.x, q0.y, q0.z}, q[4] = {q1.w, q1.x, q1.y, q1.z};
       S out[4];
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -149,8 +164,8 @@ inline Quaternion<S> slerp(const Quaternion<S>& q0, const Quaternion<S>& q1, con
       detail::compensated::weighted_sum(a0, b0, k, p, q, out);
       return {out[0], out[1], out[2], out[3]};
     } else {
-      const S a = S(S(sin(S(S(S(1) - t) * omega))) * k);
-      const S b = S(S(sin(S(t * omega))) * S(sign * k));  // b·r = (±b)·q1, exactly
+      const S a = S(S(sin(arg_a)) * k);
+      const S b = S(S(sin(arg_b)) * S(sign * k));  // b·r = (±b)·q1, exactly
       return {S(a * q0.w + b * q1.w), S(a * q0.x + b * q1.x), S(a * q0.y + b * q1.y),
               S(a * q0.z + b * q1.z)};
     }
@@ -194,8 +209,10 @@ inline Quaternion<S> slerp_sine(const Quaternion<S>& q0, const Quaternion<S>& q1
   const S theta = acos(c);
   const S st = sin(theta);
   if (st == S(0)) return q0;  // θ = 0: the 0/0 of C21, whose limit is q0
-  const S a = S(S(sin(S(S(S(1) - t) * theta))) / st);
-  const S b = S(S(sin(S(t * theta))) / st);
+  const S arg_a = S(S(S(1) - t) * theta), arg_b = S(t * theta);
+  detail::require_finite_arguments(arg_a, arg_b, "slerp_sine");
+  const S a = S(S(sin(arg_a)) / st);
+  const S b = S(S(sin(arg_b)) / st);
   return {S(a * q0.w + b * r.w), S(a * q0.x + b * r.x), S(a * q0.y + b * r.y),
           S(a * q0.z + b * r.z)};
 }

@@ -270,4 +270,38 @@ TYPED_TEST(Slerp, invalidInputsThrowNamingTheProblem) {
   EXPECT_EQ(message_of([&] { rot::nlerp(zero, id, S(1)); }), "nlerp: quaternion is zero");
 }
 
+// A finite t so large that t·Ω overflows (|t| near the largest finite value) made sin(±∞) and
+// a NaN result; pow's |q|^t and t·φ likewise. Each now throws, naming t; a large t whose
+// products are finite still returns a finite quaternion. Every IEEE type (the others have no
+// overflow at these magnitudes).
+TYPED_TEST(Slerp, aTSoLargeThatTheAngleOverflowsThrowsInsteadOfNaN) {
+  using S = TypeParam;
+  if constexpr (!std::is_floating_point_v<S>) {
+    GTEST_SKIP() << "the IEEE types' exponent range only";
+  } else {
+    using Q = rot::Quaternion<S>;
+    const Q id = Q::identity();
+    // q1 at Ω = 1.5 from the identity (the acos path; the chords path has Ω ≤ 0.8, where
+    // t·Ω cannot overflow for a finite t).
+    const S h = S(1.5);
+    const Q q1{S(std::cos(h)), S(std::sin(h)), S(0), S(0)};
+    const S big = std::numeric_limits<S>::max();
+    const std::string slerp_msg = "slerp: parameter t is too large: t times the angle between the quaternions overflows";
+    for (const S t : {big, S(-big)}) {
+      EXPECT_EQ(message_of([&] { rot::slerp(id, q1, t); }), slerp_msg) << double(t);
+      EXPECT_EQ(message_of([&] { rot::slerp_sine(id, q1, t); }),
+                "slerp_sine: parameter t is too large: t times the angle between the quaternions overflows")
+          << double(t);
+      EXPECT_EQ(message_of([&] { rot::slerp_power(id, q1, t); }).rfind("pow: exponent t is too large", 0), 0u)
+          << double(t);
+    }
+    EXPECT_EQ(message_of([&] { rot::pow(Q{S(2), S(0), S(0), S(1)}, S(1e6)); }),
+              "pow: exponent t is too large: |q|^t overflows");
+    for (const S t : {S(1e6), S(-1e6)}) {
+      const Q s = rot::slerp(id, q1, t);
+      EXPECT_TRUE(rot::is_finite(s.w) && rot::is_finite(s.x) && rot::is_finite(s.y) && rot::is_finite(s.z));
+    }
+  }
+}
+
 }  // namespace
