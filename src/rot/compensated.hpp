@@ -94,15 +94,6 @@ inline bool in_range(const T& max_q, const T& max_v) {
   return max_q <= T(0x1p200) && max_v <= T(0x1p600);
 }
 
-template <class T>
-inline T max_abs(const T& a, const T& b, const T& c) {
-  using std::abs;
-  T m = abs(a);
-  if (abs(b) > m) m = abs(b);
-  if (abs(c) > m) m = abs(c);
-  return m;
-}
-
 // Giesen's form v + w t + u × t, t = 2 u × v (u the vector part of q, w its scalar part),
 // with every first-order rounding error carried: the value of rotate_fast's formula, rounded
 // once per component.

@@ -566,7 +566,7 @@ inline Vec3<S> rotate(const AxisAngle<S>& a, const Vec3<S>& v) {
   } else if constexpr (detail::dd::is_binary64_v<S>) {
     namespace c = detail::compensated;
     using std::abs;
-    const S mn = c::max_abs(a.axis.x, a.axis.y, a.axis.z), mv = c::max_abs(v.x, v.y, v.z);
+    const S mn = detail::max_abs(a.axis), mv = detail::max_abs(v);
     if (is_finite(a.angle) && detail::dd::in_range(mn) && c::in_range(S(1), mv)) {
       const detail::dd::DDT<S> nn = detail::dd::sum_of_squares(a.axis.x, a.axis.y, a.axis.z);
       const S delta = S(S(nn.hi - S(1)) + nn.lo);  // nn.hi − 1 exact near 1 (Sterbenz)

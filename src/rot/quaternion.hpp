@@ -348,9 +348,7 @@ inline Vec3<S> rotate(const Quaternion<S>& q, const Vec3<S>& v) {
     return {float(r.x), float(r.y), float(r.z)};
   } else if constexpr (detail::dd::is_binary64_v<S>) {
     namespace c = detail::compensated;
-    const S mq = c::max_abs(q.x, q.y, q.z), mv = c::max_abs(v.x, v.y, v.z);
-    using std::abs;
-    if (c::in_range(S(abs(q.w) > mq ? abs(q.w) : mq), mv)) {
+    if (c::in_range(detail::max_abs(q), detail::max_abs(v))) {
 #if defined(__x86_64__) && defined(__GNUC__)
       if constexpr (std::is_same_v<S, double>) {
         if (__builtin_expect(c::avx2::available, 1)) return c::avx2::rotate_fast(q.w, q.vec(), v);

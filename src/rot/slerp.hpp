@@ -145,12 +145,13 @@ inline Quaternion<S> slerp(const Quaternion<S>& q0, const Quaternion<S>& q1, con
     }
     const S arg_a = S(S(S(1) - t) * omega), arg_b = S(t * omega);
     detail::require_finite_arguments(arg_a, arg_b, "slerp");
+    const S sin_a = S(sin(arg_a)), sin_b = S(sin(arg_b));
     if constexpr (detail::dd::is_binary64_v<S>) {
       // The weights' two products by k and the combination, compensated: with them rounded
       // separately, the weights' roundings were what kept slerp above its floor + 2u
       // (studies/accuracy/HISTORY.md).
-      const S a0 = S(sin(arg_a));
-      const S b0 = S(sign * S(sin(arg_b)));  // b0·q1 = sin(tΩ)·r, exactly
+      const S a0 = sin_a;
+      const S b0 = S(sign * sin_b);  // b0·q1 = sin(tΩ)·r, exactly
       const S p[4] = {q0.w, q0.x, q0.y, q0.z}, q[4] = {q1.w, q1.x, q1.y, q1.z};
       S out[4];
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -164,8 +165,8 @@ inline Quaternion<S> slerp(const Quaternion<S>& q0, const Quaternion<S>& q1, con
       detail::compensated::weighted_sum(a0, b0, k, p, q, out);
       return {out[0], out[1], out[2], out[3]};
     } else {
-      const S a = S(S(sin(arg_a)) * k);
-      const S b = S(S(sin(arg_b)) * S(sign * k));  // b·r = (±b)·q1, exactly
+      const S a = S(sin_a * k);
+      const S b = S(sin_b * S(sign * k));  // b·r = (±b)·q1, exactly
       return {S(a * q0.w + b * q1.w), S(a * q0.x + b * q1.x), S(a * q0.y + b * q1.y),
               S(a * q0.z + b * q1.z)};
     }

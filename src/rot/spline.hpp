@@ -295,14 +295,6 @@ void solve3(Mat3<S> a, S rhs[3][4], int k) {
   }
 }
 
-template <Scalar S>
-S max_abs(const Vec3<S>& v) {
-  using std::abs;
-  S m = abs(v.x);
-  if (abs(v.y) > m) m = abs(v.y);
-  if (abs(v.z) > m) m = abs(v.z);
-  return m;
-}
 }  // namespace detail
 
 // The C² spline through the keys at the times (both of size n ≥ 2, times finite and

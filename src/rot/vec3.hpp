@@ -59,4 +59,16 @@ inline S norm(const Vec3<S>& a) {
   return S(m * S(sqrt(squared_norm(s))));
 }
 
+namespace detail {
+// The largest of |x|, |y|, |z|.
+template <Scalar S>
+inline S max_abs(const Vec3<S>& v) {
+  using std::abs;
+  S m = abs(v.x);
+  if (abs(v.y) > m) m = abs(v.y);
+  if (abs(v.z) > m) m = abs(v.z);
+  return m;
+}
+}  // namespace detail
+
 }  // namespace rot
