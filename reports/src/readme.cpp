@@ -96,11 +96,28 @@ bool goal_met(const Json& g) {
          g.value("throw_count", 0) == 0;
 }
 
+// An entry kept as written (the lecture's formulas, the peers' plain rotation: its
+// "as_written" says why) is listed with its own verdict but not counted in the goal.
+bool held_to_goal(const Json& g) { return !g.contains("as_written"); }
+
 std::size_t goals_met(const Json& a) {
   const Json* per = json_path(a, "goal.per_operation");
   std::size_t n = 0;
   if (per && per->is_array())
-    for (const auto& g : *per) n += goal_met(g) ? 1 : 0;
+    for (const auto& g : *per) n += held_to_goal(g) && goal_met(g) ? 1 : 0;
+  return n;
+}
+
+std::size_t per_count(const Json& a) {
+  const Json* per = json_path(a, "goal.per_operation");
+  return per && per->is_array() ? per->size() : 0;
+}
+
+std::size_t goals_held(const Json& a) {
+  const Json* per = json_path(a, "goal.per_operation");
+  std::size_t n = 0;
+  if (per && per->is_array())
+    for (const auto& g : *per) n += held_to_goal(g) ? 1 : 0;
   return n;
 }
 
@@ -133,13 +150,14 @@ std::string accuracy_summary(const Dataset& d) {
     if (r.metric == "nan_count" && r.regime != "all" && r.algorithm == "rot") nan_lib += static_cast<long long>(r.value);
   return fmt::format(
       "Run of {} (git {}, {}, {}{}): preset {}, {} operations × {} scalars × {} inputs per operation and scalar; {:.0f} s wall. "
-      "The goal (double: the worst max over regimes within 2u of the correctly rounded floor's, no NaN) is met by **{} of {}** library algorithms; the library's algorithms returned "
+      "The goal (double: the worst max over regimes within 2u of the correctly rounded floor's, no NaN) is met by **{} of {}** library algorithms{}; the library's algorithms returned "
       "{} NaN over all regimes and scalars.",
       when, git, compiler, flags,
       cpu && cpu->is_string() ? fmt::format(", {} × {}", cpus && cpus->is_number() ? cpus->dump() : "?", cpu->get<std::string>()) : "",
       cfg && cfg->is_object() ? cfg->value("preset", std::string("?")) : "?", a.value("operations", 0),
       cfg && cfg->is_object() && cfg->contains("scalars") ? (*cfg)["scalars"].size() : 0, a.value("inputs_per_operation_per_scalar", 0),
-      a.value("run_time_seconds", 0.0), goals_met(a), a.contains("goal") ? a["goal"].value("of", 0) : 0,
+      a.value("run_time_seconds", 0.0), goals_met(a), goals_held(a),
+      goals_held(a) < (per_count(a)) ? fmt::format(" ({} forms kept as written are listed, not held to it)", per_count(a) - goals_held(a)) : "",
       nan_lib);
 }
 
@@ -157,7 +175,8 @@ std::string accuracy_table(const Dataset& d) {
       std::string floor = "–";
       if (g && g->contains("correctly_rounded_max_u")) floor = g3((*g)["correctly_rounded_max_u"].get<double>());
       else if (const auto it = w.find({"double", op, "correctly-rounded"}); it != w.end() && it->second.present) floor = g3(it->second.max_u);
-      const std::string met = g ? (goal_met(*g) ? "yes" : "no") : "";
+      std::string met = g ? (goal_met(*g) ? "yes" : "no") : "";
+      if (g && !held_to_goal(*g)) met += " (kept as written)";
       out += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", op, alg, cell(w, "float", op, alg), cell(w, "double", op, alg),
                          cell(w, "long-double", op, alg), floor, met);
     }
@@ -695,6 +714,11 @@ std::string bench_accuracy_table(const Dataset& d) {
     if (it == w.end() || !it->second.present) return "–";
     return it->second.nan ? fmt::format("{} (NaN {})", g3(it->second.max_u), it->second.nan) : g3(it->second.max_u);
   };
+  // A form kept as written (studies/accuracy: listed beside the goal, not held to it) says so.
+  auto rot_u = [&](const std::string& op) -> std::string {
+    const Json* g = op.empty() ? nullptr : goal_of(d, op, "rot");
+    return u(op, "rot") + (g && !held_to_goal(*g) ? " (kept as written)" : "");
+  };
   auto best_peer = [&](const std::string& op) -> std::string {
     if (op.empty()) return "–";
     const Worst* best = nullptr;
@@ -724,7 +748,7 @@ std::string bench_accuracy_table(const Dataset& d) {
     if (!benched) continue;
     const std::string lib = p.library;
     out += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", p.bench, lib.empty() ? "–" : "`" + lib + "`", bench_cell(o2, p.bench, "double"),
-                       bench_cell(o3, p.bench, "double"), u(lib, "rot"), u(lib, "correctly-rounded"), best_peer(p.peers));
+                       bench_cell(o3, p.bench, "double"), rot_u(lib), u(lib, "correctly-rounded"), best_peer(p.peers));
   }
   return out;
 }

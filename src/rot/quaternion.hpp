@@ -145,7 +145,8 @@ inline Quaternion<S> inverse(const Quaternion<S>& q) {
 //    function of q: its angle errors added up coherently along a renormalized chain and
 //    doubled the chain's drift (studies/drift/README.md, "Renormalized quaternions"),
 //    and it left |Q| ≈ 1 + u/2 on average.
-//  * double, long double, elsewhere: q_i / √|Q|², as Eigen's normalized(). When |Q|² over- or
+//  * double, long double, elsewhere: q_i / √|Q|², as Eigen's normalized(), with the rounding
+//    errors of the three additions of |Q|² added back (squared_norm_compensated). When |Q|² over- or
 //    underflows, Q is first scaled by a power of two (exact), so the result is the one the
 //    same formula gives without exponent limits (Mascarenhas, "Fast and accurate
 //    normalization of vectors and quaternions", 2016, discusses the issue). The common case
@@ -163,15 +164,39 @@ template <Scalar S>
   throw invalid_rotation("normalize: quaternion has a non-finite component or is zero");
 }
 
-// |q|² summed pairwise, (w² + x²) + (y² + z²): relative error ≤ γ₃ (three roundings on any
-// path to the result) against γ₄ for the left-to-right sum, and a shorter dependency chain.
-// normalize's far-from-unit path: over 10⁶ non-unit quaternions (studies/accuracy,
-// peers_normalize, regime uniform) the left-to-right sum made rot's largest error exceed
-// Eigen's, whose SSE reduction sums in pairs too, and above floor + 2u; in pairs it is below
-// both (HISTORY.md of the bench has the numbers).
+// |q|² for normalize's far-from-unit path: the four rounded squares summed in pairs,
+// (w² + x²) + (y² + z²), with the rounding error of each of the three additions recovered
+// exactly (TwoSum, Knuth) and added back. Bound (u the unit roundoff): the squares round
+// with relative errors δ_i, |δ_i| ≤ u; the sum s + e of the TwoSums is Σ fl(q_i²) exactly,
+// the e terms are ≤ u·|partial sums| and their own roundings O(u²), so the result is
+// Σ q_i²(1 + δ_i)(1 + δ), |δ| ≤ u: relative error ≤ 2u + O(u²), against γ₃ ≈ 3u for the
+// plain pairwise sum. Then q_i/√|q|² has ≤ u + u + u (half of |q|²'s, the square root's, the
+// quotient's) + O(u²). Measured (studies/accuracy, peers_normalize, 10⁶ inputs per regime):
+// the plain pairwise sum and Eigen's (x² + z²) + (y² + w²), the same bound, took turns being
+// the larger of the two maxima (2.69u / 2.83u uniform, 2.93u / 2.78u near unit, 071208c);
+// with the additions' errors recovered rot's maximum is below both in every regime (the
+// table "Speed beside accuracy", studies/bench/README.md). Fifteen additions and subtractions
+// where the plain sum has three (six of them in two SSE2 lanes, for the two pairs), off the
+// divider that bounds the throughput (studies/bench, normalize).
 template <Scalar S>
-inline S squared_norm_pairwise(const Quaternion<S>& q) {
-  return S(S(q.w * q.w + q.x * q.x) + S(q.y * q.y + q.z * q.z));
+inline S squared_norm_compensated(const Quaternion<S>& q) {
+#if defined(__SSE2__)
+  if constexpr (std::is_same_v<S, double>) {  // the same operations, the two pairs in two lanes
+    const __m128d a = _mm_set_pd(q.y * q.y, q.w * q.w), b = _mm_set_pd(q.z * q.z, q.x * q.x);
+    const __m128d s12 = _mm_add_pd(a, b);
+    const __m128d bb = _mm_sub_pd(s12, a);
+    const __m128d e12 = _mm_add_pd(_mm_sub_pd(a, _mm_sub_pd(s12, bb)), _mm_sub_pd(b, bb));
+    const double s1 = _mm_cvtsd_f64(s12), s2 = _mm_cvtsd_f64(_mm_unpackhi_pd(s12, s12));
+    const double e1 = _mm_cvtsd_f64(e12), e2 = _mm_cvtsd_f64(_mm_unpackhi_pd(e12, e12));
+    const double s = s1 + s2, b3 = s - s1, e3 = (s1 - (s - b3)) + (s2 - b3);
+    return s + ((e1 + e2) + e3);
+  }
+#endif
+  const S p0 = S(q.w * q.w), p1 = S(q.x * q.x), p2 = S(q.y * q.y), p3 = S(q.z * q.z);
+  const S s1 = S(p0 + p1), b1 = S(s1 - p0), e1 = S(S(p0 - S(s1 - b1)) + S(p1 - b1));
+  const S s2 = S(p2 + p3), b2 = S(s2 - p2), e2 = S(S(p2 - S(s2 - b2)) + S(p3 - b2));
+  const S s = S(s1 + s2), b3 = S(s - s1), e3 = S(S(s1 - S(s - b3)) + S(s2 - b3));
+  return S(s + S(S(e1 + e2) + e3));
 }
 
 // q / |q| for a finite, non-zero q whose |q|² over- or underflows: scaled first by a power of
@@ -184,7 +209,7 @@ template <Scalar S>
   int e = 0;
   (void)frexp(detail::max_abs(q), &e);  // max_abs = f · 2^e, f in [1/2, 1)
   const Quaternion<S> s{S(ldexp(q.w, -e)), S(ldexp(q.x, -e)), S(ldexp(q.y, -e)), S(ldexp(q.z, -e))};
-  const S n = sqrt_no_errno(squared_norm_pairwise(s));
+  const S n = sqrt_no_errno(squared_norm_compensated(s));
   return {S(s.w / n), S(s.x / n), S(s.y / n), S(s.z / n)};
 }
 
@@ -270,7 +295,7 @@ inline Quaternion<S> normalize(const Quaternion<S>& q) {
         return detail::near_unit_normalize(q, t);
     }
 #endif
-    const S n2 = detail::squared_norm_pairwise(q);
+    const S n2 = detail::squared_norm_compensated(q);
     // No square lost to underflow is worth ε² relative to n2 ≥ min/ε²; n2 finite means none
     // overflowed.
     const S lo = std::numeric_limits<S>::min() / (std::numeric_limits<S>::epsilon() *

@@ -4,8 +4,8 @@
 //  * to_quaternion(Mat3) without jumps picks the same pivot and sign as Shepperd's method
 //    written with branches;
 //  * normalize of a float, computed in double, is correctly rounded but for double rounding;
-//    of a double away from unit norm, it is q_i / √|q|² (Eigen's formula), also for |q| near
-//    the exponent limits; of a double or long double near unit norm (||q|² − 1| < √ε), it is
+//    of a double away from unit norm, it is q_i / √|q|² (Eigen's formula) with |q|² rounded
+//    once (the additions' errors recovered), within 3u, also for |q| near the exponent limits; of a double or long double near unit norm (||q|² − 1| < √ε), it is
 //    correctly rounded but within 2^-20 ulp of a tie, and so without the bias of Eigen's
 //    formula there (studies/drift/README.md, "Renormalized quaternions").
 #include <rot/compensated.hpp>
@@ -131,15 +131,55 @@ TEST(FastPaths, floatNormalizeIsCorrectlyRoundedButForDoubleRounding) {
   ::testing::Test::RecordProperty("worst_ulp", std::to_string(worst));
 }
 
-TEST(FastPaths, doubleNormalizeIsEigensFormulaAtEveryScale) {
-  // q_i / √|q|² (|q|² summed in pairs) in the common case; scaled by a power of two (exactly) when |q|² would over-
-  // or underflow, which gives the same bits as the unscaled formula on the scaled input.
+// |q|² of normalize's far-from-unit path (squared_norm_compensated): the three additions'
+// rounding errors recovered by TwoSum, so the result is Σ fl(q_i²) rounded once, to within
+// O(u²) (the e terms' own roundings): |n2 − Σ fl(q_i²)| ≤ u·Σ fl(q_i²)·(1 + 2^-40), Σ taken
+// exactly in 256 bits. The plain pairwise sum, two roundings on every path, is seen to break
+// that bound on the same inputs (so the check has teeth).
+template <class S>
+void expect_squared_norm_rounded_once() {
+  using mp = rot_test::mpfr_256;
+  std::mt19937_64 rng(23);
+  const mp u = mp(std::ldexp(1.0, -std::numeric_limits<S>::digits));
+  int plain_beyond = 0;
+  for (int i = 0; i < 100000; ++i) {
+    const auto q = random_quaternion<S>(rng, -3, 3);
+    const S p[4] = {S(q.w * q.w), S(q.x * q.x), S(q.y * q.y), S(q.z * q.z)};
+    const mp exact = mp(p[0]) + mp(p[1]) + mp(p[2]) + mp(p[3]);
+    const mp bound = u * exact * mp(1 + std::ldexp(1.0, -40));
+    ASSERT_LE(mp(abs(mp(rot::detail::squared_norm_compensated(q)) - exact)), bound) << i;
+    const S plain = S(S(p[0] + p[1]) + S(p[2] + p[3]));
+    plain_beyond += mp(abs(mp(plain) - exact)) > bound ? 1 : 0;
+  }
+  ::testing::Test::RecordProperty("plain_pairwise_beyond_one_rounding", std::to_string(plain_beyond));
+  EXPECT_GT(plain_beyond, 0);
+}
+
+TEST(FastPaths, normalizesSquaredNormIsTheSumOfTheSquaresRoundedOnce) {
+  expect_squared_norm_rounded_once<double>();
+  expect_squared_norm_rounded_once<long double>();
+}
+
+TEST(FastPaths, doubleNormalizeIsScaleInvariantAndWithinItsBound) {
+  // q_i / √|q|² with |q|² from squared_norm_compensated in the common case: relative error of
+  // a component ≤ u (half of |q|²'s 2u) + u (the root) + u (the quotient) + O(u²) against
+  // q_i/|q| in 256 bits. Scaled by a power of two (exactly) when |q|² would over- or underflow,
+  // which gives the same bits as the unscaled input.
+  using mp = rot_test::mpfr_256;
   std::mt19937_64 rng(17);
+  const double u = std::ldexp(1.0, -53);
   for (int i = 0; i < 20000; ++i) {
     const auto q = random_quaternion<double>(rng, -3, 3);
-    const double n = std::sqrt((q.w * q.w + q.x * q.x) + (q.y * q.y + q.z * q.z));  // pairwise, as Eigen's SSE sum
-    const rot::Quaternion<double> plain{q.w / n, q.x / n, q.y / n, q.z / n};
-    ASSERT_EQ(rot::normalize(q), plain) << i;
+    const rot::Quaternion<double> plain = rot::normalize(q);
+    {
+      const mp len = sqrt(mp(q.w) * mp(q.w) + mp(q.x) * mp(q.x) + mp(q.y) * mp(q.y) + mp(q.z) * mp(q.z));
+      const double got[4] = {plain.w, plain.x, plain.y, plain.z}, in[4] = {q.w, q.x, q.y, q.z};
+      for (int c = 0; c < 4; ++c) {
+        if (in[c] == 0) continue;
+        const mp exact = mp(in[c]) / len;
+        ASSERT_LE(double(mp(abs(mp(got[c]) - exact) / abs(exact))), 3 * u * (1 + 1e-6)) << i << " component " << c;
+      }
+    }
     for (const int e : {-1060, -900, 600, 1000}) {  // |q|² underflows or overflows
       const rot::Quaternion<double> s{std::ldexp(q.w, e), std::ldexp(q.x, e), std::ldexp(q.y, e),
                                       std::ldexp(q.z, e)};
@@ -148,14 +188,13 @@ TEST(FastPaths, doubleNormalizeIsEigensFormulaAtEveryScale) {
         continue;
       }
       // At 2^-1060 the components are subnormal (rounded by ldexp): against the long double
-      // normalization of that input, within the formula's 4u (|q|²: γ_4 = 4u relative, its
-      // root 2u + u, the quotient u; components ≤ 1, so 4u absolute).
+      // normalization of that input, within the formula's 3u (components ≤ 1, so 3u absolute).
       const long double len = std::sqrt((long double)s.w * s.w + (long double)s.x * s.x +
                                         (long double)s.y * s.y + (long double)s.z * s.z);
-      const auto u = rot::normalize(s);
-      const double got[4] = {u.w, u.x, u.y, u.z}, in[4] = {s.w, s.x, s.y, s.z};
+      const auto n = rot::normalize(s);
+      const double got[4] = {n.w, n.x, n.y, n.z}, in[4] = {s.w, s.x, s.y, s.z};
       for (int c = 0; c < 4; ++c)
-        ASSERT_LE(double(std::fabs(got[c] - in[c] / len)), 4 * std::ldexp(1.0, -53)) << i;
+        ASSERT_LE(double(std::fabs(got[c] - in[c] / len)), 3 * u + std::ldexp(1.0, -62)) << i;
     }
   }
   EXPECT_THROW((void)rot::normalize(rot::Quaternion<double>{0, 0, 0, 0}), rot::invalid_rotation);

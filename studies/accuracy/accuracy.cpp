@@ -408,11 +408,14 @@ Result run(const Config& config,
   // regimes, which no algorithm returning doubles can beat (issue 5's 4u goal sat below the
   // floor of the Euler and rotation-vector outputs, 4.1–6 u, and above others); the peers_
   // comparisons are not library operations (their rot rows repeat a library op's inputs).
+  // An algorithm kept as written (OpDesc::as_written) gets its goal computed and listed with
+  // the reason, outside held / held_met.
   for (const auto& op : ops)
     for (const auto& alg : op.algorithms) {
       if (op.peers) continue;
       if (alg.rfind("naive", 0) == 0 || alg == "correctly-rounded") continue;
-      Goal g{op.operation, alg, 0, "", 0, 0, false, 0};
+      Goal g{op.operation, alg, 0, "", 0, 0, false, 0, ""};
+      if (const auto it = op.as_written.find(alg); it != op.as_written.end()) g.as_written = it->second;
       bool seen = false;
       for (const auto& r : result.rows) {
         if (r.scalar != "double" || r.operation != op.operation || r.algorithm != alg || r.regime == "all") continue;
@@ -434,6 +437,10 @@ Result run(const Config& config,
             r.regime != "all" && r.metric == "max_u" && r.value > g.floor_u)
           g.floor_u = r.value;
       g.met = g.worst_u <= g.floor_u + kGoalAboveFloorU && g.nan_count == 0 && g.throw_count == 0;
+      if (g.as_written.empty()) {
+        ++result.held;
+        result.held_met += g.met ? 1 : 0;
+      }
       result.goals.push_back(g);
     }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -497,17 +504,24 @@ nlohmann::ordered_json sidecar(const Result& result, const Config& config, const
       {"scalar angle outputs", "absolute error in radians"},
       {"Euler outputs", "max_u = backward_max_u: geodesic distance between the input rotation and the rotation rebuilt in MPFR from the returned angles; angle_*: largest circular error of the three angles"}};
   nlohmann::ordered_json goals = nlohmann::ordered_json::array();
-  std::size_t met = 0;
+  std::size_t as_written = 0;
   for (const auto& g : result.goals) {
-    goals.push_back({{"operation", g.operation}, {"algorithm", g.algorithm}, {"worst_max_u", g.worst_u},
-                     {"worst_regime", g.worst_regime}, {"nan_count", g.nan_count},
-                     {"throw_count", g.throw_count}, {"correctly_rounded_max_u", g.floor_u}, {"met", g.met}});
-    met += g.met ? 1 : 0;
+    nlohmann::ordered_json e = {{"operation", g.operation}, {"algorithm", g.algorithm}, {"worst_max_u", g.worst_u},
+                                {"worst_regime", g.worst_regime}, {"nan_count", g.nan_count},
+                                {"throw_count", g.throw_count}, {"correctly_rounded_max_u", g.floor_u}, {"met", g.met}};
+    if (!g.as_written.empty()) {
+      e["as_written"] = g.as_written;
+      ++as_written;
+    }
+    goals.push_back(std::move(e));
   }
-  j["goal"] = {{"statement", "every library operation within 2 u of the correctly rounded floor (max_u, double, the worst over the regimes against the floor's worst), no NaN, nothing thrown"},
-               {"met", met},
-               {"of", result.goals.size()},
-               {"all_met", met == result.goals.size()},
+  // met / of count the library's operations; the forms kept as written (as_written, with the
+  // reason) are listed with their own met but not counted.
+  j["goal"] = {{"statement", "every library operation within 2 u of the correctly rounded floor (max_u, double, the worst over the regimes against the floor's worst), no NaN, nothing thrown; the forms kept as written (the lecture's formulas, the peers' plain rotation) are measured and listed, not held to it"},
+               {"met", result.held_met},
+               {"of", result.held},
+               {"all_met", result.held_met == result.held},
+               {"as_written_listed", as_written},
                {"per_operation", goals}};
   return j;
 }

@@ -375,7 +375,13 @@ void add_conversion_ops(std::vector<OpDesc>& ops) {
       ROT_ACC_EVALS(rotation_angle_matrix));
   add("rotate_matrix", {"rot", "correctly-rounded"}, rotation_regimes, none, ROT_ACC_EVALS(rotate_matrix));
   add("rotate_sandwich", {"rot", "correctly-rounded"}, rotation_regimes, none, ROT_ACC_EVALS(rotate_sandwich));
+  ops.back().as_written["rot"] =
+      "the lecture's sandwich q (0, v) q* (C16), two Hamilton products as written; the library's rotation by a "
+      "quaternion is rotate(q, v) (rotate_quaternion)";
   add("rotate_fast", {"rot", "correctly-rounded"}, rotation_regimes, none, ROT_ACC_EVALS(rotate_fast));
+  ops.back().as_written["rot"] =
+      "the peers' plain formula t = 2 u x v, v + w t + u x t (Eigen's, bit for bit), kept for their speed; "
+      "rotate(q, v) (rotate_quaternion) is its value within the goal";
   add("rotate_quaternion", {"rot", "correctly-rounded"}, rotation_regimes, none,
       ROT_ACC_EVALS(rotate_quaternion));
   ops.back().stream = "rotate_fast";  // rotate_fast's inputs (and peers_rotate_fast's), exactly
@@ -384,6 +390,9 @@ void add_conversion_ops(std::vector<OpDesc>& ops) {
   // slerp_sine is the lecture's acos form (C19) — the naive slerp; slerp_power is C18.
   add("slerp", {"rot", "sine-acos", "power", "correctly-rounded"}, slerp_regimes, {Kind::zero, Kind::antipodal},
       ROT_ACC_EVALS(slerp_op));
+  ops.back().as_written["sine-acos"] =
+      "the lecture's sine form with theta = acos(q0.q1) (C19), kept with its sqrt(2u) floor as the claim's counter-example";
+  ops.back().as_written["power"] = "the lecture's power form (q1 q0^-1)^t q0 (C18), written literally";
 }
 
 }  // namespace rot_study::accuracy

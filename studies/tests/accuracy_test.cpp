@@ -131,6 +131,35 @@ TEST(AccuracyStudy, doubleErrorsMeetTheGoalWhereTheLibraryMeetsIt) {
   EXPECT_GE(met, expected_met.size());
 }
 
+// The forms kept as written (the lecture's sandwich, sine and power forms, the peers' plain
+// rotation) are measured and listed with the goal, each with its reason, but not counted in
+// it: held / held_met count the others, and every library operation that shares a job with
+// one of them (rotate_quaternion, slerp's rot) is held to the goal.
+TEST(AccuracyStudy, formsKeptAsWrittenAreListedButNotHeldToTheGoal) {
+  const acc::Result& r = quick();
+  std::set<std::pair<std::string, std::string>> as_written;
+  std::size_t held = 0, held_met = 0;
+  for (const auto& g : r.goals) {
+    if (g.as_written.empty()) {
+      ++held;
+      held_met += g.met ? 1 : 0;
+    } else {
+      as_written.insert({g.operation, g.algorithm});
+    }
+  }
+  const std::set<std::pair<std::string, std::string>> expected{
+      {"rotate_sandwich", "rot"}, {"rotate_fast", "rot"}, {"slerp", "sine-acos"}, {"slerp", "power"}};
+  EXPECT_EQ(as_written, expected);
+  EXPECT_EQ(r.held, held);
+  EXPECT_EQ(r.held_met, held_met);
+  EXPECT_EQ(r.held + as_written.size(), r.goals.size());
+  for (const auto& g : r.goals) {
+    if ((g.operation == "rotate_quaternion" || g.operation == "slerp") && g.algorithm == "rot") {
+      EXPECT_TRUE(g.as_written.empty()) << g.operation;
+    }
+  }
+}
+
 // Errors per regime are sane in every scalar: the library's uniform-regime errors are a few u.
 TEST(AccuracyStudy, uniformErrorsAreAFewUInEveryScalar) {
   for (const std::string s : {"float", "double", "long-double"}) {
