@@ -4,6 +4,7 @@ project(rotcheck VERSION 0.1.0 LANGUAGES CXX
 
 # The pipeline is the architecture (docs/STYLE.md):
 #   src/rot      the reference library (INTERFACE target rot::rot, standard library only)
+#   src/lecture  the lecture's formulas as written, beside the library, not in it
 #   properties/  RapidCheck + GoogleTest suites over the library
 #   studies/     study engines that write tidy CSV + a JSON sidecar
 #   reports/     renders what the studies wrote

@@ -1,5 +1,7 @@
 # Installing rot (issue 8): `cmake --install BUILD [--prefix P]` puts
 #   include/rot/*.hpp                         the library            -> rot::rot
+#   include/lecture/*.hpp                     the lecture's formulas as written, outside
+#                                             the library (the property suite checks them)
 #   include/rotcheck/{support,laws,rot_check} the property suite     -> rot::check
 #   lib/cmake/rot/rotConfig.cmake (+ version, targets)
 # so that a consumer writes find_package(rot REQUIRED COMPONENTS check). rot::check carries
@@ -12,6 +14,7 @@ set(ROT_INSTALL_CMAKEDIR lib/cmake/rot)
 
 install(TARGETS rot EXPORT rotTargets COMPONENT rot_dev)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/rot DESTINATION include COMPONENT rot_dev FILES_MATCHING PATTERN "*.hpp")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/lecture DESTINATION include COMPONENT rot_dev FILES_MATCHING PATTERN "*.hpp")
 install(EXPORT rotTargets NAMESPACE rot:: DESTINATION ${ROT_INSTALL_CMAKEDIR} COMPONENT rot_dev)
 
 # rot::check: the adapter laws with the generators, oracle and tolerances they use.

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lecture/forms.hpp"
 #include "../support/impl.hpp"
 
 namespace rot_props::broken {
@@ -23,7 +24,7 @@ using rot::Vec3;
 struct RotateFastInverse : RotImpl {
   template <class S>
   static Vec3<S> rotate_fast(const Quaternion<S>& q, const Vec3<S>& v) {
-    return rot::rotate_fast(rot::conjugate(q), v);
+    return lecture::rotate_fast(rot::conjugate(q), v);
   }
 };
 
@@ -32,7 +33,7 @@ struct RotateFastInverse : RotImpl {
 struct RotateUncompensated : RotImpl {
   template <class S>
   static Vec3<S> rotate(const Quaternion<S>& q, const Vec3<S>& v) {
-    return rot::rotate_fast(q, v);
+    return lecture::rotate_fast(q, v);
   }
   using RotImpl::rotate;
 };

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "lecture/forms.hpp"
 #include "../support/impl.hpp"
 
 namespace rot_props::broken {
@@ -43,7 +44,7 @@ struct SlerpLongWay : RotImpl {
 struct SlerpWithoutExactEndpoints : RotImpl {
   template <class S>
   static Quaternion<S> slerp(const Quaternion<S>& q0, const Quaternion<S>& q1, const S& t) {
-    return rot::slerp_power(q0, q1, t);
+    return lecture::slerp_power(q0, q1, t);
   }
 };
 
@@ -73,7 +74,7 @@ struct SineFormEarlyFallback : RotImpl {
   static Quaternion<S> slerp_sine(const Quaternion<S>& q0, const Quaternion<S>& q1, const S& t) {
     using std::abs;
     if (abs(S(S(1) - S(abs(rot::dot(q0, q1))))) < S(1) / S(1000)) return q0;
-    return rot::slerp_sine(q0, q1, t);
+    return lecture::slerp_sine(q0, q1, t);
   }
 };
 
@@ -89,7 +90,7 @@ struct SineFormReturnsQ0 : RotImpl {
 struct SineFormSwappedWeights : RotImpl {
   template <class S>
   static Quaternion<S> slerp_sine(const Quaternion<S>& q0, const Quaternion<S>& q1, const S& t) {
-    return rot::slerp_sine(q0, q1, S(S(1) - t));
+    return lecture::slerp_sine(q0, q1, S(S(1) - t));
   }
 };
 

@@ -10,6 +10,7 @@
 // (operator* in the library).
 #pragma once
 
+#include <lecture/forms.hpp>
 #include <rot/rot.hpp>
 
 #include <random>
@@ -30,8 +31,8 @@ struct RotImpl {
   template <class... A> static auto accurate_cross(const A&... a) { return rot::accurate_cross(a...); }
   template <class... A> static auto from_axis_angle_unit(const A&... a) { return rot::from_axis_angle_unit(a...); }
   template <class... A> static auto rotate(const A&... a) { return rot::rotate(a...); }
-  template <class... A> static auto rotate_fast(const A&... a) { return rot::rotate_fast(a...); }
-  template <class... A> static auto rotate_sandwich(const A&... a) { return rot::rotate_sandwich(a...); }
+  template <class... A> static auto rotate_fast(const A&... a) { return lecture::rotate_fast(a...); }
+  template <class... A> static auto rotate_sandwich(const A&... a) { return lecture::rotate_sandwich(a...); }
   template <class... A> static auto angular_distance(const A&... a) { return rot::angular_distance(a...); }
   template <class... A> static auto rotation_angle(const A&... a) { return rot::rotation_angle(a...); }
   // complex2d.hpp
@@ -49,8 +50,8 @@ struct RotImpl {
   template <class... A> static auto lerp_euler(const A&... a) { return rot::lerp_euler(a...); }
   // slerp.hpp
   template <class... A> static auto slerp(const A&... a) { return rot::slerp(a...); }
-  template <class... A> static auto slerp_power(const A&... a) { return rot::slerp_power(a...); }
-  template <class... A> static auto slerp_sine(const A&... a) { return rot::slerp_sine(a...); }
+  template <class... A> static auto slerp_power(const A&... a) { return lecture::slerp_power(a...); }
+  template <class... A> static auto slerp_sine(const A&... a) { return lecture::slerp_sine(a...); }
   template <class... A> static auto nlerp(const A&... a) { return rot::nlerp(a...); }
   template <class... A> static auto lerp_matrix(const A&... a) { return rot::lerp_matrix(a...); }
   // orthonormalize.hpp

@@ -96,29 +96,28 @@ bool goal_met(const Json& g) {
          g.value("throw_count", 0) == 0;
 }
 
-// An entry kept as written (the lecture's formulas, the peers' plain rotation: its
-// "as_written" says why) is listed with its own verdict but not counted in the goal.
+// An entry for a formula as written (src/lecture, outside the library: the lecture's formulas,
+// the peers' plain rotation; its "as_written" says why) is listed with its own verdict but not
+// counted in the goal.
 bool held_to_goal(const Json& g) { return !g.contains("as_written"); }
 
-std::size_t goals_met(const Json& a) {
-  const Json* per = json_path(a, "goal.per_operation");
-  std::size_t n = 0;
-  if (per && per->is_array())
-    for (const auto& g : *per) n += held_to_goal(g) && goal_met(g) ? 1 : 0;
-  return n;
-}
+// The goal's entries in one pass: how many are listed, how many are held to it, and how many
+// of those are met (the recomputed rule above).
+struct GoalCounts {
+  std::size_t listed = 0, held = 0, met = 0;
+};
 
-std::size_t per_count(const Json& a) {
+GoalCounts goal_counts(const Json& a) {
+  GoalCounts c;
   const Json* per = json_path(a, "goal.per_operation");
-  return per && per->is_array() ? per->size() : 0;
-}
-
-std::size_t goals_held(const Json& a) {
-  const Json* per = json_path(a, "goal.per_operation");
-  std::size_t n = 0;
-  if (per && per->is_array())
-    for (const auto& g : *per) n += held_to_goal(g) ? 1 : 0;
-  return n;
+  if (!per || !per->is_array()) return c;
+  for (const auto& g : *per) {
+    ++c.listed;
+    if (!held_to_goal(g)) continue;
+    ++c.held;
+    c.met += goal_met(g) ? 1 : 0;
+  }
+  return c;
 }
 
 const char* const kScalars[] = {"float", "double", "long-double"};
@@ -145,6 +144,7 @@ std::string accuracy_summary(const Dataset& d) {
   const std::string flags = build && build->is_object() ? build->value("flags", std::string("?")) : "?";
   const Json* cpu = json_path(a, "build.machine.cpu");
   const Json* cpus = json_path(a, "build.machine.logical_cpus");
+  const GoalCounts goal = goal_counts(a);
   long long nan_lib = 0;
   for (const auto& r : d.accuracy)
     if (r.metric == "nan_count" && r.regime != "all" && r.algorithm == "rot") nan_lib += static_cast<long long>(r.value);
@@ -156,8 +156,8 @@ std::string accuracy_summary(const Dataset& d) {
       cpu && cpu->is_string() ? fmt::format(", {} × {}", cpus && cpus->is_number() ? cpus->dump() : "?", cpu->get<std::string>()) : "",
       cfg && cfg->is_object() ? cfg->value("preset", std::string("?")) : "?", a.value("operations", 0),
       cfg && cfg->is_object() && cfg->contains("scalars") ? (*cfg)["scalars"].size() : 0, a.value("inputs_per_operation_per_scalar", 0),
-      a.value("run_time_seconds", 0.0), goals_met(a), goals_held(a),
-      goals_held(a) < (per_count(a)) ? fmt::format(" ({} forms kept as written are listed, not held to it)", per_count(a) - goals_held(a)) : "",
+      a.value("run_time_seconds", 0.0), goal.met, goal.held,
+      goal.held < goal.listed ? fmt::format(" ({} formulas as written, outside the library, are listed, not held to it)", goal.listed - goal.held) : "",
       nan_lib);
 }
 
@@ -176,7 +176,7 @@ std::string accuracy_table(const Dataset& d) {
       if (g && g->contains("correctly_rounded_max_u")) floor = g3((*g)["correctly_rounded_max_u"].get<double>());
       else if (const auto it = w.find({"double", op, "correctly-rounded"}); it != w.end() && it->second.present) floor = g3(it->second.max_u);
       std::string met = g ? (goal_met(*g) ? "yes" : "no") : "";
-      if (g && !held_to_goal(*g)) met += " (kept as written)";
+      if (g && !held_to_goal(*g)) met += " (as written, not in rot)";
       out += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", op, alg, cell(w, "float", op, alg), cell(w, "double", op, alg),
                          cell(w, "long-double", op, alg), floor, met);
     }
@@ -714,10 +714,10 @@ std::string bench_accuracy_table(const Dataset& d) {
     if (it == w.end() || !it->second.present) return "–";
     return it->second.nan ? fmt::format("{} (NaN {})", g3(it->second.max_u), it->second.nan) : g3(it->second.max_u);
   };
-  // A form kept as written (studies/accuracy: listed beside the goal, not held to it) says so.
+  // A formula as written (src/lecture, outside the library: listed beside the goal, not held to it) says so.
   auto rot_u = [&](const std::string& op) -> std::string {
     const Json* g = op.empty() ? nullptr : goal_of(d, op, "rot");
-    return u(op, "rot") + (g && !held_to_goal(*g) ? " (kept as written)" : "");
+    return u(op, "rot") + (g && !held_to_goal(*g) ? " (as written, not in rot)" : "");
   };
   auto best_peer = [&](const std::string& op) -> std::string {
     if (op.empty()) return "–";

@@ -11,6 +11,7 @@
 
 #include <rot/rot.hpp>
 
+#include "lecture/forms.hpp"
 #include "costs.hpp"
 #include "counts_text.hpp"
 #include "ledger.hpp"
@@ -90,7 +91,7 @@ double sine_form_near_identity_error(Evidence& e) {
   const Q r = rot::from_axis_angle_unit(V{1, 0, 0}, 1e-8);
   const Q mid = rot::slerp(Q::identity(), r, 0.5);
   return e.measured("relative error of slerp_sine's midpoint, q = 1, r = 1e-8 rad about x",
-                    rot::angular_distance(rot::slerp_sine(Q::identity(), r, 0.5), mid) / rot::angular_distance(Q::identity(), mid));
+                    rot::angular_distance(lecture::slerp_sine(Q::identity(), r, 0.5), mid) / rot::angular_distance(Q::identity(), mid));
 }
 
 // ---- C26: stability of composition chains, per measure, matrix against quaternion -------
@@ -348,7 +349,7 @@ const std::vector<Claim>& claims() {
        {}, {}, {}, "holds iff the laws pass; qualified when -q rotates vectors as q does (the double cover: law negatedQuaternionIsTheSameRotation, and measured)", "",
        [](Evidence& e) {
          const Q q = rot::from_axis_angle_unit(V{0, 0, 1}, kPi / 2);
-         const V a = rot::rotate_sandwich(q, V{1, 0, 0}), b = rot::rotate_sandwich(Q{-q.w, -q.x, -q.y, -q.z}, V{1, 0, 0});
+         const V a = lecture::rotate_sandwich(q, V{1, 0, 0}), b = lecture::rotate_sandwich(Q{-q.w, -q.x, -q.y, -q.z}, V{1, 0, 0});
          const double d = e.measured("|q x q* - (-q) x (-q)*| for q = 90 deg about z, x = (1, 0, 0)", rot::norm(a - b));
          const bool cover = e.law_ok("Rotation.negatedQuaternionIsTheSameRotation") && d == 0;
          return Decision{cover ? Verdict::qualified : Verdict::holds,
@@ -370,7 +371,7 @@ const std::vector<Claim>& claims() {
          const auto pw = e.accuracy_worst("double", "slerp", "power", "max_u"), rt = e.accuracy_worst("double", "slerp", "rot", "max_u");
          if (!pw || !rt) return Decision{Verdict::not_measured, "accuracy.csv has no slerp power / rot max_u rows in double"};
          const bool long_arc = lit > shortest + 1e-9, less_accurate = pw->first > 1.25 * rt->first;
-         std::string t = fmt::format("The laws pass. Written literally the formula takes the long arc when q.r < 0: at t = 1/2 it gives a {} deg rotation where the shortest path gives {} deg (r must be replaced by -r, as rot::slerp_power does). Accuracy in double (worst max over the regimes): power form {}u ({}), rot::slerp {}u ({}).",
+         std::string t = fmt::format("The laws pass. Written literally the formula takes the long arc when q.r < 0: at t = 1/2 it gives a {} deg rotation where the shortest path gives {} deg (r must be replaced by -r, as lecture::slerp_power does). Accuracy in double (worst max over the regimes): power form {}u ({}), rot::slerp {}u ({}).",
                                      g(lit), g(shortest), g(pw->first), pw->second, g(rt->first), rt->second);
          return Decision{long_arc || less_accurate ? Verdict::qualified : Verdict::holds, t};
        }},
@@ -405,7 +406,7 @@ const std::vector<Claim>& claims() {
        [](Evidence& e) {
          const double err = sine_form_near_identity_error(e);
          return Decision{err > 0.01 ? Verdict::qualified : Verdict::holds,
-                         fmt::format("The limit is q0, and rot's slerp, slerp_sine and slerp_power return q0 exactly (also for q1 = -q0: the laws and known answers pass); but nearly equal endpoints need care too: for rotations 1e-8 rad apart the acos sine form's midpoint is off by {} of the interpolated angle (C19).",
+                         fmt::format("The limit is q0, and rot::slerp, lecture::slerp_sine and lecture::slerp_power return q0 exactly (also for q1 = -q0: the laws and known answers pass); but nearly equal endpoints need care too: for rotations 1e-8 rad apart the acos sine form's midpoint is off by {} of the interpolated angle (C19).",
                                      fmt::format("{:.0f}%", 100 * err))};
        }},
       {"C22", "In pose blending, interpolating Euler angles makes visible artefacts (the right arm) that quaternion interpolation avoids.",

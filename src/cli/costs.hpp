@@ -3,6 +3,7 @@
 // what it prints as worked instances.
 #pragma once
 
+#include <lecture/forms.hpp>
 #include <rot/rot.hpp>
 
 namespace rotcheck::cli {
@@ -36,8 +37,8 @@ inline Costs measure_costs() {
   c.compose_m = count_ops([&] { return rot::compose(m0, m1); });
   c.compose_q = count_ops([&] { return rot::compose(q0, q1); });
   c.rotate_m = count_ops([&] { return rot::rotate(m0, v); });
-  c.rotate_sandwich = count_ops([&] { return rot::rotate_sandwich(q0, v); });
-  c.rotate_fast = count_ops([&] { return rot::rotate_fast(q0, v); });
+  c.rotate_sandwich = count_ops([&] { return lecture::rotate_sandwich(q0, v); });
+  c.rotate_fast = count_ops([&] { return lecture::rotate_fast(q0, v); });
   const auto aa = rot::to_axis_angle(q0);
   // Rodrigues' formula as the lecture counts it: the plain form (rotate(AxisAngle, v) evaluates
   // it with compensated arithmetic in double, counted by rotcheck opcount as its own row).

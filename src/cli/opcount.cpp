@@ -30,6 +30,7 @@
 #include <rot/slerp.hpp>
 #include <rot/vec3.hpp>
 
+#include "lecture/forms.hpp"
 #include "commands.hpp"
 #include "counts_text.hpp"
 
@@ -99,14 +100,14 @@ void add_compose_and_rotate(std::vector<Row>& rows) {
   // Sub-operations, measured on the library's own functions, to explain the totals.
   const rot::OpCounts hamilton = measure([&] { return q0 * q1; });
   const rot::OpCounts cross = measure([&] { return rot::cross(v, v); });
-  rows.push_back({"rotate", "quaternion-sandwich", measure([&] { return rot::rotate_sandwich(q0, v); }),
+  rows.push_back({"rotate", "quaternion-sandwich", measure([&] { return lecture::rotate_sandwich(q0, v); }),
                   LectureFigure{21, 18, {}},
                   "q (0, v) q* exactly as the lecture writes it (C16) is two full Hamilton products (each " +
                       counts_text(hamilton) +
                       ", measured); the conjugate is free, and the zero scalar part of (0, v) is multiplied like "
                       "any other number. Skipping that zero and the unused scalar part of the result would need "
                       "24 mul + 17 add (by hand); the lecture's 21 + 18 is neither form"});
-  rows.push_back({"rotate", "quaternion-fast", measure([&] { return rot::rotate_fast(q0, v); }),
+  rows.push_back({"rotate", "quaternion-fast", measure([&] { return lecture::rotate_fast(q0, v); }),
                   LectureFigure{21, 18, {}},
                   "t = 2 (u x v), v' = v + w t + u x t (Giesen 2019): two cross products (each " +
                       counts_text(cross) +
@@ -211,9 +212,9 @@ void add_interpolation_and_distance(std::vector<Row>& rows) {
   const C t = 0.3;
   rows.push_back({"slerp", "quaternion", measure([&] { return rot::slerp(q0, q1, t); }), std::nullopt,
                   "the library's default (shortest path, accurate near 0 and near pi)"});
-  rows.push_back({"slerp", "quaternion-power", measure([&] { return rot::slerp_power(q0, q1, t); }),
+  rows.push_back({"slerp", "quaternion-power", measure([&] { return lecture::slerp_power(q0, q1, t); }),
                   std::nullopt, "the lecture's (r q^-1)^t q (C18): an inverse, two products, log and exp"});
-  rows.push_back({"slerp", "quaternion-sine", measure([&] { return rot::slerp_sine(q0, q1, t); }),
+  rows.push_back({"slerp", "quaternion-sine", measure([&] { return lecture::slerp_sine(q0, q1, t); }),
                   std::nullopt, "the lecture's sine form (C19)"});
   rows.push_back({"nlerp", "quaternion", measure([&] { return rot::nlerp(q0, q1, t); }), std::nullopt,
                   "linear blend then normalize"});

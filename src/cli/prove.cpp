@@ -38,6 +38,7 @@
 
 #include <rot/rot.hpp>
 
+#include "lecture/forms.hpp"
 #include "commands.hpp"
 #include "costs.hpp"
 #include "counts_text.hpp"
@@ -385,8 +386,8 @@ std::vector<std::string> worked(const std::string& id) {
                             fq(Q{n * std::cos(phi), n * std::sin(phi) * N.x, n * std::sin(phi) * N.y, n * std::sin(phi) * N.z})));
   } else if (id == "C16") {
     const Q q = about(kZ, kPi / 2);
-    w.push_back(fmt::format("Phi = pi/4, N = z: q = {}; q (0, x) q* = {} (x turned by 2 Phi = 90 deg to y); -q gives {}", fq(q), fv(rot::rotate_sandwich(q, kX)),
-                            fv(rot::rotate_sandwich(Q{-q.w, -q.x, -q.y, -q.z}, kX))));
+    w.push_back(fmt::format("Phi = pi/4, N = z: q = {}; q (0, x) q* = {} (x turned by 2 Phi = 90 deg to y); -q gives {}", fq(q), fv(lecture::rotate_sandwich(q, kX)),
+                            fv(lecture::rotate_sandwich(Q{-q.w, -q.x, -q.y, -q.z}, kX))));
   } else if (id == "C17") {
     const Q q1 = about(kX, kPi / 2), q2 = about(kZ, kPi / 2);
     const V v = kY;
@@ -395,7 +396,7 @@ std::vector<std::string> worked(const std::string& id) {
     w.push_back(fmt::format("R2 R1 v = {}", fv(rot::compose(rot::to_matrix(q2), rot::to_matrix(q1)) * v)));
   } else if (id == "C18") {
     const Q q = Q::identity(), r = about(kZ, kPi / 2);
-    w.push_back(fmt::format("q = 1, r = 90 deg about z: slerp_power(q, r, 1/2) = {} (45 deg), slerp = {}", fq(rot::slerp_power(q, r, 0.5)), fq(rot::slerp(q, r, 0.5))));
+    w.push_back(fmt::format("q = 1, r = 90 deg about z: slerp_power(q, r, 1/2) = {} (45 deg), slerp = {}", fq(lecture::slerp_power(q, r, 0.5)), fq(rot::slerp(q, r, 0.5))));
     const Q rn{-r.w, -r.x, -r.y, -r.z};
     const Q literal = rot::pow(Q(rn * rot::inverse(q)), 0.5) * q;
     w.push_back(fmt::format("with r -> -r (the same rotation, q.r < 0) the literal (r q^-1)^t q at t = 1/2 is {}: a {:.1f} deg rotation, the long arc (shortest: 45 deg)",
@@ -405,15 +406,15 @@ std::vector<std::string> worked(const std::string& id) {
     // closer than ~2e-8 rad in double, so theta = acos(1) = 0 and the form returns q.
     const Q r = about(kX, 1e-8);
     const double truth = rot::angular_distance(Q::identity(), rot::slerp(Q::identity(), r, 0.5));
-    const double err = rot::angular_distance(rot::slerp_sine(Q::identity(), r, 0.5), rot::slerp(Q::identity(), r, 0.5));
+    const double err = rot::angular_distance(lecture::slerp_sine(Q::identity(), r, 0.5), rot::slerp(Q::identity(), r, 0.5));
     w.push_back(fmt::format("q = 1, r = 1e-8 rad about x: q.r = {:.17g}, so acos gives theta = {:.3g}; the sine form at t = 1/2 is {:.3g} rad off (rot::slerp's midpoint is {:.3g} rad from q: {:.0f}% error)",
                             rot::dot(Q::identity(), r), std::acos(rot::dot(Q::identity(), r)), err, truth, 100 * err / truth));
     const Q r2 = about(V{1, 2, 3}, 2.0);
-    w.push_back(fmt::format("endpoints 2 rad apart: sine form vs power form at t = 0.3: {:.2g} rad", rot::angular_distance(rot::slerp_sine(Q::identity(), r2, 0.3),
-                                                                                                              rot::slerp_power(Q::identity(), r2, 0.3))));
+    w.push_back(fmt::format("endpoints 2 rad apart: sine form vs power form at t = 0.3: {:.2g} rad", rot::angular_distance(lecture::slerp_sine(Q::identity(), r2, 0.3),
+                                                                                                              lecture::slerp_power(Q::identity(), r2, 0.3))));
   } else if (id == "C21") {
     const Q q = kQ0;
-    const Q s = rot::slerp(q, q, 0.3), s2 = rot::slerp_sine(q, q, 0.3), s3 = rot::slerp(q, Q{-q.w, -q.x, -q.y, -q.z}, 0.3);
+    const Q s = rot::slerp(q, q, 0.3), s2 = lecture::slerp_sine(q, q, 0.3), s3 = rot::slerp(q, Q{-q.w, -q.x, -q.y, -q.z}, 0.3);
     w.push_back(fmt::format("q = {}: slerp(q, q, 0.3) = {} (bitwise equal: {}); slerp_sine(q, q, 0.3) equal: {}; slerp(q, -q, 0.3) equal: {}", fq(q), fq(s), s == q,
                             s2 == q, s3 == q));
   } else if (id == "C22") {

@@ -142,7 +142,7 @@ void add_study_accuracy_command(CLI::App& study, Context& ctx) {
       return;
     }
     staged.commit();
-    std::printf("study accuracy: %zu operations x %zu scalars, %llu inputs each, in %s; goal (double, within 2u of the floor) met by %zu of %zu library operations (%zu forms kept as written, not held to it); written to %s\n",
+    std::printf("study accuracy: %zu operations x %zu scalars, %llu inputs each, in %s; goal (double, within 2u of the floor) met by %zu of %zu library operations (%zu formulas as written, outside the library, listed apart); written to %s\n",
                 r.operations, config.scalars.size(), static_cast<unsigned long long>(r.inputs_per_operation),
                 rot::studies::format_duration(r.seconds).c_str(), r.held_met, r.held, r.goals.size() - r.held, opts->out.c_str());
     ctx.exit_code = 0;

@@ -339,37 +339,32 @@ inline Quaternion<S> from_axis_angle_unit(const Vec3<S>& axis, const S& angle) {
   return {S(cos(half)), s * axis.x, s * axis.y, s * axis.z};
 }
 
-// Rotate v by the unit quaternion q exactly as the lecture writes it (C16):
-// v' = q (0 + v) q*, two Hamilton products. See rotate_fast for the cheaper form.
+namespace detail {
+// The plain evaluation of rotate's formula (Giesen, "Rotating a single vector using a
+// quaternion", 2019): t = 2 (u × v), v' = v + w t + u × t, with u the vector part of q.
+// rotate takes it for the scalars and inputs that are not compensated (below); it is also
+// the peers' q * v, which the lecture's rotate_fast (src/lecture/forms.hpp) names.
 template <Scalar S>
-inline Vec3<S> rotate_sandwich(const Quaternion<S>& q, const Vec3<S>& v) {
-  const Quaternion<S> r = q * Quaternion<S>::from_parts(S(0), v) * conjugate(q);
-  return r.vec();
-}
-
-// Rotate v by the unit quaternion q with the cheaper form (Giesen, "Rotating a single
-// vector using a quaternion", 2019): t = 2 (u × v), v' = v + w t + u × t, with u the
-// vector part of q. Algebraically equal to the sandwich for |q| = 1.
-template <Scalar S>
-inline Vec3<S> rotate_fast(const Quaternion<S>& q, const Vec3<S>& v) {
+inline Vec3<S> rotate_plain(const Quaternion<S>& q, const Vec3<S>& v) {
   const Vec3<S> u = q.vec();
   const Vec3<S> t = S(2) * cross(u, v);
   return v + q.w * t + cross(u, t);
 }
+}  // namespace detail
 
-// The library's vector rotation by a quaternion: the value of rotate_fast's formula (for
-// any non-zero q, as rotate_fast), rounded once per component. In double the formula is
-// evaluated with compensated arithmetic (compensated.hpp): within 1u of the exact value
-// (studies/accuracy, rotate_quaternion; rotate_fast's plain evaluation reaches 6u near the
-// half turn), at several times rotate_fast's cost (studies/bench, quat_rotate). float is
-// evaluated in double, whose 29 extra bits leave only float's final rounding. Inputs out of
-// the compensated range (|q| > 2^200, |v| > 2^600, NaN, infinity) and the other scalars take
-// rotate_fast. To rotate many vectors by one quaternion, to_matrix once then rotate(Mat3, v)
-// is cheaper and within 2u.
+// The library's vector rotation by a quaternion: the value of the formula t = 2 (u × v),
+// v' = v + w t + u × t (for any non-zero q, as the plain form), rounded once per component.
+// In double the formula is evaluated with compensated arithmetic (compensated.hpp): within
+// 1u of the exact value (studies/accuracy, rotate_quaternion; the plain evaluation, the
+// peers' q * v, reaches 5u near the half turn), at several times the plain form's cost
+// (studies/bench, quat_rotate). float is evaluated in double, whose 29 extra bits leave only
+// float's final rounding. Inputs out of the compensated range (|q| > 2^200, |v| > 2^600,
+// NaN, infinity) and the other scalars take the plain form. To rotate many vectors by one
+// quaternion, to_matrix once then rotate(Mat3, v) is cheaper and within 2u.
 template <Scalar S>
 inline Vec3<S> rotate(const Quaternion<S>& q, const Vec3<S>& v) {
   if constexpr (std::is_same_v<S, float>) {
-    const Vec3<double> r = rotate_fast(Quaternion<double>{q.w, q.x, q.y, q.z}, Vec3<double>{v.x, v.y, v.z});
+    const Vec3<double> r = detail::rotate_plain(Quaternion<double>{q.w, q.x, q.y, q.z}, Vec3<double>{v.x, v.y, v.z});
     return {float(r.x), float(r.y), float(r.z)};
   } else if constexpr (detail::dd::is_binary64_v<S>) {
     namespace c = detail::compensated;
@@ -382,7 +377,7 @@ inline Vec3<S> rotate(const Quaternion<S>& q, const Vec3<S>& v) {
       return c::rotate_fast(q.w, q.vec(), v);
     }
   }
-  return rotate_fast(q, v);
+  return detail::rotate_plain(q, v);
 }
 
 }  // namespace rot

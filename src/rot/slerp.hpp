@@ -1,6 +1,7 @@
-// Interpolation of rotations: SLERP in the library's accurate form and in both of the
-// lecture's forms (C18, C19), NLERP, and the element-wise matrix blend kept as the lecture's
-// counter-example (C5). See conventions.hpp for the library's conventions.
+// Interpolation of rotations: SLERP in the library's accurate form, NLERP, and the
+// element-wise matrix blend kept as the lecture's counter-example (C5). The lecture's two
+// SLERP formulas as written (C18, C19) are lecture::slerp_power and lecture::slerp_sine
+// (src/lecture/forms.hpp), outside the library. See conventions.hpp for the library's conventions.
 //
 // Shortest path: q and −q are the same rotation, and the arc from q0 to q1 on S³ is the
 // shorter one (rotation angle ≤ π) when q0·q1 ≥ 0, so every function here replaces q1 by
@@ -171,51 +172,6 @@ inline Quaternion<S> slerp(const Quaternion<S>& q0, const Quaternion<S>& q1, con
               S(a * q0.z + b * q1.z)};
     }
   }
-}
-
-// SLERP in the lecture's power form (C18), written literally: s(t) = (r q⁻¹)^t q, with
-// q = q0, r = ±q1 (the shortest path), and q^t = [cos tθ, u sin tθ] (pow in
-// quaternion_exp.hpp, angle by atan2). C21 (q1 = ±q0, θ = 0) returns q0 exactly; a θ that
-// is merely tiny needs no branch, pow of a near-real quaternion is accurate. Not exact at the
-// endpoints (s(1) is r q⁻¹ q, rounded): kept to measure the lecture's formula against the
-// library's slerp.
-template <Scalar S>
-inline Quaternion<S> slerp_power(const Quaternion<S>& q0, const Quaternion<S>& q1, const S& t) {
-  detail::require_finite_nonzero(q0, "slerp_power");
-  detail::require_finite_nonzero(q1, "slerp_power");
-  detail::require_finite_t(t, "slerp_power");
-  const Quaternion<S> r = detail::shortest_path_end(q0, q1);
-  if (r == q0) return q0;  // C21: q1 = ±q0 means θ = 0 and s(t) = q0 (r q⁻¹ would round to ≈ 1)
-  return Quaternion<S>(pow(Quaternion<S>(r * inverse(q0)), t) * q0);
-}
-
-// SLERP in the lecture's sine form (C19), written literally:
-//   s(t) = (sin((1−t)θ) q + sin(tθ) r) / sin θ,  cos θ = q·r,
-// with r = ±q1 (shortest path). θ = acos(q·r) as the lecture says — with its √(2u) floor,
-// which is the point of keeping this form. The 4D dot of two rounded unit quaternions can
-// exceed 1 by a few u, where acos is NaN; it is clamped to 1. C21: for q1 = ±q0 (θ = 0)
-// s(t) = q0 is returned exactly; when sin θ is 0 otherwise (q·r rounds to 1) the formula is
-// 0/0 and its limit q0 is returned too.
-template <Scalar S>
-inline Quaternion<S> slerp_sine(const Quaternion<S>& q0, const Quaternion<S>& q1, const S& t) {
-  using std::acos;
-  using std::sin;
-  detail::require_finite_nonzero(q0, "slerp_sine");
-  detail::require_finite_nonzero(q1, "slerp_sine");
-  detail::require_finite_t(t, "slerp_sine");
-  const Quaternion<S> r = detail::shortest_path_end(q0, q1);
-  if (r == q0) return q0;  // C21: q1 = ±q0 means θ = 0 (q·q rounds to 1 − few u, not 1)
-  S c = dot(q0, r);
-  if (c > S(1)) c = S(1);  // rounding pushed q·r above 1: acos would be NaN
-  const S theta = acos(c);
-  const S st = sin(theta);
-  if (st == S(0)) return q0;  // θ = 0: the 0/0 of C21, whose limit is q0
-  const S arg_a = S(S(S(1) - t) * theta), arg_b = S(t * theta);
-  detail::require_finite_arguments(arg_a, arg_b, "slerp_sine");
-  const S a = S(S(sin(arg_a)) / st);
-  const S b = S(S(sin(arg_b)) / st);
-  return {S(a * q0.w + b * r.w), S(a * q0.x + b * r.x), S(a * q0.y + b * r.y),
-          S(a * q0.z + b * r.z)};
 }
 
 // NLERP: the linear blend (1−t) q0 + t r, r = ±q1 (shortest path), normalized. Not constant

@@ -32,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "lecture/forms.hpp"
 #include "mp_oracle.hpp"
 #include "scalar_types.hpp"
 
@@ -107,8 +108,8 @@ TYPED_TEST(Conversions, quarterTurnsInEveryRepresentation) {
     const rot::Vec3<mp> to_exact = to_mp(to);
     EXPECT_LE(rot_test::abs_err_u(rot::rotate(aa, from), to_exact), kMatrix) << k;
     EXPECT_LE(rot_test::abs_err_u(rot::rotate(rv, from), to_exact), kMatrix) << k;
-    EXPECT_LE(rot_test::abs_err_u(rot::rotate_sandwich(q, from), to_exact), kMatrix) << k;
-    EXPECT_LE(rot_test::abs_err_u(rot::rotate_fast(q, from), to_exact), kMatrix) << k;
+    EXPECT_LE(rot_test::abs_err_u(lecture::rotate_sandwich(q, from), to_exact), kMatrix) << k;
+    EXPECT_LE(rot_test::abs_err_u(lecture::rotate_fast(q, from), to_exact), kMatrix) << k;
     EXPECT_LE(rot_test::abs_err_u(rot::rotate(rot::to_matrix(aa), from), to_exact), kMatrix) << k;
     EXPECT_LE(rot_test::abs_err_u(rot::rotate(rot::to_matrix(rv), from), to_exact), kMatrix) << k;
     EXPECT_LE(rot_test::abs_err_u(rot::rotate(rot::to_matrix(q), from), to_exact), kMatrix) << k;

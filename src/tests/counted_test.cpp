@@ -2,6 +2,7 @@
 // library instantiates with it, the values it computes are bit-for-bit those of double, and
 // the counts of the written-out formulas are the ones that can be read off the code
 // (matrix product 27 mul + 18 add, Hamilton product 16 + 12, matrix–vector 9 + 6: C24, C25).
+#include <lecture/forms.hpp>
 #include <rot/counted.hpp>
 #include <rot/convert.hpp>
 #include <rot/matrix.hpp>
@@ -182,12 +183,12 @@ TEST(CountedLibrary, sandwichIsTwoHamiltonProducts) {
   const rot::Quaternion<C> q = counted(kQ);
   const rot::Vec3<C> v{C(0.25), C(-1.5), C(2.0)};
   rot::CountScope scope;
-  const rot::Vec3<C> rv = rot::rotate_sandwich(q, v);
+  const rot::Vec3<C> rv = lecture::rotate_sandwich(q, v);
   rot::OpCounts want;
   want.mul = 32;
   want.add = 24;
   EXPECT_EQ(scope.counts(), want);
-  const rot::Vec3<double> ref = rot::rotate_sandwich(kQ, rot::Vec3<double>{0.25, -1.5, 2.0});
+  const rot::Vec3<double> ref = lecture::rotate_sandwich(kQ, rot::Vec3<double>{0.25, -1.5, 2.0});
   EXPECT_EQ(rv.x.value(), ref.x);
   EXPECT_EQ(rv.y.value(), ref.y);
   EXPECT_EQ(rv.z.value(), ref.z);
@@ -233,8 +234,8 @@ TEST(CountedLibrary, everyHeaderInstantiatesAndGivesTheBitsOfDouble) {
   const rot::Vec3<double> vd{0.25, -1.5, 2.0};
   const C t = 0.3;
   expect_same(rot::slerp(q, p, t), rot::slerp(kQ, kP, 0.3), "slerp");
-  expect_same(rot::slerp_power(q, p, t), rot::slerp_power(kQ, kP, 0.3), "slerp_power");
-  expect_same(rot::slerp_sine(q, p, t), rot::slerp_sine(kQ, kP, 0.3), "slerp_sine");
+  expect_same(lecture::slerp_power(q, p, t), lecture::slerp_power(kQ, kP, 0.3), "slerp_power");
+  expect_same(lecture::slerp_sine(q, p, t), lecture::slerp_sine(kQ, kP, 0.3), "slerp_sine");
   expect_same(rot::nlerp(q, p, t), rot::nlerp(kQ, kP, 0.3), "nlerp");
   expect_same(rot::exp(q), rot::exp(kQ), "exp");
   expect_same(rot::log(q), rot::log(kQ), "log");
@@ -250,7 +251,7 @@ TEST(CountedLibrary, everyHeaderInstantiatesAndGivesTheBitsOfDouble) {
   expect_same(rot::to_matrix(a), rot::to_matrix(ad), "to_matrix(AxisAngle)");
   expect_same(rot::to_quaternion(rot::to_rotation_vector(q)), rot::to_quaternion(rot::to_rotation_vector(kQ)),
               "rotation vector");
-  expect_same(rot::rotate_fast(q, v), rot::rotate_fast(kQ, vd), "rotate_fast");
+  expect_same(lecture::rotate_fast(q, v), lecture::rotate_fast(kQ, vd), "rotate_fast");
   for (const char* name : {"ZXZ", "zyx", "YXY", "XYZ"}) {
     const rot::EulerSequence seq = rot::parse_euler_sequence(name);
     const rot::EulerAngles<C> e = rot::to_euler(q, seq);

@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include "lecture/forms.hpp"
 #include "scalar_types.hpp"
 
 #include <algorithm>
@@ -294,7 +295,7 @@ TEST(FastPaths, laneRotateMatchesTheScalarCompensatedFormBitForBit) {
     if (!(lanes.x == scalar.x && lanes.y == scalar.y && lanes.z == scalar.z)) ++mismatches;
     if (n % 50 == 0) {  // the value: the exact fast formula, in 2-norm relative to its size
       using M = rot_test::mpfr_256;
-      const rot::Vec3<M> e = rot::rotate_fast(rot::Quaternion<M>{M(q.w), M(q.x), M(q.y), M(q.z)},
+      const rot::Vec3<M> e = lecture::rotate_fast(rot::Quaternion<M>{M(q.w), M(q.x), M(q.y), M(q.z)},
                                               rot::Vec3<M>{M(v.x), M(v.y), M(v.z)});
       const M dx = M(lanes.x) - e.x, dy = M(lanes.y) - e.y, dz = M(lanes.z) - e.z;
       const M rel = sqrt(dx * dx + dy * dy + dz * dz) / sqrt(e.x * e.x + e.y * e.y + e.z * e.z);

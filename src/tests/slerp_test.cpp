@@ -19,6 +19,7 @@
 #include <random>
 #include <string>
 
+#include "lecture/forms.hpp"
 #include "mp_oracle.hpp"
 #include "scalar_types.hpp"
 
@@ -66,8 +67,8 @@ TYPED_TEST(Slerp, endpointsAreExactAndTheShortestPathIsTaken) {
     // q1 and −q1 are the same rotation and give the same path, bit for bit.
     for (const S& t : test_ts<S>()) {
       EXPECT_EQ(rot::slerp(q0, q1, t), rot::slerp(q0, Q(-q1), t));
-      EXPECT_EQ(rot::slerp_sine(q0, q1, t), rot::slerp_sine(q0, Q(-q1), t));
-      EXPECT_EQ(rot::slerp_power(q0, q1, t), rot::slerp_power(q0, Q(-q1), t));
+      EXPECT_EQ(lecture::slerp_sine(q0, q1, t), lecture::slerp_sine(q0, Q(-q1), t));
+      EXPECT_EQ(lecture::slerp_power(q0, q1, t), lecture::slerp_power(q0, Q(-q1), t));
       EXPECT_EQ(rot::nlerp(q0, q1, t), rot::nlerp(q0, Q(-q1), t));
       // The path is the shorter one: every point is within the endpoints' distance.
       EXPECT_LE(rot::angular_distance(q0, rot::slerp(q0, q1, t)),
@@ -87,10 +88,10 @@ TYPED_TEST(Slerp, equalEndpointsGiveTheEndpointForEveryT) {
     for (const S& t : {S(S(1) / S(3)), S(S(1) / S(2)), S(2), S(-1)}) {
       EXPECT_EQ(rot::slerp(q, q, t), q);
       EXPECT_EQ(rot::slerp(q, Q(-q), t), q);
-      EXPECT_EQ(rot::slerp_sine(q, q, t), q);
-      EXPECT_EQ(rot::slerp_sine(q, Q(-q), t), q);
-      EXPECT_EQ(rot::slerp_power(q, q, t), q);
-      EXPECT_EQ(rot::slerp_power(q, Q(-q), t), q);
+      EXPECT_EQ(lecture::slerp_sine(q, q, t), q);
+      EXPECT_EQ(lecture::slerp_sine(q, Q(-q), t), q);
+      EXPECT_EQ(lecture::slerp_power(q, q, t), q);
+      EXPECT_EQ(lecture::slerp_power(q, Q(-q), t), q);
       EXPECT_LE(rot_test::abs_err_u(rot::nlerp(q, q, t), to_mp(q)), 4.0);  // one normalization
     }
   }
@@ -105,8 +106,8 @@ TYPED_TEST(Slerp, halfTurnApartInterpolatesAQuarterCircle) {
   const mp h = mp(oracle::pi() / mp(4));
   const rot::Quaternion<mp> mid{mp(cos(h)), mp(sin(h)), mp(0), mp(0)};
   EXPECT_LE(rot_test::abs_err_u(rot::slerp(id, half_x, S(S(1) / S(2))), mid), slerp_tolerance<S>());
-  EXPECT_LE(rot_test::abs_err_u(rot::slerp_sine(id, half_x, S(S(1) / S(2))), mid), slerp_tolerance<S>());
-  EXPECT_LE(rot_test::abs_err_u(rot::slerp_power(id, half_x, S(S(1) / S(2))), mid), slerp_tolerance<S>());
+  EXPECT_LE(rot_test::abs_err_u(lecture::slerp_sine(id, half_x, S(S(1) / S(2))), mid), slerp_tolerance<S>());
+  EXPECT_LE(rot_test::abs_err_u(lecture::slerp_power(id, half_x, S(S(1) / S(2))), mid), slerp_tolerance<S>());
   EXPECT_LE(rot_test::abs_err_u(rot::nlerp(id, half_x, S(S(1) / S(2))), mid), 4.0);
 }
 
@@ -135,8 +136,8 @@ TYPED_TEST(Slerp, accurateAgainstMpfrAtEverySeparation) {
         EXPECT_LE(unit, slerp_tolerance<S>());
         worst_unit = std::max(worst_unit, unit);
         // The lecture's forms, measured (asserted where their analysis bounds them).
-        const double es = rot_test::abs_err_u(rot::slerp_sine(q0, q1, t), exact);
-        const double ep = rot_test::abs_err_u(rot::slerp_power(q0, q1, t), exact);
+        const double es = rot_test::abs_err_u(lecture::slerp_sine(q0, q1, t), exact);
+        const double ep = rot_test::abs_err_u(lecture::slerp_power(q0, q1, t), exact);
         if (sep >= 1e-2) {
           worst_sine = std::max(worst_sine, es);
           worst_power = std::max(worst_power, ep);
@@ -169,7 +170,7 @@ TEST(SlerpForms, sineFormHasTheAcosFloorAndSlerpDoesNot) {
   const Q q0 = rot::random_rotation<S>(rng);
   const Q q1 = rot_test::from_mp<S>(oracle::mul(to_mp(q0), oracle::quaternion(to_mp(rot::Vec3<S>{S(0), S(0), S(1)}), mp(1e-10))));
   const rot::Quaternion<mp> exact = exact_slerp(q0, q1, mp(0.5));
-  const double sine = rot_test::abs_err_u(rot::slerp_sine(q0, q1, 0.5), exact);
+  const double sine = rot_test::abs_err_u(lecture::slerp_sine(q0, q1, 0.5), exact);
   const double ours = rot_test::abs_err_u(rot::slerp(q0, q1, 0.5), exact);
   rot_test::report_measured("slerp_sine at 1e-10 apart", "double", sine);
   rot_test::report_measured("slerp at 1e-10 apart", "double", ours);
@@ -265,8 +266,8 @@ TYPED_TEST(Slerp, invalidInputsThrowNamingTheProblem) {
   EXPECT_EQ(message_of([&] { rot::slerp(zero, id, S(0)); }), "slerp: quaternion is zero");
   EXPECT_EQ(message_of([&] { rot::slerp(id, Q{nan, S(0), S(0), S(0)}, S(0)); }), "slerp: quaternion has a non-finite component");
   EXPECT_EQ(message_of([&] { rot::slerp(id, id, nan); }), "slerp: parameter t is not finite");
-  EXPECT_EQ(message_of([&] { rot::slerp_power(id, zero, S(1)); }), "slerp_power: quaternion is zero");
-  EXPECT_EQ(message_of([&] { rot::slerp_sine(id, id, std::numeric_limits<S>::infinity()); }), "slerp_sine: parameter t is not finite");
+  EXPECT_EQ(message_of([&] { lecture::slerp_power(id, zero, S(1)); }), "slerp_power: quaternion is zero");
+  EXPECT_EQ(message_of([&] { lecture::slerp_sine(id, id, std::numeric_limits<S>::infinity()); }), "slerp_sine: parameter t is not finite");
   EXPECT_EQ(message_of([&] { rot::nlerp(zero, id, S(1)); }), "nlerp: quaternion is zero");
 }
 
@@ -289,10 +290,10 @@ TYPED_TEST(Slerp, aTSoLargeThatTheAngleOverflowsThrowsInsteadOfNaN) {
     const std::string slerp_msg = "slerp: parameter t is too large: t times the angle between the quaternions overflows";
     for (const S t : {big, S(-big)}) {
       EXPECT_EQ(message_of([&] { rot::slerp(id, q1, t); }), slerp_msg) << double(t);
-      EXPECT_EQ(message_of([&] { rot::slerp_sine(id, q1, t); }),
+      EXPECT_EQ(message_of([&] { lecture::slerp_sine(id, q1, t); }),
                 "slerp_sine: parameter t is too large: t times the angle between the quaternions overflows")
           << double(t);
-      EXPECT_EQ(message_of([&] { rot::slerp_power(id, q1, t); }).rfind("pow: exponent t is too large", 0), 0u)
+      EXPECT_EQ(message_of([&] { lecture::slerp_power(id, q1, t); }).rfind("pow: exponent t is too large", 0), 0u)
           << double(t);
     }
     EXPECT_EQ(message_of([&] { rot::pow(Q{S(2), S(0), S(0), S(1)}, S(1e6)); }),

@@ -408,8 +408,8 @@ Result run(const Config& config,
   // regimes, which no algorithm returning doubles can beat (issue 5's 4u goal sat below the
   // floor of the Euler and rotation-vector outputs, 4.1–6 u, and above others); the peers_
   // comparisons are not library operations (their rot rows repeat a library op's inputs).
-  // An algorithm kept as written (OpDesc::as_written) gets its goal computed and listed with
-  // the reason, outside held / held_met.
+  // A formula as written (OpDesc::as_written: src/lecture, outside the library) gets its goal
+  // computed and listed with the reason, outside held / held_met.
   for (const auto& op : ops)
     for (const auto& alg : op.algorithms) {
       if (op.peers) continue;
@@ -504,24 +504,20 @@ nlohmann::ordered_json sidecar(const Result& result, const Config& config, const
       {"scalar angle outputs", "absolute error in radians"},
       {"Euler outputs", "max_u = backward_max_u: geodesic distance between the input rotation and the rotation rebuilt in MPFR from the returned angles; angle_*: largest circular error of the three angles"}};
   nlohmann::ordered_json goals = nlohmann::ordered_json::array();
-  std::size_t as_written = 0;
   for (const auto& g : result.goals) {
     nlohmann::ordered_json e = {{"operation", g.operation}, {"algorithm", g.algorithm}, {"worst_max_u", g.worst_u},
                                 {"worst_regime", g.worst_regime}, {"nan_count", g.nan_count},
                                 {"throw_count", g.throw_count}, {"correctly_rounded_max_u", g.floor_u}, {"met", g.met}};
-    if (!g.as_written.empty()) {
-      e["as_written"] = g.as_written;
-      ++as_written;
-    }
+    if (!g.as_written.empty()) e["as_written"] = g.as_written;
     goals.push_back(std::move(e));
   }
-  // met / of count the library's operations; the forms kept as written (as_written, with the
-  // reason) are listed with their own met but not counted.
-  j["goal"] = {{"statement", "every library operation within 2 u of the correctly rounded floor (max_u, double, the worst over the regimes against the floor's worst), no NaN, nothing thrown; the forms kept as written (the lecture's formulas, the peers' plain rotation) are measured and listed, not held to it"},
+  // met / of count the library's operations; the formulas as written (as_written, with the
+  // reason: src/lecture, outside the library) are listed with their own met but not counted.
+  j["goal"] = {{"statement", "every library operation within 2 u of the correctly rounded floor (max_u, double, the worst over the regimes against the floor's worst), no NaN, nothing thrown; the formulas as written (src/lecture/forms.hpp, outside the library: the lecture's, and the peers' plain rotation) are measured and listed, not held to it"},
                {"met", result.held_met},
                {"of", result.held},
                {"all_met", result.held_met == result.held},
-               {"as_written_listed", as_written},
+               {"as_written_listed", result.goals.size() - result.held},
                {"per_operation", goals}};
   return j;
 }

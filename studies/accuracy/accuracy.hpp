@@ -54,7 +54,7 @@ struct Goal {
   std::uint64_t nan_count, throw_count;
   bool met;                // worst_u ≤ floor_u + kGoalAboveFloorU, no NaN, nothing thrown
   double floor_u;          // the same worst case for the correctly rounded reference
-  // Non-empty for an algorithm kept as written (OpDesc::as_written): why. Such a goal is
+  // Non-empty for a formula as written (OpDesc::as_written, outside the library): why. Such a goal is
   // reported, its met computed as for any other, but it is not counted in Result::held.
   std::string as_written;
 };
@@ -63,7 +63,7 @@ struct Result {
   std::vector<Row> rows;
   std::vector<SweepRow> sweep;
   std::vector<Goal> goals;
-  // The goals the library is held to: those not kept as written, and how many of them are met.
+  // The goals the library is held to: those not as written (src/lecture), and how many of them are met.
   std::size_t held = 0, held_met = 0;
   std::uint64_t inputs_per_operation = 0;  // per scalar
   std::size_t operations = 0;

@@ -53,10 +53,10 @@ struct OpDesc {
   // A comparison with other libraries (ops_peers.cpp), not a library operation: outside the
   // 4u goal, and its algorithms other than "rot" and "correctly-rounded" are peers.
   bool peers = false;
-  // Algorithms kept as written on purpose — the lecture's formulas and the peers' plain
-  // formula, offered for what they show or for their speed beside an accurate library
-  // operation of the same name: algorithm → why. Measured like the others and listed with the
-  // goal, but not held to it (the library's operation for the same job is).
+  // Formulas as written, outside the library (src/lecture/forms.hpp) — the lecture's and the
+  // peers' plain rotation, kept for what they show beside the library operation for the same
+  // job: algorithm → why. Measured like the others and listed with the goal, but not held to
+  // it (the library's operation for the same job is).
   std::map<std::string, std::string> as_written;
   // The name of the input streams, if not the operation's: a peers_ op that draws its inputs
   // exactly as a library op does reads that op's streams, so both see the same inputs.

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <exception>
 
+#include "lecture/forms.hpp"
 #include "accuracy/naive.hpp"
 #include "accuracy/ops.hpp"
 
@@ -253,9 +254,9 @@ template <class S>
 Errors rotate_sandwich(std::mt19937_64& rng, Kind kind, long double d) {
   const rot::Quaternion<S> q = rotation_near<S>(rng, kind, d);
   const rot::Vec3<S> v = random_vector<S>(rng);
-  const rot::Vec3<Mp> ref = rot::rotate_sandwich(promote(q), promote(v));
+  const rot::Vec3<Mp> ref = lecture::rotate_sandwich(promote(q), promote(v));
   Errors out;
-  out.e[0] = guarded([&] { return vector_error(rot::rotate_sandwich(q, v), ref); });
+  out.e[0] = guarded([&] { return vector_error(lecture::rotate_sandwich(q, v), ref); });
   out.e[1] = guarded([&] { return vector_error(down<S>(ref), ref); });
   return out;
 }
@@ -264,9 +265,9 @@ template <class S>
 Errors rotate_fast(std::mt19937_64& rng, Kind kind, long double d) {
   const rot::Quaternion<S> q = rotation_near<S>(rng, kind, d);
   const rot::Vec3<S> v = random_vector<S>(rng);
-  const rot::Vec3<Mp> ref = rot::rotate_fast(promote(q), promote(v));
+  const rot::Vec3<Mp> ref = lecture::rotate_fast(promote(q), promote(v));
   Errors out;
-  out.e[0] = guarded([&] { return vector_error(rot::rotate_fast(q, v), ref); });
+  out.e[0] = guarded([&] { return vector_error(lecture::rotate_fast(q, v), ref); });
   out.e[1] = guarded([&] { return vector_error(down<S>(ref), ref); });
   return out;
 }
@@ -277,7 +278,7 @@ template <class S>
 Errors rotate_quaternion(std::mt19937_64& rng, Kind kind, long double d) {
   const rot::Quaternion<S> q = rotation_near<S>(rng, kind, d);
   const rot::Vec3<S> v = random_vector<S>(rng);
-  const rot::Vec3<Mp> ref = rot::rotate_fast(promote(q), promote(v));
+  const rot::Vec3<Mp> ref = lecture::rotate_fast(promote(q), promote(v));
   Errors out;
   out.e[0] = guarded([&] { return vector_error(rot::rotate(q, v), ref); });
   out.e[1] = guarded([&] { return vector_error(down<S>(ref), ref); });
@@ -307,8 +308,8 @@ Errors slerp_op(std::mt19937_64& rng, Kind kind, long double d) {
   const rot::Quaternion<Mp> ref = rot::slerp(promote(q0), promote(q1), Mp(t));
   Errors out;
   out.e[0] = guarded([&] { return rotation_error(rot::slerp(q0, q1, t), ref); });
-  out.e[1] = guarded([&] { return rotation_error(rot::slerp_sine(q0, q1, t), ref); });
-  out.e[2] = guarded([&] { return rotation_error(rot::slerp_power(q0, q1, t), ref); });
+  out.e[1] = guarded([&] { return rotation_error(lecture::slerp_sine(q0, q1, t), ref); });
+  out.e[2] = guarded([&] { return rotation_error(lecture::slerp_power(q0, q1, t), ref); });
   out.e[3] = guarded([&] { return rotation_error(down<S>(ref), ref); });
   return out;
 }
@@ -376,23 +377,26 @@ void add_conversion_ops(std::vector<OpDesc>& ops) {
   add("rotate_matrix", {"rot", "correctly-rounded"}, rotation_regimes, none, ROT_ACC_EVALS(rotate_matrix));
   add("rotate_sandwich", {"rot", "correctly-rounded"}, rotation_regimes, none, ROT_ACC_EVALS(rotate_sandwich));
   ops.back().as_written["rot"] =
-      "the lecture's sandwich q (0, v) q* (C16), two Hamilton products as written; the library's rotation by a "
-      "quaternion is rotate(q, v) (rotate_quaternion)";
+      "lecture::rotate_sandwich, outside the library: the lecture's sandwich q (0, v) q* (C16), two Hamilton "
+      "products as written; the library's rotation by a quaternion is rot::rotate(q, v) (rotate_quaternion)";
   add("rotate_fast", {"rot", "correctly-rounded"}, rotation_regimes, none, ROT_ACC_EVALS(rotate_fast));
   ops.back().as_written["rot"] =
-      "the peers' plain formula t = 2 u x v, v + w t + u x t (Eigen's, bit for bit), kept for their speed; "
-      "rotate(q, v) (rotate_quaternion) is its value within the goal";
+      "lecture::rotate_fast, outside the library: the peers' plain formula t = 2 u x v, v + w t + u x t (Eigen's, "
+      "bit for bit), kept for the lecture's counts (C25) and the peers' speed; rot::rotate(q, v) (rotate_quaternion) "
+      "is its value within the goal";
   add("rotate_quaternion", {"rot", "correctly-rounded"}, rotation_regimes, none,
       ROT_ACC_EVALS(rotate_quaternion));
   ops.back().stream = "rotate_fast";  // rotate_fast's inputs (and peers_rotate_fast's), exactly
   add("rotate_rodrigues", {"rot", "naive-1mcos", "correctly-rounded"}, rotation_regimes, {Kind::zero},
       ROT_ACC_EVALS(rotate_rodrigues));
-  // slerp_sine is the lecture's acos form (C19) — the naive slerp; slerp_power is C18.
+  // lecture::slerp_sine is the lecture's acos form (C19) — the naive slerp; lecture::slerp_power is C18.
   add("slerp", {"rot", "sine-acos", "power", "correctly-rounded"}, slerp_regimes, {Kind::zero, Kind::antipodal},
       ROT_ACC_EVALS(slerp_op));
   ops.back().as_written["sine-acos"] =
-      "the lecture's sine form with theta = acos(q0.q1) (C19), kept with its sqrt(2u) floor as the claim's counter-example";
-  ops.back().as_written["power"] = "the lecture's power form (q1 q0^-1)^t q0 (C18), written literally";
+      "lecture::slerp_sine, outside the library: the lecture's sine form with theta = acos(q0.q1) (C19), kept with "
+      "its sqrt(2u) floor as the claim's counter-example";
+  ops.back().as_written["power"] =
+      "lecture::slerp_power, outside the library: the lecture's power form (q1 q0^-1)^t q0 (C18), written literally";
 }
 
 }  // namespace rot_study::accuracy

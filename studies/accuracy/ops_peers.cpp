@@ -26,6 +26,7 @@
 #include <limits>
 #include <string>
 
+#include "lecture/forms.hpp"
 #include "accuracy/ops.hpp"
 
 namespace rot_study::accuracy {
@@ -272,14 +273,14 @@ Errors peers_rotate_axis_angle(std::mt19937_64& rng, Kind kind, long double d) {
   return out;
 }
 
-// The inputs of rotate_fast: rot::rotate_fast against Eigen's and glm's q * v.
+// The inputs of rotate_fast: lecture::rotate_fast against Eigen's and glm's q * v.
 template <class S>
 Errors peers_rotate_fast(std::mt19937_64& rng, Kind kind, long double d) {
   const rot::Quaternion<S> q = rotation_near<S>(rng, kind, d);
   const rot::Vec3<S> v = random_vector<S>(rng);
-  const rot::Vec3<Mp> ref = rot::rotate_fast(promote(q), promote(v));
+  const rot::Vec3<Mp> ref = lecture::rotate_fast(promote(q), promote(v));
   Errors out;
-  out.e[0] = guarded([&] { return vector_error(rot::rotate_fast(q, v), ref); });
+  out.e[0] = guarded([&] { return vector_error(lecture::rotate_fast(q, v), ref); });
   out.e[1] = guarded([&] { return vector_error(EigenPeer<S>::fast(q, v), ref); });
   out.e[2] = guarded([&] { return vector_error(GlmPeer<S>::fast(q, v), ref); });
   return out;

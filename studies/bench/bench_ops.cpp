@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "bench_common.hpp"
+#include "lecture/forms.hpp"
 #include "rot/convert.hpp"
 #include "rot/euler.hpp"
 #include "rot/random.hpp"
@@ -119,8 +120,8 @@ struct RotImpl {
   static Q qmul(const Q& a, const Q& b) { return compose(a, b); }
   static M mmul(const M& a, const M& b) { return compose(a, b); }
   static V mv(const M& a, const V& x) { return rotate(a, x); }
-  static V sandwich(const Q& a, const V& x) { return rotate_sandwich(a, x); }
-  static V fast(const Q& a, const V& x) { return rotate_fast(a, x); }
+  static V sandwich(const Q& a, const V& x) { return lecture::rotate_sandwich(a, x); }
+  static V fast(const Q& a, const V& x) { return lecture::rotate_fast(a, x); }
   static V qrot(const Q& a, const V& x) { return rotate(a, x); }  // compensated in double
   static V aarot(const AA& a, const V& x) { return rotate(a, x); }
   static M q2m(const Q& a) { return to_matrix_unit(a); }  // unit input, as the peers' (to_matrix divides by |q|²)

@@ -105,9 +105,10 @@ TEST(AccuracyStudy, doubleErrorsMeetTheGoalWhereTheLibraryMeetsIt) {
   // it here too — a regression fails. rotate_quaternion (new) and rotate_rodrigues meet it
   // since the compensated rotations (compensated.hpp), at 10^6 inputs in double too (0.84u and
   // 1.28u), and slerp since its weights and blend are compensated (slerp.hpp). Not met
-  // there, printed above and not asserted: the formulas as written, rotate_sandwich and
-  // rotate_fast (issue 19), and the lecture's literal SLERP forms slerp_sine and
-  // slerp_power, kept as the claims' counter-examples (C18, C19).
+  // there, printed above and not asserted: the formulas as written, outside the library
+  // (src/lecture/forms.hpp): lecture::rotate_sandwich and lecture::rotate_fast (issue 19), and
+  // the lecture's literal SLERP forms lecture::slerp_sine and lecture::slerp_power, kept as
+  // the claims' counter-examples (C18, C19).
   std::set<std::pair<std::string, std::string>> expected_met;
   for (const char* op : {"quaternion_to_matrix", "matrix_to_quaternion", "quaternion_to_axis_angle",
                          "axis_angle_to_quaternion", "quaternion_to_rotation_vector", "rotation_vector_to_quaternion",
@@ -131,10 +132,11 @@ TEST(AccuracyStudy, doubleErrorsMeetTheGoalWhereTheLibraryMeetsIt) {
   EXPECT_GE(met, expected_met.size());
 }
 
-// The forms kept as written (the lecture's sandwich, sine and power forms, the peers' plain
-// rotation) are measured and listed with the goal, each with its reason, but not counted in
-// it: held / held_met count the others, and every library operation that shares a job with
-// one of them (rotate_quaternion, slerp's rot) is held to the goal.
+// The formulas as written (the lecture's sandwich, sine and power forms, the peers' plain
+// rotation), which live outside the library in src/lecture/forms.hpp, are measured and listed
+// with the goal, each with its reason naming its lecture:: function, but not counted in it:
+// held / held_met count the others, and every library operation that shares a job with one
+// of them (rotate_quaternion, slerp's rot) is held to the goal.
 TEST(AccuracyStudy, formsKeptAsWrittenAreListedButNotHeldToTheGoal) {
   const acc::Result& r = quick();
   std::set<std::pair<std::string, std::string>> as_written;
@@ -145,6 +147,7 @@ TEST(AccuracyStudy, formsKeptAsWrittenAreListedButNotHeldToTheGoal) {
       held_met += g.met ? 1 : 0;
     } else {
       as_written.insert({g.operation, g.algorithm});
+      EXPECT_EQ(g.as_written.rfind("lecture::", 0), 0u) << g.operation << " " << g.algorithm << ": " << g.as_written;
     }
   }
   const std::set<std::pair<std::string, std::string>> expected{
