@@ -151,13 +151,14 @@ inline std::vector<std::string> modes(const Data& d) {
 // The accuracy study's operations behind a benchmarked one (studies/accuracy): the library
 // operation (rot's error in u and the correctly rounded floor) and the peers_ operation (the
 // bench adapters' exact calls in rot, Eigen and glm, on the library operation's inputs);
-// empty where the study has none. normalize has only its peers_ operation, with its own floor.
+// empty where the study has none (normalize_near_unit is one of normalize's regimes, whose
+// per-regime numbers are in studies/accuracy/README.md, not a worst over regimes).
 struct AccuracyPair {
   const char *bench, *library, *peers;
 };
 inline const std::vector<AccuracyPair>& accuracy_pairs() {
-  static const std::vector<AccuracyPair> p = {{"quat_mul", "", ""},
-                                              {"mat_mul", "", ""},
+  static const std::vector<AccuracyPair> p = {{"quat_mul", "compose_quaternion", ""},
+                                              {"mat_mul", "compose_matrix", ""},
                                               {"mat_vec", "rotate_matrix", ""},
                                               {"quat_rotate_sandwich", "rotate_sandwich", ""},
                                               {"quat_rotate_fast", "rotate_fast", "peers_rotate_fast"},
@@ -166,7 +167,7 @@ inline const std::vector<AccuracyPair>& accuracy_pairs() {
                                               {"quat_to_mat", "quaternion_to_matrix", "peers_quaternion_to_matrix"},
                                               {"mat_to_quat", "matrix_to_quaternion", "peers_matrix_to_quaternion"},
                                               {"slerp", "slerp", "peers_slerp"},
-                                              {"normalize", "peers_normalize", "peers_normalize"},
+                                              {"normalize", "normalize", "peers_normalize"},
                                               {"normalize_near_unit", "", ""},
                                               {"euler_from_quat", "quaternion_to_euler_ZYX", "peers_quaternion_to_euler_ZYX"},
                                               {"euler_from_mat", "matrix_to_euler_XYZ", "peers_matrix_to_euler_XYZ"}};

@@ -250,6 +250,36 @@ Errors rotate_matrix(std::mt19937_64& rng, Kind kind, long double d) {
   return out;
 }
 
+// ---- composition ---------------------------------------------------------------------------
+
+// compose(p, q) = p·q for two rotations drawn in the regime (both near the identity, both near
+// the half turn, ...): the Hamilton product's four 4-term sums, against the product of the same
+// rounded inputs in MPFR (the geodesic metric is scale-invariant, so the inputs' and output's
+// ~u norm defects do not count).
+template <class S>
+Errors compose_quaternion(std::mt19937_64& rng, Kind kind, long double d) {
+  const rot::Quaternion<S> p = rotation_near<S>(rng, kind, d), q = rotation_near<S>(rng, kind, d);
+  const rot::Quaternion<Mp> ref = rot::compose(promote(p), promote(q));
+  Errors out;
+  out.e[0] = guarded([&] { return rotation_error(rot::compose(p, q), ref); });
+  out.e[1] = guarded([&] { return rotation_error(down<S>(ref), ref); });
+  return out;
+}
+
+// compose(A, B) = A·B for two rounded rotation matrices drawn in the regime, against their
+// product in MPFR.
+template <class S>
+Errors compose_matrix(std::mt19937_64& rng, Kind kind, long double d) {
+  const rot::Mat3<S> a = rot::to_matrix(rotation_near<S>(rng, kind, d)), b = rot::to_matrix(rotation_near<S>(rng, kind, d));
+  const rot::Mat3<Mp> ref = rot::compose(promote(a), promote(b));
+  Errors out;
+  out.e[0] = guarded([&] { return rotation_error(rot::compose(a, b), ref); });
+  out.e[1] = guarded([&] { return rotation_error(down<S>(ref), ref); });
+  return out;
+}
+
+// ---- vector rotation ---------------------------------------------------------------------
+
 template <class S>
 Errors rotate_sandwich(std::mt19937_64& rng, Kind kind, long double d) {
   const rot::Quaternion<S> q = rotation_near<S>(rng, kind, d);
@@ -374,6 +404,8 @@ void add_conversion_ops(std::vector<OpDesc>& ops) {
       ROT_ACC_EVALS(rotation_angle_quaternion));
   add("rotation_angle_matrix", {"rot", "naive-acos", "correctly-rounded"}, rotation_regimes, zero_pi,
       ROT_ACC_EVALS(rotation_angle_matrix));
+  add("compose_quaternion", {"rot", "correctly-rounded"}, rotation_regimes, none, ROT_ACC_EVALS(compose_quaternion));
+  add("compose_matrix", {"rot", "correctly-rounded"}, rotation_regimes, none, ROT_ACC_EVALS(compose_matrix));
   add("rotate_matrix", {"rot", "correctly-rounded"}, rotation_regimes, none, ROT_ACC_EVALS(rotate_matrix));
   add("rotate_sandwich", {"rot", "correctly-rounded"}, rotation_regimes, none, ROT_ACC_EVALS(rotate_sandwich));
   ops.back().as_written["rot"] =

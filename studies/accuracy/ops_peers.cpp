@@ -220,6 +220,17 @@ Errors peers_normalize(std::mt19937_64& rng, Kind kind, long double d) {
   return out;
 }
 
+// rot::normalize on peers_normalize's inputs: the library operation "normalize".
+template <class S>
+Errors library_normalize(std::mt19937_64& rng, Kind kind, long double d) {
+  const rot::Quaternion<S> q = non_unit_quaternion<S>(rng, kind, d);
+  const rot::Quaternion<Mp> ref = rot::normalize(promote(q));
+  Errors out;
+  out.e[0] = guarded([&] { return normalize_error(rot::normalize(q), ref); });
+  out.e[1] = guarded([&] { return normalize_error(down<S>(ref), ref); });
+  return out;
+}
+
 // The inputs of quaternion_to_matrix (ops_conversions.cpp), its streams.
 template <class S>
 Errors peers_quaternion_to_matrix(std::mt19937_64& rng, Kind kind, long double d) {
@@ -358,6 +369,18 @@ void add_peer_ops(std::vector<OpDesc>& ops) {
     d.eval = std::move(eval);
     ops.push_back(std::move(d));
   };
+  // normalize, the library operation: rot::normalize alone, held to the goal like every library
+  // operation, on peers_normalize's inputs (its streams) with the same metric and floor. Its
+  // evaluator is here, beside peers_normalize's, whose input generator and metric it shares.
+  {
+    OpDesc d;
+    d.operation = "normalize";
+    d.algorithms = {"rot", "correctly-rounded"};
+    d.regimes = normalize_regimes;
+    d.stream = "peers_normalize";
+    d.eval = ROT_ACC_PEER_EVALS(library_normalize);
+    ops.push_back(std::move(d));
+  }
   add("peers_normalize", "", normalize_regimes, ROT_ACC_PEER_EVALS(peers_normalize));
   add("peers_quaternion_to_matrix", "quaternion_to_matrix", rotation_regimes,
       ROT_ACC_PEER_EVALS(peers_quaternion_to_matrix));

@@ -55,8 +55,9 @@ double sweep_max(const acc::Result& r, const std::string& scalar, const std::str
 TEST(AccuracyStudy, quickPresetCoversEveryOperationScalarAndRegime) {
   const acc::Result& r = quick();
   EXPECT_FALSE(r.interrupted);
-  // 22 non-Euler operations + 4 × 12 intrinsic Euler ones + 8 peers_ comparisons (ops_peers.cpp).
-  EXPECT_EQ(r.operations, 22u + 48u + 8u);
+  // 24 non-Euler operations (ops_conversions.cpp) + normalize (ops_peers.cpp, beside
+  // peers_normalize) + 4 × 12 intrinsic Euler ones + 8 peers_ comparisons (ops_peers.cpp).
+  EXPECT_EQ(r.operations, 24u + 1u + 48u + 8u);
   EXPECT_EQ(r.inputs_per_operation, 600u);
   std::set<std::string> ops, scalars;
   for (const auto& row : r.rows) {
@@ -108,14 +109,16 @@ TEST(AccuracyStudy, doubleErrorsMeetTheGoalWhereTheLibraryMeetsIt) {
   // there, printed above and not asserted: the formulas as written, outside the library
   // (src/lecture/forms.hpp): lecture::rotate_sandwich and lecture::rotate_fast (issue 19), and
   // the lecture's literal SLERP forms lecture::slerp_sine and lecture::slerp_power, kept as
-  // the claims' counter-examples (C18, C19).
+  // the claims' counter-examples (C18, C19). Nor compose_quaternion (added with compose_matrix
+  // and normalize, the issue's kernels): the plain Hamilton product is 4.0u at 10^5 inputs in
+  // double against a floor of 1.58u (issue 19, open).
   std::set<std::pair<std::string, std::string>> expected_met;
   for (const char* op : {"quaternion_to_matrix", "matrix_to_quaternion", "quaternion_to_axis_angle",
                          "axis_angle_to_quaternion", "quaternion_to_rotation_vector", "rotation_vector_to_quaternion",
                          "matrix_to_axis_angle", "axis_angle_to_matrix", "matrix_to_rotation_vector",
                          "rotation_vector_to_matrix", "quaternion_log", "quaternion_exp", "angular_distance_quaternion",
                          "angular_distance_matrix", "rotation_angle_quaternion", "rotation_angle_matrix", "rotate_matrix",
-                         "rotate_quaternion", "rotate_rodrigues", "slerp"})
+                         "rotate_quaternion", "rotate_rodrigues", "slerp", "compose_matrix", "normalize"})
     expected_met.insert({op, "rot"});
   expected_met.insert({"quaternion_to_matrix", "unit"});
   for (const char* seq : {"XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ", "XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"})

@@ -85,7 +85,9 @@ void overview(Section& s, const Dataset& d, const std::map<Key, double>& v, cons
           cols.push_back(rg);
           break;
         }
-    Figure f{"accuracy-heatmap-" + sc, "", "", {}, 1, 1000, 0};
+    // ~100 px per regime column keeps the rotated regime names apart (the report test checks
+    // that no two texts overlap), beside the row names and the colour box.
+    Figure f{"accuracy-heatmap-" + sc, "", "", {}, 1, 320 + 100 * static_cast<int>(cols.size()), 0};
     f.title = "Accuracy at a glance — " + sc + ": rot's maximum error ÷ the correctly rounded floor, per operation and regime";
     f.row_height = 150 + 21 * static_cast<int>(rows.size());
     std::string tics = "set ytics (";
