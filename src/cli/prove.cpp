@@ -9,7 +9,8 @@
 // - reads the study outputs of --evidence DIR (default: where `make report` writes them);
 // - decides each verdict by the claim's rule (claims.cpp, ledger.hpp): nothing here or there
 //   types a verdict or a study figure;
-// - prints two or three worked instances computed here with rot in double (illustrations).
+// - prints two or three worked instances computed here in double with rot and the lecture's
+//   formulas as written (src/lecture/forms.hpp) (illustrations).
 // Exit status 0 when every law gave its expected result (laws pass, counter-examples are found
 // for their stated reason), 1 otherwise; a claim the evidence contradicts is a verdict, not an
 // error.
@@ -491,7 +492,7 @@ void print_entry(const ledger::Entry& e, const std::vector<std::string>& instanc
   if (verbose)
     for (const auto& n : e.numbers) std::printf("  number: %s = %.17g (%s, %s)\n", n.name.c_str(), n.value, n.source.c_str(), n.row.c_str());
   if (!instances.empty()) {
-    std::printf("  worked instances (rot, double):\n");
+    std::printf("  worked instances (double, rot and lecture::):\n");
     for (const auto& w : instances) std::printf("    - %s\n", w.c_str());
   }
   if (!c.command.empty()) std::printf("  evidence from: %s\n", c.command.c_str());
