@@ -35,7 +35,9 @@ inline Costs measure_costs() {
   const auto m0 = liftm(rot::to_matrix(q0d)), m1 = liftm(rot::to_matrix(q1d));
   const rot::Vec3<C> v{0.25, -1.5, 2.0};
   c.compose_m = count_ops([&] { return rot::compose(m0, m1); });
-  c.compose_q = count_ops([&] { return rot::compose(q0, q1); });
+  // The Hamilton product as the lecture counts it: the plain form (rot::compose evaluates it
+  // with compensated arithmetic in double, counted by rotcheck opcount as its own row).
+  c.compose_q = count_ops([&] { return lecture::hamilton(q0, q1); });
   c.rotate_m = count_ops([&] { return rot::rotate(m0, v); });
   c.rotate_sandwich = count_ops([&] { return lecture::rotate_sandwich(q0, v); });
   c.rotate_fast = count_ops([&] { return lecture::rotate_fast(q0, v); });

@@ -84,8 +84,13 @@ void add_compose_and_rotate(std::vector<Row>& rows) {
 
   rows.push_back({"compose", "matrix", measure([&] { return rot::compose(m0, m1); }), LectureFigure{27, 18, {}},
                   "9 entries, each a 3-term dot product (3 mul + 2 add)"});
-  rows.push_back({"compose", "quaternion", measure([&] { return rot::compose(q0, q1); }), LectureFigure{16, 12, {}},
+  rows.push_back({"compose", "quaternion", measure([&] { return lecture::hamilton(q0, q1); }), LectureFigure{16, 12, {}},
                   "the Hamilton product written out: 4 components of 4 products and 3 sums"});
+  rows.push_back({"compose", "quaternion-compensated", measure([&] { return rot::compose(q0, q1); }), std::nullopt,
+                  "rot::compose(p, q) in double: the same 16 products split exactly (FMA) and each component's "
+                  "4 terms summed by TwoSum, the errors added once (compensated.hpp), within the correctly "
+                  "rounded floor where the plain product above reaches ~4u near the half turn "
+                  "(studies/accuracy, compose_quaternion)"});
   {
     const auto a0 = rot::to_axis_angle(q0), a1 = rot::to_axis_angle(q1);
     const auto r0 = rot::to_rotation_vector(q0), r1 = rot::to_rotation_vector(q1);
@@ -98,7 +103,7 @@ void add_compose_and_rotate(std::vector<Row>& rows) {
   rows.push_back({"rotate", "matrix", measure([&] { return rot::rotate(m0, v); }), LectureFigure{9, 6, {}},
                   "3 dot products of 3 terms"});
   // Sub-operations, measured on the library's own functions, to explain the totals.
-  const rot::OpCounts hamilton = measure([&] { return q0 * q1; });
+  const rot::OpCounts hamilton = measure([&] { return lecture::hamilton(q0, q1); });
   const rot::OpCounts cross = measure([&] { return rot::cross(v, v); });
   rows.push_back({"rotate", "quaternion-sandwich", measure([&] { return lecture::rotate_sandwich(q0, v); }),
                   LectureFigure{21, 18, {}},

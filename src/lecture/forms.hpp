@@ -23,11 +23,20 @@ using rot::Quaternion;
 using rot::Scalar;
 using rot::Vec3;
 
+// The Hamilton product as the lecture writes it (C12, counted in C24): 16 multiplications and
+// 12 additions, each rounded (the peers' p * q, Eigen's and glm's). rot's operator* and
+// rot::compose evaluate the same product compensated in double (quaternion.hpp); the forms
+// below are built on this one, so that they keep the error the lecture's formulas have.
+template <Scalar S>
+inline Quaternion<S> hamilton(const Quaternion<S>& p, const Quaternion<S>& q) {
+  return rot::detail::hamilton_plain(p, q);
+}
+
 // Rotate v by the unit quaternion q exactly as the lecture writes it (C16):
 // v' = q (0 + v) q*, two Hamilton products. See rotate_fast for the cheaper form.
 template <Scalar S>
 inline Vec3<S> rotate_sandwich(const Quaternion<S>& q, const Vec3<S>& v) {
-  const Quaternion<S> r = q * Quaternion<S>::from_parts(S(0), v) * conjugate(q);
+  const Quaternion<S> r = hamilton(hamilton(q, Quaternion<S>::from_parts(S(0), v)), conjugate(q));
   return r.vec();
 }
 
@@ -53,7 +62,7 @@ inline Quaternion<S> slerp_power(const Quaternion<S>& q0, const Quaternion<S>& q
   rot::detail::require_finite_t(t, "slerp_power");
   const Quaternion<S> r = rot::detail::shortest_path_end(q0, q1);
   if (r == q0) return q0;  // C21: q1 = ±q0 means θ = 0 and s(t) = q0 (r q⁻¹ would round to ≈ 1)
-  return Quaternion<S>(rot::pow(Quaternion<S>(r * rot::inverse(q0)), t) * q0);
+  return hamilton(rot::pow(hamilton(r, rot::inverse(q0)), t), q0);
 }
 
 // SLERP in the lecture's sine form (C19), written literally:

@@ -172,6 +172,38 @@ inline void weighted_sum(const T& a0, const T& b0, const T& k, const T (&p)[4], 
   }
 }
 
+// The Hamilton product p·q (quaternion.hpp, C12) with each component's four products split
+// exactly (one FMA each) and summed by TwoSum in pairs, the errors added once at the end:
+// Ogita, Rump & Oishi's Dot2 for the four-term sums. The result is the exact product's value
+// within ½ ulp per component plus γ₄²·Σ|p_i q_j| (Ogita et al., Theorem 4.3 with n = 4:
+// about 16u² relative to |p||q|), so within the correctly rounded floor (studies/accuracy,
+// compose_quaternion; the plain 16 multiplications and 12 additions reach 4.3u near the half
+// turn). Signs are carried on q's components (negation is exact). The arrays are (w, x, y, z).
+// Term i of component k is p_i · qs_i[k], qs_i the row of q below.
+template <class T>
+inline void hamilton(const T (&p)[4], const T (&q)[4], T (&r)[4]) {
+  const T qs[4][4] = {{q[0], q[1], q[2], q[3]},
+                      {T(-q[1]), q[0], T(-q[3]), q[2]},
+                      {T(-q[2]), q[3], q[0], T(-q[1])},
+                      {T(-q[3]), T(-q[2]), q[1], q[0]}};
+  for (int k = 0; k < 4; ++k) {
+    const Pair<T> t0 = compensated::exact_product(p[0], qs[0][k]), t1 = compensated::exact_product(p[1], qs[1][k]);
+    const Pair<T> t2 = compensated::exact_product(p[2], qs[2][k]), t3 = compensated::exact_product(p[3], qs[3][k]);
+    const Pair<T> s01 = compensated::exact_sum(t0.hi, t1.hi), s23 = compensated::exact_sum(t2.hi, t3.hi);
+    const Pair<T> s = compensated::exact_sum(s01.hi, s23.hi);
+    const T err = T(T(T(t0.lo + t1.lo) + T(t2.lo + t3.lo)) + T(T(s01.lo + s23.lo) + s.lo));
+    r[k] = T(s.hi + err);
+  }
+}
+
+// Whether hamilton's products and sums stay finite: every |p_i q_j| ≤ 2^1000 and their sums
+// of four below the overflow threshold. False for a NaN or an infinity (TwoSum of an infinity
+// is a NaN), which take the plain product.
+template <class T>
+inline bool in_product_range(const T& max_p, const T& max_q) {
+  return max_p <= T(0x1p500) && max_q <= T(0x1p500);
+}
+
 #if defined(__x86_64__) && defined(__GNUC__)
 // rotate_fast above for double with the three components in the lanes of one AVX register,
 // where the CPU has AVX2 and FMA (asked once at start-up; rotate(q, v) takes the scalar form
@@ -253,6 +285,29 @@ ROT_AVX2_FMA inline void weighted_sum(double a0, double b0, double k, const doub
   const __m256d first_order = _mm256_add_pd(_mm256_mul_pd(a_lo, p), _mm256_mul_pd(b_lo, q));
   const __m256d r = _mm256_add_pd(s.hi, _mm256_add_pd(_mm256_add_pd(s.lo, _mm256_add_pd(ex, ey)), first_order));
   _mm256_storeu_pd(r4, r);
+}
+// hamilton above with the four components in the lanes, operation for operation: lane k of
+// the products of p_i by row i of q (permuted and signed by exact shuffles and sign flips).
+ROT_AVX2_FMA inline void hamilton(const double (&p4)[4], const double (&q4)[4], double (&r4)[4]) {
+  const __m256d q = _mm256_loadu_pd(q4);
+  const __m256d swap_pairs = _mm256_permute_pd(q, 0b0101);     // (x, w, z, y)
+  const __m256d swap_halves = _mm256_permute2f128_pd(q, q, 1);  // (y, z, w, x)
+  const __m256d reversed = _mm256_permute_pd(swap_halves, 0b0101);  // (z, y, x, w)
+  const __m256d neg0 = _mm256_setr_pd(-0.0, 0.0, -0.0, 0.0), neg1 = _mm256_setr_pd(-0.0, 0.0, 0.0, -0.0),
+                neg2 = _mm256_setr_pd(-0.0, -0.0, 0.0, 0.0);
+  const __m256d b0 = q, b1 = _mm256_xor_pd(swap_pairs, neg0), b2 = _mm256_xor_pd(swap_halves, neg1),
+                b3 = _mm256_xor_pd(reversed, neg2);
+  const __m256d a0 = _mm256_broadcast_sd(&p4[0]), a1 = _mm256_broadcast_sd(&p4[1]), a2 = _mm256_broadcast_sd(&p4[2]),
+                a3 = _mm256_broadcast_sd(&p4[3]);
+  const __m256d t0 = _mm256_mul_pd(a0, b0), t1 = _mm256_mul_pd(a1, b1), t2 = _mm256_mul_pd(a2, b2),
+                t3 = _mm256_mul_pd(a3, b3);
+  const __m256d e0 = _mm256_fmsub_pd(a0, b0, t0), e1 = _mm256_fmsub_pd(a1, b1, t1), e2 = _mm256_fmsub_pd(a2, b2, t2),
+                e3 = _mm256_fmsub_pd(a3, b3, t3);
+  const Lanes s01 = avx2::exact_sum(t0, t1), s23 = avx2::exact_sum(t2, t3);
+  const Lanes s = avx2::exact_sum(s01.hi, s23.hi);
+  const __m256d err = _mm256_add_pd(_mm256_add_pd(_mm256_add_pd(e0, e1), _mm256_add_pd(e2, e3)),
+                                    _mm256_add_pd(_mm256_add_pd(s01.lo, s23.lo), s.lo));
+  _mm256_storeu_pd(r4, _mm256_add_pd(s.hi, err));
 }
 #undef ROT_AVX2_FMA
 }  // namespace avx2

@@ -37,15 +37,59 @@ template <Scalar S> inline Quaternion<S> operator*(const S& s, const Quaternion<
 template <Scalar S> inline Quaternion<S> operator*(const Quaternion<S>& a, const S& s) { return {a.w * s, a.x * s, a.y * s, a.z * s}; }
 template <Scalar S> inline Quaternion<S> operator/(const Quaternion<S>& a, const S& s) { return {a.w / s, a.x / s, a.y / s, a.z / s}; }
 
-// Hamilton product (C12): for Q = a + V, Q' = a' + V',
-//   QQ' = aa' − V·V' + aV' + a'V + V×V'.
-// Written out component by component: 16 multiplications and 12 additions (C24).
+namespace detail {
+// The Hamilton product (C12) evaluated plainly: for Q = a + V, Q' = a' + V',
+//   QQ' = aa' − V·V' + aV' + a'V + V×V',
+// written out component by component: 16 multiplications and 12 additions (C24), the peers'
+// p * q (Eigen's and glm's). operator* takes it for the scalars and inputs that are not
+// compensated (below); the lecture's product as written (lecture::hamilton, src/lecture/forms.hpp)
+// names it.
 template <Scalar S>
-inline Quaternion<S> operator*(const Quaternion<S>& p, const Quaternion<S>& q) {
+inline Quaternion<S> hamilton_plain(const Quaternion<S>& p, const Quaternion<S>& q) {
   return {p.w * q.w - p.x * q.x - p.y * q.y - p.z * q.z,
           p.w * q.x + p.x * q.w + p.y * q.z - p.z * q.y,
           p.w * q.y - p.x * q.z + p.y * q.w + p.z * q.x,
           p.w * q.z + p.x * q.y - p.y * q.x + p.z * q.w};
+}
+
+template <Scalar S>
+inline S max_abs(const Quaternion<S>& q) {
+  using std::abs;
+  S m = abs(q.w);
+  if (abs(q.x) > m) m = abs(q.x);
+  if (abs(q.y) > m) m = abs(q.y);
+  if (abs(q.z) > m) m = abs(q.z);
+  return m;
+}
+}  // namespace detail
+
+// The library's Hamilton product (C12), the value of QQ' = aa' − V·V' + aV' + a'V + V×V'
+// (for any quaternions, not only unit ones). In double it is evaluated with compensated
+// arithmetic (compensated::hamilton: each component's four products split by FMA and summed
+// by TwoSum), rounded once per component: within the correctly rounded floor (studies/accuracy,
+// compose_quaternion), where the plain 16 multiplications and 12 additions (the peers' p * q)
+// reach 4.3u near the half turn; the cost is in studies/bench (quat_mul). Components above
+// 2^500, NaN, infinity and the other scalars take the plain form (detail::hamilton_plain).
+template <Scalar S>
+inline Quaternion<S> operator*(const Quaternion<S>& p, const Quaternion<S>& q) {
+  if constexpr (detail::dd::is_binary64_v<S>) {
+    namespace c = detail::compensated;
+    if (c::in_product_range(detail::max_abs(p), detail::max_abs(q))) {
+      const S pa[4] = {p.w, p.x, p.y, p.z}, qa[4] = {q.w, q.x, q.y, q.z};
+      S r[4];
+#if defined(__x86_64__) && defined(__GNUC__)
+      if constexpr (std::is_same_v<S, double>) {
+        if (__builtin_expect(c::avx2::available, 1)) {
+          c::avx2::hamilton(pa, qa, r);
+          return {r[0], r[1], r[2], r[3]};
+        }
+      }
+#endif
+      c::hamilton(pa, qa, r);
+      return {r[0], r[1], r[2], r[3]};
+    }
+  }
+  return detail::hamilton_plain(p, q);
 }
 
 // compose(a, b): b first, then a (C17) — the product a·b.
@@ -73,16 +117,6 @@ inline S squared_norm(const Quaternion<S>& q) {
 }
 
 namespace detail {
-template <Scalar S>
-inline S max_abs(const Quaternion<S>& q) {
-  using std::abs;
-  S m = abs(q.w);
-  if (abs(q.x) > m) m = abs(q.x);
-  if (abs(q.y) > m) m = abs(q.y);
-  if (abs(q.z) > m) m = abs(q.z);
-  return m;
-}
-
 // The exact check of require_finite_nonzero, out of line: it throws naming what is wrong,
 // or returns when q was fine after all (huge finite components whose sum overflowed).
 template <Scalar S>

@@ -147,13 +147,34 @@ TEST(CountedLibrary, matrixCompositionIs27MulAnd18Add) {
     for (int j = 0; j < 3; ++j) EXPECT_EQ(ab.m[i][j].value(), ref.m[i][j]);
 }
 
+// The Hamilton product as the lecture counts it (C24): the plain form, lecture::hamilton, the
+// peers' p * q; rot::compose evaluates the same product compensated in double (next test).
 TEST(CountedLibrary, quaternionCompositionIs16MulAnd12Add) {
+  const rot::Quaternion<C> q = counted(kQ), p = counted(kP);
+  rot::CountScope scope;
+  const rot::Quaternion<C> qp = lecture::hamilton(q, p);
+  rot::OpCounts want;
+  want.mul = 16;
+  want.add = 12;
+  EXPECT_EQ(scope.counts(), want);
+  const rot::Quaternion<double> ref = rot::detail::hamilton_plain(kQ, kP);
+  EXPECT_EQ(qp.w.value(), ref.w);
+  EXPECT_EQ(qp.x.value(), ref.x);
+  EXPECT_EQ(qp.y.value(), ref.y);
+  EXPECT_EQ(qp.z.value(), ref.z);
+}
+
+// rot::compose on Counted<double> runs the compensated product (compensated.hpp, hamilton) and
+// gives the bits of rot::compose in double. Per component: 4 exact products (a product and an
+// FMA each: 8 mul, 4 add), 3 TwoSums (6 add each), the 6 additions of the error terms and the
+// final one: 8 mul and 29 add, ×4 = 32 mul and 116 add, against the plain 16 and 12.
+TEST(CountedLibrary, compensatedQuaternionCompositionIs32MulAnd116Add) {
   const rot::Quaternion<C> q = counted(kQ), p = counted(kP);
   rot::CountScope scope;
   const rot::Quaternion<C> qp = rot::compose(q, p);
   rot::OpCounts want;
-  want.mul = 16;
-  want.add = 12;
+  want.mul = 32;
+  want.add = 116;
   EXPECT_EQ(scope.counts(), want);
   const rot::Quaternion<double> ref = rot::compose(kQ, kP);
   EXPECT_EQ(qp.w.value(), ref.w);

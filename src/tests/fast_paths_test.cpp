@@ -311,6 +311,62 @@ TEST(FastPaths, laneRotateMatchesTheScalarCompensatedFormBitForBit) {
 #endif
 }
 
+// The Hamilton product in double (operator*, compose) takes the compensated product in AVX
+// lanes where the CPU has AVX2 and FMA (compensated.hpp, hamilton): bit for bit the scalar
+// compensated form, and within ½ε of the exact product in 2-norm relative to |p||q| = |pq|:
+// Dot2 with four terms errs by ≤ u|r_k| + γ₄²Σ_i|p_i q_j| per component (Ogita, Rump & Oishi
+// 2005, Theorem 4.3), Σ_i|p_i q_j| ≤ |p||q| (Cauchy–Schwarz), so the 2-norm error is
+// ≤ u|pq| + 2γ₄²|p||q|, u = ε/2 and γ₄² ≈ 16u². Non-unit quaternions at many scales; out of
+// range (components above 2^500, infinities) operator* is the plain product, never a NaN.
+TEST(FastPaths, laneHamiltonProductMatchesTheScalarCompensatedFormBitForBit) {
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (!rot::detail::compensated::avx2::available) GTEST_SKIP() << "this CPU has no AVX2 and FMA";
+  std::mt19937_64 rng(20261224);
+  std::uniform_int_distribution<int> scale(-60, 60);
+  long mismatches = 0, not_operator = 0;
+  double worst = 0;
+  for (int n = 0; n < 200000; ++n) {
+    rot::Quaternion<double> a = rot::random_rotation<double>(rng), b = rot::random_rotation<double>(rng);
+    if (n % 4 == 1) a = random_quaternion<double>(rng, -2.0, 2.0) * std::ldexp(1.0, scale(rng));
+    if (n % 4 == 2) b = random_quaternion<double>(rng, -2.0, 2.0) * std::ldexp(1.0, scale(rng));
+    const double p[4] = {a.w, a.x, a.y, a.z}, q[4] = {b.w, b.x, b.y, b.z};
+    double lanes[4], scalar[4];
+    rot::detail::compensated::avx2::hamilton(p, q, lanes);
+    rot::detail::compensated::hamilton(p, q, scalar);
+    const rot::Quaternion<double> op = a * b;
+    const double ops[4] = {op.w, op.x, op.y, op.z};
+    for (int i = 0; i < 4; ++i) {
+      if (!(lanes[i] == scalar[i])) ++mismatches;
+      if (!(ops[i] == lanes[i])) ++not_operator;
+    }
+    if (n % 50 == 0) {
+      using M = rot_test::mpfr_256;
+      const rot::Quaternion<M> e = lecture::hamilton(rot::Quaternion<M>{M(a.w), M(a.x), M(a.y), M(a.z)},
+                                                     rot::Quaternion<M>{M(b.w), M(b.x), M(b.y), M(b.z)});
+      const M ea[4] = {e.w, e.x, e.y, e.z};
+      M err2 = 0, ref2 = 0;
+      for (int i = 0; i < 4; ++i) {
+        err2 += (M(lanes[i]) - ea[i]) * (M(lanes[i]) - ea[i]);
+        ref2 += ea[i] * ea[i];
+      }
+      worst = std::max(worst, double(sqrt(err2 / ref2)) / std::numeric_limits<double>::epsilon());
+    }
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_EQ(not_operator, 0);
+  EXPECT_LE(worst, 0.51);
+  // Out of the compensated range: the plain product's value, finite or infinite, not a NaN.
+  const double inf = std::numeric_limits<double>::infinity();
+  const rot::Quaternion<double> big{0x1p600, 1, 0, 0}, unit{0.5, 0.5, 0.5, 0.5}, with_inf{inf, 0, 0, 0};
+  EXPECT_EQ(big * unit, rot::detail::hamilton_plain(big, unit));
+  const rot::Quaternion<double> r = with_inf * unit;
+  EXPECT_EQ(r, rot::detail::hamilton_plain(with_inf, unit));
+  EXPECT_TRUE(std::isinf(r.w) && std::isinf(r.x) && std::isinf(r.y) && std::isinf(r.z));
+#else
+  GTEST_SKIP() << "x86-64 with GCC only";
+#endif
+}
+
 // slerp's compensated blend (a0·k) q0 + (b0·k) q1 in AVX lanes (compensated.hpp): bit for bit
 // the scalar form, and within the ½ε of one rounding per component (relative to the blend's
 // 2-norm, plus second-order terms) of the exact value in 256-bit MPFR. Weights as slerp forms

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "accuracy/mp.hpp"
+#include "lecture/forms.hpp"
 #include "rot/rot.hpp"
 #include "rot/euler.hpp"
 
@@ -361,7 +362,9 @@ void slerp_inputs(std::mt19937_64& rng, Kind kind, long double d, rot::Quaternio
   if (kind == Kind::uniform) {
     q1 = rot::random_rotation<S>(rng);
   } else {
-    q1 = q0 * rotation_near<S>(rng, Kind::zero, d, false);
+    // The inputs are drawn with the plain product, not the library's (compensated in double),
+    // so that the streams do not depend on the code under test.
+    q1 = lecture::hamilton(q0, rotation_near<S>(rng, Kind::zero, d, false));
     if (kind == Kind::antipodal) q1 = -q1;
   }
   t = uniform<S>(rng);

@@ -187,7 +187,9 @@ void pair_near(std::mt19937_64& rng, Kind kind, long double d, rot::Quaternion<S
     q1 = rot::random_rotation<S>(rng);
     return;
   }
-  q1 = q0 * rotation_near<S>(rng, kind, d);
+  // The inputs are drawn with the plain product, not the library's (compensated in double),
+  // so that the streams do not depend on the code under test.
+  q1 = lecture::hamilton(q0, rotation_near<S>(rng, kind, d));
 }
 
 template <class S>

@@ -31,6 +31,7 @@
 #include "drift/policy.hpp"
 #include "drift/reference.hpp"
 #include "drift/steps.hpp"
+#include "lecture/forms.hpp"
 #include "rot/distance.hpp"
 #include "rot/orthonormalize.hpp"
 
@@ -457,6 +458,21 @@ std::optional<std::vector<State>> reference_pass(const Config& c, const Family& 
   return out;
 }
 
+// One step of a chain under test: the matrix product (rot::compose), and for quaternions the
+// plain Hamilton product, 16 multiplications and 12 additions each rounded (lecture::hamilton):
+// the product Eigen and glm compute, whose drift this study measures. rot::compose of two
+// quaternions is compensated in double (within the correctly rounded floor per step,
+// studies/accuracy, compose_quaternion) and so drifts less than the double chains here; in
+// float and long double it is this plain product.
+template <class S>
+Mat3<S> chain_product(const Mat3<S>& a, const Mat3<S>& b) {
+  return compose(a, b);
+}
+template <class S>
+Quaternion<S> chain_product(const Quaternion<S>& a, const Quaternion<S>& b) {
+  return lecture::hamilton(a, b);
+}
+
 // The chain under test of policy k in S, resumed likewise; returns its states at the
 // checkpoints, promoted exactly.
 template <class S, class X, class State>
@@ -485,7 +501,7 @@ std::optional<std::vector<State>> chain_pass(const Config& c, const Family& f, F
       n0, c.steps, cps,
       [&](std::int64_t n) {
         if (n == 1) x = next();
-        else x = compose(x, next());
+        else x = chain_product(x, next());
         apply_policy(p, n, x);
       },
       [&] { out.push_back(promote(x)); },

@@ -20,6 +20,7 @@
 #include "common/interrupt.hpp"
 #include "common/parallel.hpp"
 #include "common/study_io.hpp"
+#include "lecture/forms.hpp"
 #include "rot/convert.hpp"
 #include "rot/matrix.hpp"
 #include "rot/quaternion.hpp"
@@ -131,14 +132,19 @@ Measure run_trial(Kind kind, Variant variant, const std::vector<Quaternion<S>>& 
       m = variant == Variant::none ? m * transpose(mi) : variant == Variant::lost_conjugate ? m * mi : transpose(mi) * m;
     return measure(m);
   }
+  // The quaternion products are the plain Hamilton product (lecture::hamilton: 16
+  // multiplications and 12 additions, each rounded), as Reynolds' and the peers' code computes
+  // them; rot's operator* is compensated in double (quaternion.hpp) and is not what his arrays
+  // measure.
+  const auto mul = [](const Quaternion<S>& a, const Quaternion<S>& b) { return lecture::hamilton(a, b); };
   Quaternion<S> q{S(1), S(0), S(0), S(0)};
   const bool norm = kind == Kind::quaternion_norm;
   for (const auto& r : R) {
-    q = r * q;
+    q = mul(r, q);
     if (norm) q = normalize(q);
   }
   for (const auto& r : R) {
-    q = variant == Variant::none ? q * conjugate(r) : variant == Variant::lost_conjugate ? q * r : conjugate(r) * q;
+    q = variant == Variant::none ? mul(q, conjugate(r)) : variant == Variant::lost_conjugate ? mul(q, r) : mul(conjugate(r), q);
     if (norm) q = normalize(q);
   }
   return measure(q);

@@ -109,16 +109,18 @@ TEST(AccuracyStudy, doubleErrorsMeetTheGoalWhereTheLibraryMeetsIt) {
   // there, printed above and not asserted: the formulas as written, outside the library
   // (src/lecture/forms.hpp): lecture::rotate_sandwich and lecture::rotate_fast (issue 19), and
   // the lecture's literal SLERP forms lecture::slerp_sine and lecture::slerp_power, kept as
-  // the claims' counter-examples (C18, C19). Nor compose_quaternion (added with compose_matrix
-  // and normalize, the issue's kernels): the plain Hamilton product is 4.0u at 10^5 inputs in
-  // double against a floor of 1.58u (issue 19, open).
+  // the claims' counter-examples (C18, C19). compose_quaternion (added with compose_matrix and
+  // normalize, the issue's kernels) meets it since the compensated Hamilton product
+  // (compensated.hpp, hamilton); the plain product, lecture::hamilton, was 4.0u at 10^5 inputs
+  // in double against a floor of 1.58u.
   std::set<std::pair<std::string, std::string>> expected_met;
   for (const char* op : {"quaternion_to_matrix", "matrix_to_quaternion", "quaternion_to_axis_angle",
                          "axis_angle_to_quaternion", "quaternion_to_rotation_vector", "rotation_vector_to_quaternion",
                          "matrix_to_axis_angle", "axis_angle_to_matrix", "matrix_to_rotation_vector",
                          "rotation_vector_to_matrix", "quaternion_log", "quaternion_exp", "angular_distance_quaternion",
                          "angular_distance_matrix", "rotation_angle_quaternion", "rotation_angle_matrix", "rotate_matrix",
-                         "rotate_quaternion", "rotate_rodrigues", "slerp", "compose_matrix", "normalize"})
+                         "rotate_quaternion", "rotate_rodrigues", "slerp", "compose_quaternion", "compose_matrix",
+                         "normalize"})
     expected_met.insert({op, "rot"});
   expected_met.insert({"quaternion_to_matrix", "unit"});
   for (const char* seq : {"XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ", "XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"})
