@@ -73,7 +73,7 @@ inline Data read(const nlohmann::json& b) {
 // The benchmark's operations in the order of its README's table, and its input patterns in
 // the order the README describes them; names not listed follow, alphabetically.
 inline const std::vector<std::string>& op_order() {
-  static const std::vector<std::string> o = {"quat_mul",        "mat_mul",     "mat_vec",           "quat_rotate_sandwich",
+  static const std::vector<std::string> o = {"quat_mul",        "quat_mul_plain", "mat_mul",     "mat_vec",           "quat_rotate_sandwich",
                                              "quat_rotate_fast", "quat_rotate", "axis_angle_rotate", "quat_to_mat", "mat_to_quat",
                                              "slerp",           "normalize",        "normalize_near_unit",
                                              "euler_from_quat", "euler_from_mat"};
@@ -158,6 +158,7 @@ struct AccuracyPair {
 };
 inline const std::vector<AccuracyPair>& accuracy_pairs() {
   static const std::vector<AccuracyPair> p = {{"quat_mul", "compose_quaternion", ""},
+                                              {"quat_mul_plain", "", ""},
                                               {"mat_mul", "compose_matrix", ""},
                                               {"mat_vec", "rotate_matrix", ""},
                                               {"quat_rotate_sandwich", "rotate_sandwich", ""},

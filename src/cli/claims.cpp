@@ -171,12 +171,15 @@ Decision decide_c27(Evidence& e) {
   };
   std::vector<Pattern> patterns;
   for (const char* mode : {"throughput", "latency", "window"}) {
-    Pattern p{mode, e.bench_ns("quat_mul", "rot", "double", mode), e.bench_ns("mat_mul", "rot", "double", mode),
+    // The lecture's formulas, as counted: the plain Hamilton product (quat_mul_plain,
+    // lecture::hamilton; rot::compose, quat_mul, is compensated in double) and the fast form of
+    // the rotation (quat_rotate_fast, lecture::rotate_fast).
+    Pattern p{mode, e.bench_ns("quat_mul_plain", "rot", "double", mode), e.bench_ns("mat_mul", "rot", "double", mode),
               e.bench_ns("quat_rotate_fast", "rot", "double", mode), e.bench_ns("mat_vec", "rot", "double", mode),
               e.bench_ns("quat_rotate_sandwich", "rot", "double", mode)};
     if (p.qm && p.mm && p.qf && p.mv) patterns.push_back(p);
     else if (mode == std::string("throughput"))
-      return {Verdict::not_measured, "bench.json lacks quat_mul, mat_mul, mat_vec or quat_rotate_fast (rot, double, throughput): run make bench"};
+      return {Verdict::not_measured, "bench.json lacks quat_mul_plain, mat_mul, mat_vec or quat_rotate_fast (rot, double, throughput): run make bench"};
   }
   const Costs k = measure_costs();
   e.measured("compose, matrix: mul + add on Counted<double>", static_cast<double>(k.compose_m.mul + k.compose_m.add));
@@ -184,7 +187,7 @@ Decision decide_c27(Evidence& e) {
   e.measured("rotate, matrix: mul + add", static_cast<double>(k.rotate_m.mul + k.rotate_m.add));
   e.measured("rotate, quaternion fast form: mul + add", static_cast<double>(k.rotate_fast.mul + k.rotate_fast.add));
   bool compose_faster = true, rotate_faster = true;
-  std::string t = fmt::format("make bench (rot, double, median ns per operation; counted: composing {} as quaternions vs {} as matrices, "
+  std::string t = fmt::format("make bench (rot, double, median ns per operation; the plain Hamilton product, quat_mul_plain; counted: composing {} as quaternions vs {} as matrices, "
                               "rotating a vector {} by a quaternion (fast form) vs {} by a matrix)",
                               counts_text(k.compose_q), counts_text(k.compose_m), counts_text(k.rotate_fast), counts_text(k.rotate_m));
   for (const Pattern& p : patterns) {

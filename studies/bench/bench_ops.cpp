@@ -117,7 +117,8 @@ struct RotImpl {
   static V v(const Vec3<double>& d) { return {S(d.x), S(d.y), S(d.z)}; }
   static AA aa(const Vec3<double>& axis, double angle) { return {v(axis), S(angle)}; }
 
-  static Q qmul(const Q& a, const Q& b) { return compose(a, b); }
+  static Q qmul(const Q& a, const Q& b) { return compose(a, b); }  // compensated in double
+  static Q qmul_plain(const Q& a, const Q& b) { return lecture::hamilton(a, b); }  // the peers' product
   static M mmul(const M& a, const M& b) { return compose(a, b); }
   static V mv(const M& a, const V& x) { return rotate(a, x); }
   static V sandwich(const Q& a, const V& x) { return lecture::rotate_sandwich(a, x); }
@@ -176,6 +177,7 @@ struct EigenImpl {
   static AA aa(const Vec3<double>& axis, double angle) { return AA(S(angle), v(axis)); }
 
   static Q qmul(const Q& a, const Q& b) { return a * b; }
+  static Q qmul_plain(const Q& a, const Q& b) { return a * b; }  // the same product: timed again beside rot's plain one
   static M mmul(const M& a, const M& b) { return a * b; }
   static V mv(const M& a, const V& x) { return a * x; }
   static V sandwich(const Q& a, const V& x) {
@@ -241,6 +243,7 @@ struct GlmImpl {
   static AA aa(const Vec3<double>& axis, double angle) { return {v(axis), S(angle)}; }
 
   static Q qmul(const Q& a, const Q& b) { return a * b; }
+  static Q qmul_plain(const Q& a, const Q& b) { return a * b; }  // the same product: timed again beside rot's plain one
   static M mmul(const M& a, const M& b) { return a * b; }
   static V mv(const M& a, const V& x) { return a * x; }
   static V sandwich(const Q& a, const V& x) {
@@ -432,6 +435,9 @@ void register_impl() {
       "quat_mul", [](const P& p, std::size_t i) { return I::qmul(p.qa[i], p.qb[i]); },
       [](benchmark::State& s, const P& p) { chain(s, p.qa[0], [&](const Q& x, std::size_t i) { return I::qmul(x, p.qb[i]); }); });
   add_op<I, S>(
+      "quat_mul_plain", [](const P& p, std::size_t i) { return I::qmul_plain(p.qa[i], p.qb[i]); },
+      [](benchmark::State& s, const P& p) { chain(s, p.qa[0], [&](const Q& x, std::size_t i) { return I::qmul_plain(x, p.qb[i]); }); });
+  add_op<I, S>(
       "mat_mul", [](const P& p, std::size_t i) { return I::mmul(p.ma[i], p.mb[i]); },
       [](benchmark::State& s, const P& p) { chain(s, p.ma[0], [&](const M& x, std::size_t i) { return I::mmul(x, p.mb[i]); }); });
   add_op<I, S>(
@@ -579,6 +585,7 @@ int validate_impl() {
   const std::string tag = std::string("/") + I::name + "/" + scalar_name<S>();
   int bad = 0;
   bad += check("quat_mul" + tag, bound, [&](std::size_t i) { return distance(I::lq(I::qmul(p.qa[i], p.qb[i])), r.qmul[i]); });
+  bad += check("quat_mul_plain" + tag, bound, [&](std::size_t i) { return distance(I::lq(I::qmul_plain(p.qa[i], p.qb[i])), r.qmul[i]); });
   bad += check("mat_mul" + tag, bound, [&](std::size_t i) { return distance(I::lm(I::mmul(p.ma[i], p.mb[i])), r.mmul[i]); });
   bad += check("mat_vec" + tag, bound, [&](std::size_t i) { return distance(I::lv(I::mv(p.ma[i], p.v[i])), r.mv[i]); });
   bad += check("quat_rotate_sandwich" + tag, bound,

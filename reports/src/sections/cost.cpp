@@ -109,7 +109,8 @@ BenchData read_bench(const Json& b) { return bench::read(b); }
 // The operation counts (opcount.json) of rot's code behind a benchmarked operation.
 std::pair<std::string, std::string> opcount_key_of(const std::string& op) {
   static const std::map<std::string, std::pair<std::string, std::string>> m = {
-      {"quat_mul", {"compose", "quaternion"}},
+      {"quat_mul", {"compose", "quaternion-compensated"}},
+      {"quat_mul_plain", {"compose", "quaternion"}},
       {"mat_mul", {"compose", "matrix"}},
       {"mat_vec", {"rotate", "matrix"}},
       {"quat_rotate_sandwich", {"rotate", "quaternion-sandwich"}},

@@ -367,7 +367,7 @@ TEST_F(ProveEvidence, c27NeedsQuaternionsFasterInEveryPattern) {
     std::ifstream in(d / "bench.json");
     nlohmann::json b = nlohmann::json::parse(in);
     for (const auto& [op, ns] : std::vector<std::pair<std::string, double>>{
-             {"quat_mul", 6.0}, {"mat_mul", 5.0}, {"quat_rotate_fast", 3.0}, {"mat_vec", 2.0}}) {
+             {"quat_mul_plain", 6.0}, {"mat_mul", 5.0}, {"quat_rotate_fast", 3.0}, {"mat_vec", 2.0}}) {
       const std::string run_name = op + "/rot/double/window";
       b["benchmarks"].push_back({{"name", run_name + "_median"}, {"run_name", run_name}, {"run_type", "aggregate"},
                                  {"aggregate_name", "median"}, {"real_time", ns}, {"cpu_time", ns}, {"time_unit", "ns"}, {"ns_per_op", ns}});
