@@ -157,9 +157,9 @@ struct AccuracyPair {
   const char *bench, *library, *peers;
 };
 inline const std::vector<AccuracyPair>& accuracy_pairs() {
-  static const std::vector<AccuracyPair> p = {{"quat_mul", "compose_quaternion", ""},
+  static const std::vector<AccuracyPair> p = {{"quat_mul", "compose_quaternion", "peers_compose_quaternion"},
                                               {"quat_mul_plain", "", ""},
-                                              {"mat_mul", "compose_matrix", ""},
+                                              {"mat_mul", "compose_matrix", "peers_compose_matrix"},
                                               {"mat_vec", "rotate_matrix", ""},
                                               {"quat_rotate_sandwich", "rotate_sandwich", ""},
                                               {"quat_rotate_fast", "rotate_fast", "peers_rotate_fast"},

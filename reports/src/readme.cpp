@@ -219,6 +219,7 @@ std::string accuracy_peers_table(const Dataset& d) {
   // The floor of a peers_ op: its own correctly-rounded rows, else those of the library op
   // whose inputs it shares (studies/accuracy/ops_peers.cpp).
   static const std::map<std::string, std::string> shares = {
+      {"peers_compose_quaternion", "compose_quaternion"}, {"peers_compose_matrix", "compose_matrix"},
       {"peers_quaternion_to_matrix", "quaternion_to_matrix"}, {"peers_matrix_to_quaternion", "matrix_to_quaternion"},
       {"peers_slerp", "slerp"}, {"peers_rotate_axis_angle", "rotate_rodrigues"}, {"peers_rotate_fast", "rotate_fast"},
       {"peers_quaternion_to_euler_ZYX", "quaternion_to_euler_ZYX"}, {"peers_matrix_to_euler_XYZ", "matrix_to_euler_XYZ"}};

@@ -288,8 +288,8 @@ ROT_AVX2_FMA inline void weighted_sum(double a0, double b0, double k, const doub
 }
 // hamilton above with the four components in the lanes, operation for operation: lane k of
 // the products of p_i by row i of q (permuted and signed by exact shuffles and sign flips).
-ROT_AVX2_FMA inline void hamilton(const double (&p4)[4], const double (&q4)[4], double (&r4)[4]) {
-  const __m256d q = _mm256_loadu_pd(q4);
+// q is (w, x, y, z) in one register, p4 the four components in memory (broadcast from there).
+ROT_AVX2_FMA inline __m256d hamilton_lanes(const double* p4, __m256d q) {
   const __m256d swap_pairs = _mm256_permute_pd(q, 0b0101);     // (x, w, z, y)
   const __m256d swap_halves = _mm256_permute2f128_pd(q, q, 1);  // (y, z, w, x)
   const __m256d reversed = _mm256_permute_pd(swap_halves, 0b0101);  // (z, y, x, w)
@@ -307,7 +307,26 @@ ROT_AVX2_FMA inline void hamilton(const double (&p4)[4], const double (&q4)[4], 
   const Lanes s = avx2::exact_sum(s01.hi, s23.hi);
   const __m256d err = _mm256_add_pd(_mm256_add_pd(_mm256_add_pd(e0, e1), _mm256_add_pd(e2, e3)),
                                     _mm256_add_pd(_mm256_add_pd(s01.lo, s23.lo), s.lo));
-  _mm256_storeu_pd(r4, _mm256_add_pd(s.hi, err));
+  return _mm256_add_pd(s.hi, err);
+}
+ROT_AVX2_FMA inline void hamilton(const double (&p4)[4], const double (&q4)[4], double (&r4)[4]) {
+  _mm256_storeu_pd(r4, hamilton_lanes(p4, _mm256_loadu_pd(q4)));
+}
+// operator*'s double path in one call, on the quaternions' own storage (p4, q4: four
+// contiguous doubles w, x, y, z): in_product_range's test (every |p_i|, |q_i| ≤ 2^500, false
+// for a NaN) in the lanes, then hamilton_lanes into r4. False, r4 untouched, out of range.
+// Why not the arrays above: copying p and q into local arrays for the call (two 16-byte stores
+// each, then a 32-byte load, which store forwarding cannot serve) and a scalar range test of
+// 8 andpd, 6 maxsd and 2 comisd cost more than the kernel (studies/bench, quat_mul).
+ROT_AVX2_FMA inline bool product_in_range(const double* p4, const double* q4, double* r4) {
+  const __m256d q = _mm256_loadu_pd(q4), p = _mm256_loadu_pd(p4);
+  const __m256d magnitude = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffff));
+  const __m256d limit = _mm256_set1_pd(0x1p500);
+  const __m256d ok = _mm256_and_pd(_mm256_cmp_pd(_mm256_and_pd(p, magnitude), limit, _CMP_LE_OQ),
+                                   _mm256_cmp_pd(_mm256_and_pd(q, magnitude), limit, _CMP_LE_OQ));
+  if (__builtin_expect(_mm256_movemask_pd(ok) != 0xF, 0)) return false;
+  _mm256_storeu_pd(r4, hamilton_lanes(p4, q));
+  return true;
 }
 #undef ROT_AVX2_FMA
 }  // namespace avx2

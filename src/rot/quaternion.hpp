@@ -74,17 +74,20 @@ template <Scalar S>
 inline Quaternion<S> operator*(const Quaternion<S>& p, const Quaternion<S>& q) {
   if constexpr (detail::dd::is_binary64_v<S>) {
     namespace c = detail::compensated;
+#if defined(__x86_64__) && defined(__GNUC__)
+    if constexpr (std::is_same_v<S, double>) {
+      if (__builtin_expect(c::avx2::available, 1)) {
+        // The lanes read p and q where they are (w, x, y, z contiguous, asserted below).
+        static_assert(std::is_standard_layout_v<Quaternion<double>> && sizeof(Quaternion<double>) == 4 * sizeof(double));
+        Quaternion<double> r;
+        if (__builtin_expect(c::avx2::product_in_range(&p.w, &q.w, &r.w), 1)) return r;
+        return detail::hamilton_plain(p, q);
+      }
+    }
+#endif
     if (c::in_product_range(detail::max_abs(p), detail::max_abs(q))) {
       const S pa[4] = {p.w, p.x, p.y, p.z}, qa[4] = {q.w, q.x, q.y, q.z};
       S r[4];
-#if defined(__x86_64__) && defined(__GNUC__)
-      if constexpr (std::is_same_v<S, double>) {
-        if (__builtin_expect(c::avx2::available, 1)) {
-          c::avx2::hamilton(pa, qa, r);
-          return {r[0], r[1], r[2], r[3]};
-        }
-      }
-#endif
       c::hamilton(pa, qa, r);
       return {r[0], r[1], r[2], r[3]};
     }

@@ -23,6 +23,7 @@
 #include <limits>
 #include <random>
 #include <type_traits>
+#include <utility>
 
 namespace {
 
@@ -362,6 +363,39 @@ TEST(FastPaths, laneHamiltonProductMatchesTheScalarCompensatedFormBitForBit) {
   const rot::Quaternion<double> r = with_inf * unit;
   EXPECT_EQ(r, rot::detail::hamilton_plain(with_inf, unit));
   EXPECT_TRUE(std::isinf(r.w) && std::isinf(r.x) && std::isinf(r.y) && std::isinf(r.z));
+  // The range test is in the lanes (avx2::product_in_range): each component of either factor,
+  // in turn, just above 2^500 takes the plain product, at 2^500 the compensated one, and a NaN
+  // in any of them gives the plain product's NaNs, where they are.
+  const double above = std::nextafter(0x1p500, inf), nan = std::numeric_limits<double>::quiet_NaN();
+  // Terms of one magnitude with cancellation, so that the plain and compensated products
+  // differ in every case (checked: the test tells the two paths apart).
+  const double y[4] = {0.37, 0.61, -0.23, 0.53};
+  for (int lane = 0; lane < 4; ++lane)
+    for (const bool first : {true, false}) {
+      double x[4] = {0.3 * 0x1p500, -0.7 * 0x1p500, 0.11 * 0x1p500, 0.9 * 0x1p500};
+      x[lane] = above;
+      rot::Quaternion<double> big_q{x[0], x[1], x[2], x[3]}, other{y[0], y[1], y[2], y[3]};
+      if (!first) std::swap(big_q, other);
+      const rot::Quaternion<double> plain_big = rot::detail::hamilton_plain(big_q, other);
+      EXPECT_EQ(big_q * other, plain_big) << lane << first;
+      double c_big[4];
+      first ? rot::detail::compensated::hamilton(x, y, c_big) : rot::detail::compensated::hamilton(y, x, c_big);
+      EXPECT_NE(plain_big, (rot::Quaternion<double>{c_big[0], c_big[1], c_big[2], c_big[3]})) << lane << first;
+      x[lane] = 0x1p500;
+      double compensated[4];
+      first ? rot::detail::compensated::hamilton(x, y, compensated) : rot::detail::compensated::hamilton(y, x, compensated);
+      const rot::Quaternion<double> xq{x[0], x[1], x[2], x[3]}, yq{y[0], y[1], y[2], y[3]};
+      EXPECT_EQ(first ? xq * yq : yq * xq, (rot::Quaternion<double>{compensated[0], compensated[1], compensated[2], compensated[3]}))
+          << lane << first;
+      x[lane] = nan;
+      const rot::Quaternion<double> nq{x[0], x[1], x[2], x[3]};
+      const rot::Quaternion<double> got = first ? nq * unit : unit * nq;
+      const rot::Quaternion<double> plain = first ? rot::detail::hamilton_plain(nq, unit) : rot::detail::hamilton_plain(unit, nq);
+      EXPECT_EQ(std::isnan(got.w), std::isnan(plain.w)) << lane << first;
+      EXPECT_EQ(std::isnan(got.x), std::isnan(plain.x)) << lane << first;
+      EXPECT_EQ(std::isnan(got.y), std::isnan(plain.y)) << lane << first;
+      EXPECT_EQ(std::isnan(got.z), std::isnan(plain.z)) << lane << first;
+    }
 #else
   GTEST_SKIP() << "x86-64 with GCC only";
 #endif

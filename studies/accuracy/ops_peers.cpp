@@ -59,6 +59,8 @@ struct EigenPeer {
 
   // The bench adapter's calls.
   static rot::Quaternion<S> normalize(const rot::Quaternion<S>& q) { return out(in(q).normalized()); }
+  static rot::Quaternion<S> qmul(const rot::Quaternion<S>& a, const rot::Quaternion<S>& b) { return out(Q(in(a) * in(b))); }
+  static rot::Mat3<S> mmul(const rot::Mat3<S>& a, const rot::Mat3<S>& b) { return out(M(in(a) * in(b))); }
   static rot::Mat3<S> q2m(const rot::Quaternion<S>& q) { return out(M(in(q).toRotationMatrix())); }
   static rot::Quaternion<S> m2q(const rot::Mat3<S>& m) { return out(Q(in(m))); }
   static rot::Quaternion<S> slerp(const rot::Quaternion<S>& a, const rot::Quaternion<S>& b, const S& t) {
@@ -113,6 +115,8 @@ struct GlmPeer {
   static rot::Vec3<S> out(const V& v) { return {v.x, v.y, v.z}; }
 
   static rot::Quaternion<S> normalize(const rot::Quaternion<S>& q) { return out(glm::normalize(in(q))); }
+  static rot::Quaternion<S> qmul(const rot::Quaternion<S>& a, const rot::Quaternion<S>& b) { return out(in(a) * in(b)); }
+  static rot::Mat3<S> mmul(const rot::Mat3<S>& a, const rot::Mat3<S>& b) { return out(in(a) * in(b)); }
   static rot::Mat3<S> q2m(const rot::Quaternion<S>& q) { return out(glm::mat3_cast(in(q))); }
   static rot::Quaternion<S> m2q(const rot::Mat3<S>& m) { return out(glm::quat_cast(in(m))); }
   static rot::Quaternion<S> slerp(const rot::Quaternion<S>& a, const rot::Quaternion<S>& b, const S& t) {
@@ -228,6 +232,31 @@ Errors library_normalize(std::mt19937_64& rng, Kind kind, long double d) {
   Errors out;
   out.e[0] = guarded([&] { return normalize_error(rot::normalize(q), ref); });
   out.e[1] = guarded([&] { return normalize_error(down<S>(ref), ref); });
+  return out;
+}
+
+// The inputs of compose_quaternion (ops_conversions.cpp), its streams: rot::compose(p, q)
+// (compensated in double) against Eigen's and glm's p * q, the plain 16 products and 12 sums.
+template <class S>
+Errors peers_compose_quaternion(std::mt19937_64& rng, Kind kind, long double d) {
+  const rot::Quaternion<S> p = rotation_near<S>(rng, kind, d), q = rotation_near<S>(rng, kind, d);
+  const rot::Quaternion<Mp> ref = rot::compose(promote(p), promote(q));
+  Errors out;
+  out.e[0] = guarded([&] { return rotation_error(rot::compose(p, q), ref); });
+  out.e[1] = guarded([&] { return rotation_error(EigenPeer<S>::qmul(p, q), ref); });
+  out.e[2] = guarded([&] { return rotation_error(GlmPeer<S>::qmul(p, q), ref); });
+  return out;
+}
+
+// The inputs of compose_matrix: rot::compose(A, B) against Eigen's and glm's A * B.
+template <class S>
+Errors peers_compose_matrix(std::mt19937_64& rng, Kind kind, long double d) {
+  const rot::Mat3<S> a = rot::to_matrix(rotation_near<S>(rng, kind, d)), b = rot::to_matrix(rotation_near<S>(rng, kind, d));
+  const rot::Mat3<Mp> ref = rot::compose(promote(a), promote(b));
+  Errors out;
+  out.e[0] = guarded([&] { return rotation_error(rot::compose(a, b), ref); });
+  out.e[1] = guarded([&] { return rotation_error(EigenPeer<S>::mmul(a, b), ref); });
+  out.e[2] = guarded([&] { return rotation_error(GlmPeer<S>::mmul(a, b), ref); });
   return out;
 }
 
@@ -382,6 +411,8 @@ void add_peer_ops(std::vector<OpDesc>& ops) {
     ops.push_back(std::move(d));
   }
   add("peers_normalize", "", normalize_regimes, ROT_ACC_PEER_EVALS(peers_normalize));
+  add("peers_compose_quaternion", "compose_quaternion", rotation_regimes, ROT_ACC_PEER_EVALS(peers_compose_quaternion));
+  add("peers_compose_matrix", "compose_matrix", rotation_regimes, ROT_ACC_PEER_EVALS(peers_compose_matrix));
   add("peers_quaternion_to_matrix", "quaternion_to_matrix", rotation_regimes,
       ROT_ACC_PEER_EVALS(peers_quaternion_to_matrix));
   add("peers_matrix_to_quaternion", "matrix_to_quaternion", rotation_regimes,

@@ -50,13 +50,13 @@ const std::string kScalars[] = {"float", "double", "long-double"};
 TEST(AccuracyPeers, everyPeerOperationRunsInEveryScalarAndRegimeWithFiniteErrors) {
   const acc::Result& r = peers_quick();
   EXPECT_FALSE(r.interrupted);
-  EXPECT_EQ(r.operations, 8u);
+  EXPECT_EQ(r.operations, 10u);
   EXPECT_EQ(r.inputs_per_operation, 600u);
   const auto m = index_rows(r);
   std::set<std::pair<std::string, std::string>> op_regimes;
   for (const auto& row : r.rows)
     if (row.regime != "all") op_regimes.insert({row.operation, row.regime});
-  EXPECT_EQ(op_regimes.size(), 3u + 4 * 5 + 2 * 2);  // normalize 3, five ops with 4 regimes, Euler 2
+  EXPECT_EQ(op_regimes.size(), 3u + 4 * 7 + 2 * 2);  // normalize 3, seven ops with 4 regimes, Euler 2
   for (const auto& [op, regime] : op_regimes)
     for (const auto& s : kScalars)
       for (const std::string alg : {"rot", "eigen", "glm", "correctly-rounded"}) {
@@ -93,6 +93,8 @@ TEST(AccuracyPeers, peerOperationsAreOutsideTheFourUGoal) {
 // taken there to the nearer of the two equivalent triples).
 TEST(AccuracyPeers, peerOperationsSeeTheLibraryOperationsInputs) {
   const std::pair<const char*, const char*> pairs[] = {{"slerp", "peers_slerp"},
+                                                      {"compose_quaternion", "peers_compose_quaternion"},
+                                                      {"compose_matrix", "peers_compose_matrix"},
                                                       {"matrix_to_euler_XYZ", "peers_matrix_to_euler_XYZ"}};
   for (const auto& [lib, peer] : pairs) {
     acc::Config c = acc::preset_config("quick");

@@ -56,8 +56,8 @@ TEST(AccuracyStudy, quickPresetCoversEveryOperationScalarAndRegime) {
   const acc::Result& r = quick();
   EXPECT_FALSE(r.interrupted);
   // 24 non-Euler operations (ops_conversions.cpp) + normalize (ops_peers.cpp, beside
-  // peers_normalize) + 4 × 12 intrinsic Euler ones + 8 peers_ comparisons (ops_peers.cpp).
-  EXPECT_EQ(r.operations, 24u + 1u + 48u + 8u);
+  // peers_normalize) + 4 × 12 intrinsic Euler ones + 10 peers_ comparisons (ops_peers.cpp).
+  EXPECT_EQ(r.operations, 24u + 1u + 48u + 10u);
   EXPECT_EQ(r.inputs_per_operation, 600u);
   std::set<std::string> ops, scalars;
   for (const auto& row : r.rows) {
