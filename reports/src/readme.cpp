@@ -13,6 +13,7 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <tuple>
 #include <regex>
@@ -145,9 +146,15 @@ std::string accuracy_summary(const Dataset& d) {
   const Json* cpu = json_path(a, "build.machine.cpu");
   const Json* cpus = json_path(a, "build.machine.logical_cpus");
   const GoalCounts goal = goal_counts(a);
+  // The library's algorithms: the goal's entries held to it (not the formulas as written, nor
+  // the peers_ comparisons, whose "rot" may be a lecture form), in every scalar.
+  std::set<std::pair<std::string, std::string>> library;
+  if (const Json* per = json_path(a, "goal.per_operation"); per && per->is_array())
+    for (const auto& g : *per)
+      if (held_to_goal(g)) library.insert({g.value("operation", std::string()), g.value("algorithm", std::string())});
   long long nan_lib = 0;
   for (const auto& r : d.accuracy)
-    if (r.metric == "nan_count" && r.regime != "all" && r.algorithm == "rot") nan_lib += static_cast<long long>(r.value);
+    if (r.metric == "nan_count" && r.regime != "all" && library.count({r.operation, r.algorithm})) nan_lib += static_cast<long long>(r.value);
   return fmt::format(
       "Run of {} (git {}, {}, {}{}): preset {}, {} operations × {} scalars × {} inputs per operation and scalar; {:.0f} s wall. "
       "The goal (double: the worst max over regimes within 2u of the correctly rounded floor's, no NaN) is met by **{} of {}** library algorithms{}; the library's algorithms returned "
@@ -238,6 +245,31 @@ std::string accuracy_peers_table(const Dataset& d) {
     if ((it == w.end() || !it->second.present) && shares.count(op)) it = w.find({"double", shares.at(op), "correctly-rounded"});
     out += fmt::format("| {} | {} | {} | {} | {} |\n", op, cells[0], cells[1], cells[2], it != w.end() && it->second.present ? g3(it->second.max_u) : "–");
   }
+  // Issue 19, item 3 ("never worse than the best peer on the same inputs, near the identity
+  // included"), per regime in double: where rot's largest error is above the better peer's.
+  std::map<std::pair<std::string, std::string>, std::map<std::string, double>> per;  // (op, regime) → algorithm → max u
+  for (const auto& r : d.accuracy)
+    if (r.scalar == "double" && r.regime != "all" && r.metric == "max_u" && r.operation.rfind("peers_", 0) == 0)
+      per[{r.operation, r.regime}][r.algorithm] = r.value;
+  std::vector<std::string> above;
+  std::size_t compared = 0;
+  for (const auto& [key, algs] : per) {
+    const auto rot = algs.find("rot");
+    double best = std::numeric_limits<double>::infinity();
+    std::string who;
+    for (const char* p : {"eigen", "glm"}) {
+      const auto it = algs.find(p);
+      if (it != algs.end() && std::isfinite(it->second) && it->second < best) best = it->second, who = p;
+    }
+    if (rot == algs.end() || who.empty()) continue;
+    ++compared;
+    // peers_rotate_fast's rot is the peers' formula as written (lecture::rotate_fast), not the library's rotate(q, v).
+    if (!(rot->second <= best))
+      above.push_back(fmt::format("{} {} (rot {:.4g}{} against {} {:.4g})", key.first, key.second, rot->second,
+                                  key.first == "peers_rotate_fast" ? ", lecture::rotate_fast" : "", bench::peer_label(who), best));
+  }
+  out += fmt::format("\nIn double, rot's largest error is above the better peer's on the same inputs in {} of {} (operation, regime) pairs{}{}.\n",
+                     above.size(), compared, above.empty() ? "" : ": ", fmt::format("{}", fmt::join(above, "; ")));
   return out;
 }
 
