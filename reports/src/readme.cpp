@@ -269,7 +269,7 @@ std::string accuracy_peers_table(const Dataset& d) {
                                   key.first == "peers_rotate_fast" ? ", lecture::rotate_fast" : "", bench::peer_label(who), best));
   }
   out += fmt::format("\nIn double, rot's largest error is above the better peer's on the same inputs in {} of {} (operation, regime) pairs{}{}.\n",
-                     above.size(), compared, above.empty() ? "" : ": ", fmt::format("{}", fmt::join(above, "; ")));
+                     above.size(), compared, above.empty() ? "" : ": ", fmt::join(above, "; "));
   return out;
 }
 
