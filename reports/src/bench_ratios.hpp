@@ -152,9 +152,12 @@ inline std::vector<std::string> modes(const Data& d) {
 // operation (rot's error in u and the correctly rounded floor) and the peers_ operation (the
 // bench adapters' exact calls in rot, Eigen and glm, on the library operation's inputs);
 // empty where the study has none (normalize_near_unit is one of normalize's regimes, whose
-// per-regime numbers are in studies/accuracy/README.md, not a worst over regimes).
+// per-regime numbers are in studies/accuracy/README.md, not a worst over regimes). algorithm:
+// the library operation's algorithm that the bench times — "unit" for quat_to_mat, whose rot
+// side is to_matrix_unit (the peers' contract: a unit q, no division), not to_matrix.
 struct AccuracyPair {
   const char *bench, *library, *peers;
+  const char* algorithm = "rot";
 };
 inline const std::vector<AccuracyPair>& accuracy_pairs() {
   static const std::vector<AccuracyPair> p = {{"quat_mul", "compose_quaternion", "peers_compose_quaternion"},
@@ -165,7 +168,7 @@ inline const std::vector<AccuracyPair>& accuracy_pairs() {
                                               {"quat_rotate_fast", "rotate_fast", "peers_rotate_fast"},
                                               {"quat_rotate", "rotate_quaternion", "peers_rotate_fast"},
                                               {"axis_angle_rotate", "rotate_rodrigues", "peers_rotate_axis_angle"},
-                                              {"quat_to_mat", "quaternion_to_matrix", "peers_quaternion_to_matrix"},
+                                              {"quat_to_mat", "quaternion_to_matrix", "peers_quaternion_to_matrix", "unit"},
                                               {"mat_to_quat", "matrix_to_quaternion", "peers_matrix_to_quaternion"},
                                               {"slerp", "slerp", "peers_slerp"},
                                               {"normalize", "normalize", "peers_normalize"},

@@ -748,9 +748,9 @@ std::string bench_accuracy_table(const Dataset& d) {
     return it->second.nan ? fmt::format("{} (NaN {})", g3(it->second.max_u), it->second.nan) : g3(it->second.max_u);
   };
   // A formula as written (src/lecture, outside the library: listed beside the goal, not held to it) says so.
-  auto rot_u = [&](const std::string& op) -> std::string {
-    const Json* g = op.empty() ? nullptr : goal_of(d, op, "rot");
-    return u(op, "rot") + (g && !held_to_goal(*g) ? " (as written, not in rot)" : "");
+  auto rot_u = [&](const std::string& op, const std::string& alg) -> std::string {
+    const Json* g = op.empty() ? nullptr : goal_of(d, op, alg);
+    return u(op, alg) + (g && !held_to_goal(*g) ? " (as written, not in rot)" : "");
   };
   auto best_peer = [&](const std::string& op) -> std::string {
     if (op.empty()) return "–";
@@ -780,8 +780,8 @@ std::string bench_accuracy_table(const Dataset& d) {
     const bool benched = std::any_of(o2.begin(), o2.end(), [&](const auto& r) { return r.op == p.bench; });
     if (!benched) continue;
     const std::string lib = p.library;
-    out += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", p.bench, lib.empty() ? "–" : "`" + lib + "`", bench_cell(o2, p.bench, "double"),
-                       bench_cell(o3, p.bench, "double"), rot_u(lib), u(lib, "correctly-rounded"), best_peer(p.peers));
+    out += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", p.bench, lib.empty() ? "–" : "`" + lib + "`" + (std::string(p.algorithm) == "rot" ? "" : fmt::format(" ({})", p.algorithm)), bench_cell(o2, p.bench, "double"),
+                       bench_cell(o3, p.bench, "double"), rot_u(lib, p.algorithm), u(lib, "correctly-rounded"), best_peer(p.peers));
   }
   return out;
 }

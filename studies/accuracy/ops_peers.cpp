@@ -260,13 +260,16 @@ Errors peers_compose_matrix(std::mt19937_64& rng, Kind kind, long double d) {
   return out;
 }
 
-// The inputs of quaternion_to_matrix (ops_conversions.cpp), its streams.
+// The inputs of quaternion_to_matrix (ops_conversions.cpp), its streams. rot's side is the
+// bench's call, to_matrix_unit (the peers' contract: a unit q, no division by |q|²; its errors
+// equal quaternion_to_matrix's "unit" rows), not to_matrix, which also divides by |q|² and
+// so rounds each entry once more (quaternion_to_matrix's "rot" rows).
 template <class S>
 Errors peers_quaternion_to_matrix(std::mt19937_64& rng, Kind kind, long double d) {
   const rot::Quaternion<S> q = rotation_near<S>(rng, kind, d);
   const rot::Mat3<Mp> ref = rot::to_matrix(promote(q));
   Errors out;
-  out.e[0] = guarded([&] { return rotation_error(rot::to_matrix(q), ref); });
+  out.e[0] = guarded([&] { return rotation_error(rot::to_matrix_unit(q), ref); });
   out.e[1] = guarded([&] { return rotation_error(EigenPeer<S>::q2m(q), ref); });
   out.e[2] = guarded([&] { return rotation_error(GlmPeer<S>::q2m(q), ref); });
   return out;

@@ -89,14 +89,17 @@ TEST(AccuracyPeers, peerOperationsAreOutsideTheFourUGoal) {
 }
 
 // A peers_ op reads the streams of the library op it mirrors, so its "rot" rows are the
-// library op's, bit for bit (Euler: the backward error; the angle error differs by design,
-// taken there to the nearer of the two equivalent triples).
+// library op's (for quaternion_to_matrix its "unit" rows: rot's side is to_matrix_unit), bit
+// for bit (Euler: the backward error; the angle error differs by design, taken there to the
+// nearer of the two equivalent triples).
 TEST(AccuracyPeers, peerOperationsSeeTheLibraryOperationsInputs) {
-  const std::pair<const char*, const char*> pairs[] = {{"slerp", "peers_slerp"},
-                                                      {"compose_quaternion", "peers_compose_quaternion"},
-                                                      {"compose_matrix", "peers_compose_matrix"},
-                                                      {"matrix_to_euler_XYZ", "peers_matrix_to_euler_XYZ"}};
-  for (const auto& [lib, peer] : pairs) {
+  // {library operation, peers_ operation, the library operation's algorithm rot's side calls}
+  const std::tuple<const char*, const char*, const char*> pairs[] = {{"slerp", "peers_slerp", "rot"},
+                                                                     {"compose_quaternion", "peers_compose_quaternion", "rot"},
+                                                                     {"compose_matrix", "peers_compose_matrix", "rot"},
+                                                                     {"quaternion_to_matrix", "peers_quaternion_to_matrix", "unit"},
+                                                                     {"matrix_to_euler_XYZ", "peers_matrix_to_euler_XYZ", "rot"}};
+  for (const auto& [lib, peer, lib_alg] : pairs) {
     acc::Config c = acc::preset_config("quick");
     c.only = lib;
     c.samples = 200;
@@ -106,7 +109,7 @@ TEST(AccuracyPeers, peerOperationsSeeTheLibraryOperationsInputs) {
     for (const auto& [key, v] : m) {
       const auto& [s, op, alg, regime, metric] = key;
       if (op != peer || alg != "rot" || metric.rfind("angle", 0) == 0) continue;
-      EXPECT_EQ(v, value(m, s, lib, alg, regime, metric)) << s << " " << peer << " " << alg << " " << regime << " " << metric;
+      EXPECT_EQ(v, value(m, s, lib, lib_alg, regime, metric)) << s << " " << peer << " " << alg << " " << regime << " " << metric;
       ++compared;
     }
     EXPECT_GT(compared, 50u) << peer;

@@ -361,8 +361,9 @@ void bench_accuracy_table(Section& s, const Dataset& d) {
       if (!worst.count({sc, p.peers, "rot"})) continue;
       std::vector<Cell> row{{p.bench, "rowhead"}, {sc}, ratio(p.bench, sc, "throughput"), ratio(p.bench, sc, "worst"),
                             // rot from the library operation (on the peers_ operation's inputs: the same
-                            // streams), which for quat_rotate is rotate(q, v) and not the peers' formula
-                            acc(sc, *p.library ? p.library : p.peers, p.library, "rot"), acc(sc, p.peers, p.library, "eigen"),
+                            // streams), which for quat_rotate is rotate(q, v) and not the peers' formula;
+                            // its algorithm the one the bench times (to_matrix_unit for quat_to_mat)
+                            acc(sc, *p.library ? p.library : p.peers, p.library, *p.library ? p.algorithm : "rot"), acc(sc, p.peers, p.library, "eigen"),
                             acc(sc, p.peers, p.library, "glm")};
       const auto fl = worst.find({sc, p.library, "correctly-rounded"});
       row.push_back({fl == worst.end() || fl->second.regime.empty() ? "—" : g3(fl->second.max_u), "num"});
