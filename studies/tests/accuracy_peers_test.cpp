@@ -93,18 +93,31 @@ TEST(AccuracyPeers, peerOperationsAreOutsideTheFourUGoal) {
 // for bit (Euler: the backward error; the angle error differs by design, taken there to the
 // nearer of the two equivalent triples).
 TEST(AccuracyPeers, peerOperationsSeeTheLibraryOperationsInputs) {
-  // {library operation, peers_ operation, the library operation's algorithm rot's side calls}
-  const std::tuple<const char*, const char*, const char*> pairs[] = {{"slerp", "peers_slerp", "rot"},
-                                                                     {"compose_quaternion", "peers_compose_quaternion", "rot"},
-                                                                     {"compose_matrix", "peers_compose_matrix", "rot"},
-                                                                     {"quaternion_to_matrix", "peers_quaternion_to_matrix", "unit"},
-                                                                     {"matrix_to_euler_XYZ", "peers_matrix_to_euler_XYZ", "rot"}};
+  // {library operation, peers_ operation, the library operation's algorithm rot's side calls}:
+  // every peers_ operation whose rot side is the library operation's algorithm (all ten; for
+  // normalize the library operation reads the peers_ operation's streams instead).
+  const std::tuple<const char*, const char*, const char*> pairs[] = {
+      {"normalize", "peers_normalize", "rot"},
+      {"compose_quaternion", "peers_compose_quaternion", "rot"},
+      {"compose_matrix", "peers_compose_matrix", "rot"},
+      {"quaternion_to_matrix", "peers_quaternion_to_matrix", "unit"},
+      {"matrix_to_quaternion", "peers_matrix_to_quaternion", "rot"},
+      {"slerp", "peers_slerp", "rot"},
+      {"rotate_rodrigues", "peers_rotate_axis_angle", "rot"},
+      {"rotate_fast", "peers_rotate_fast", "rot"},
+      {"quaternion_to_euler_ZYX", "peers_quaternion_to_euler_ZYX", "rot"},
+      {"matrix_to_euler_XYZ", "peers_matrix_to_euler_XYZ", "rot"}};
   for (const auto& [lib, peer, lib_alg] : pairs) {
-    acc::Config c = acc::preset_config("quick");
-    c.only = lib;
-    c.samples = 200;
-    c.sweep_samples = 0;
-    const auto m = index_rows(acc::run(c));
+    // Two runs, each of the operations whose name contains the text: a run's streams do not
+    // depend on which other operations it has.
+    std::map<Key, double> m;
+    for (const char* only : {lib, peer}) {
+      acc::Config c = acc::preset_config("quick");
+      c.only = only;
+      c.samples = 200;
+      c.sweep_samples = 0;
+      for (const auto& [k, v] : index_rows(acc::run(c))) m[k] = v;
+    }
     std::size_t compared = 0;
     for (const auto& [key, v] : m) {
       const auto& [s, op, alg, regime, metric] = key;
