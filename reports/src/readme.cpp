@@ -779,8 +779,9 @@ std::string bench_accuracy_table(const Dataset& d) {
   for (const auto& p : bench::accuracy_pairs()) {
     const bool benched = std::any_of(o2.begin(), o2.end(), [&](const auto& r) { return r.op == p.bench; });
     if (!benched) continue;
-    const std::string lib = p.library;
-    out += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", p.bench, lib.empty() ? "–" : "`" + lib + "`" + (std::string(p.algorithm) == "rot" ? "" : fmt::format(" ({})", p.algorithm)), bench_cell(o2, p.bench, "double"),
+    const std::string lib = p.library, alg = p.algorithm;
+    const std::string lib_cell = lib.empty() ? "–" : "`" + lib + "`" + (alg == "rot" ? "" : " (" + alg + ")");
+    out += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", p.bench, lib_cell, bench_cell(o2, p.bench, "double"),
                        bench_cell(o3, p.bench, "double"), rot_u(lib, p.algorithm), u(lib, "correctly-rounded"), best_peer(p.peers));
   }
   return out;

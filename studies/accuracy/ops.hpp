@@ -62,6 +62,9 @@ struct OpDesc {
   // The name of the input streams, if not the operation's: a peers_ op that draws its inputs
   // exactly as a library op does reads that op's streams, so both see the same inputs.
   std::string stream;
+  // For a peers_ op reading a library op's streams: the library op's algorithm that its "rot"
+  // side calls, so that their rows are equal bit for bit (test peerOperationsSeeTheLibrary…).
+  std::string stream_algorithm = "rot";
   std::array<EvalFn, 3> eval;           // float, double, long double
 };
 

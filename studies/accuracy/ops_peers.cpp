@@ -418,6 +418,7 @@ void add_peer_ops(std::vector<OpDesc>& ops) {
   add("peers_compose_matrix", "compose_matrix", rotation_regimes, ROT_ACC_PEER_EVALS(peers_compose_matrix));
   add("peers_quaternion_to_matrix", "quaternion_to_matrix", rotation_regimes,
       ROT_ACC_PEER_EVALS(peers_quaternion_to_matrix));
+  ops.back().stream_algorithm = "unit";  // to_matrix_unit, the bench's call
   add("peers_matrix_to_quaternion", "matrix_to_quaternion", rotation_regimes,
       ROT_ACC_PEER_EVALS(peers_matrix_to_quaternion));
   add("peers_slerp", "slerp", slerp_regimes, ROT_ACC_PEER_EVALS(peers_slerp));

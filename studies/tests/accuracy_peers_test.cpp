@@ -10,10 +10,13 @@
 #include <set>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include "accuracy/accuracy.hpp"
+#include "accuracy/ops.hpp"
 
 namespace acc = rot_study::accuracy;
+using rot_study::accuracy::OpDesc;
 
 namespace {
 
@@ -93,25 +96,22 @@ TEST(AccuracyPeers, peerOperationsAreOutsideTheFourUGoal) {
 // for bit (Euler: the backward error; the angle error differs by design, taken there to the
 // nearer of the two equivalent triples).
 TEST(AccuracyPeers, peerOperationsSeeTheLibraryOperationsInputs) {
-  // {library operation, peers_ operation, the library operation's algorithm rot's side calls}:
-  // every peers_ operation whose rot side is the library operation's algorithm (all ten; for
-  // normalize the library operation reads the peers_ operation's streams instead).
-  const std::tuple<const char*, const char*, const char*> pairs[] = {
-      {"normalize", "peers_normalize", "rot"},
-      {"compose_quaternion", "peers_compose_quaternion", "rot"},
-      {"compose_matrix", "peers_compose_matrix", "rot"},
-      {"quaternion_to_matrix", "peers_quaternion_to_matrix", "unit"},
-      {"matrix_to_quaternion", "peers_matrix_to_quaternion", "rot"},
-      {"slerp", "peers_slerp", "rot"},
-      {"rotate_rodrigues", "peers_rotate_axis_angle", "rot"},
-      {"rotate_fast", "peers_rotate_fast", "rot"},
-      {"quaternion_to_euler_ZYX", "peers_quaternion_to_euler_ZYX", "rot"},
-      {"matrix_to_euler_XYZ", "peers_matrix_to_euler_XYZ", "rot"}};
+  // {library operation, peers_ operation, the library operation's algorithm rot's side calls},
+  // from the operations' own declarations (ops_peers.cpp): every peers_ op that reads a library
+  // op's streams, and normalize, the library op that reads peers_normalize's.
+  std::vector<OpDesc> ops;
+  rot_study::accuracy::add_peer_ops(ops);
+  std::vector<std::tuple<std::string, std::string, std::string>> pairs;
+  for (const OpDesc& d : ops) {
+    if (d.peers && !d.stream.empty()) pairs.emplace_back(d.stream, d.operation, d.stream_algorithm);
+    if (!d.peers && d.stream.rfind("peers_", 0) == 0) pairs.emplace_back(d.operation, d.stream, "rot");
+  }
+  ASSERT_EQ(pairs.size(), 10u);  // the ten peers_ operations, each paired
   for (const auto& [lib, peer, lib_alg] : pairs) {
     // Two runs, each of the operations whose name contains the text: a run's streams do not
     // depend on which other operations it has.
     std::map<Key, double> m;
-    for (const char* only : {lib, peer}) {
+    for (const std::string& only : {lib, peer}) {
       acc::Config c = acc::preset_config("quick");
       c.only = only;
       c.samples = 200;
